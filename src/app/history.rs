@@ -1,0 +1,128 @@
+//! Stepping back: a checkpoint of the run every [`INTERVAL`] iterations, and
+//! deterministic re-simulation from the nearest one. Because a run is a pure
+//! function of its state, replaying from a checkpoint reproduces exactly the
+//! states that were on screen.
+//!
+//! Memory is bounded by [`CHECKPOINTS`] copies of the run (a few tens of
+//! kilobytes each, the network included), which covers at least
+//! `(CHECKPOINTS - 1) * INTERVAL` = 2,304 iterations back.
+
+use std::collections::VecDeque;
+
+use super::view::{TRAIL, push_trail};
+use crate::sim::robot::Trunk;
+use crate::sim::run::Run;
+
+/// Iterations between checkpoints.
+pub const INTERVAL: u64 = 256;
+/// Checkpoints kept.
+pub const CHECKPOINTS: usize = 10;
+
+/// The checkpoints of the current stretch of run.
+#[derive(Clone, Debug, Default)]
+pub struct History {
+    checkpoints: VecDeque<Run>,
+}
+
+/// A replayed state with the tip trail that led to it.
+pub struct Replay {
+    /// The run as it was.
+    pub run: Run,
+    /// Its last tips, oldest first.
+    pub trail: VecDeque<(f64, f64)>,
+}
+
+impl History {
+    /// Start a new stretch at `run`: anything that changes a run other than
+    /// stepping it (reset, load, policy switch) must call this, because
+    /// replaying across such a change would not reproduce it.
+    pub fn restart(&mut self, run: &Run) {
+        self.checkpoints.clear();
+        self.checkpoints.push_back(run.clone());
+    }
+
+    /// Note the run after a step; keeps a checkpoint every [`INTERVAL`].
+    pub fn record(&mut self, run: &Run) {
+        let due = self
+            .checkpoints
+            .back()
+            .is_none_or(|c| run.total_iterations >= c.total_iterations + INTERVAL);
+        if due {
+            if self.checkpoints.len() == CHECKPOINTS {
+                self.checkpoints.pop_front();
+            }
+            self.checkpoints.push_back(run.clone());
+        }
+    }
+
+    /// The earliest iteration that can be replayed.
+    pub fn earliest(&self) -> Option<u64> {
+        self.checkpoints.front().map(|c| c.total_iterations)
+    }
+
+    /// The run as it was at iteration `target`, with its trail; `None` when
+    /// `target` is older than every checkpoint. Checkpoints after `target` are
+    /// dropped: the future is replayed again as the user steps forward.
+    pub fn replay(&mut self, target: u64) -> Option<Replay> {
+        let from = target.saturating_sub(TRAIL as u64);
+        let start = self
+            .checkpoints
+            .iter()
+            .rposition(|c| c.total_iterations <= from)
+            .or_else(|| self.checkpoints.iter().rposition(|c| c.total_iterations <= target))?;
+        let mut run = self.checkpoints[start].clone();
+        let mut trail = VecDeque::with_capacity(TRAIL);
+        while run.total_iterations < target {
+            run.step();
+            push_trail(&mut trail, Trunk::tip(&run.preset.robot.forward(&run.arm.theta)));
+        }
+        self.checkpoints.retain(|c| c.total_iterations <= target);
+        Some(Replay { run, trail })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::preset::{DEFAULT_PRESET, Preset};
+
+    fn run() -> Run {
+        let (preset, origin) = Preset::load(DEFAULT_PRESET).unwrap();
+        let net = preset.load_network(&origin).unwrap();
+        Run::new(preset, net)
+    }
+
+    #[test]
+    fn replay_reproduces_every_state_of_the_last_two_thousand_iterations() {
+        let mut live = run();
+        let mut history = History::default();
+        history.restart(&live);
+        let mut states = Vec::new();
+        for _ in 0..3000 {
+            live.step();
+            history.record(&live);
+            states.push(live.clone());
+        }
+        assert!(history.earliest().unwrap() <= 3000 - 2000);
+        for back in [1u64, 2, 255, 256, 257, 1999, 2000] {
+            let target = 3000 - back;
+            let mut copy = history.clone();
+            let replay = copy.replay(target).unwrap();
+            assert_eq!(replay.run, states[target as usize - 1], "{back} back");
+            assert!(!replay.trail.is_empty());
+        }
+    }
+
+    #[test]
+    fn too_far_back_is_refused_and_the_memory_is_bounded() {
+        let mut live = run();
+        let mut history = History::default();
+        history.restart(&live);
+        for _ in 0..10_000 {
+            live.step();
+            history.record(&live);
+        }
+        assert_eq!(history.checkpoints.len(), CHECKPOINTS);
+        assert!(history.replay(10).is_none());
+    }
+}

@@ -1,0 +1,178 @@
+//! What the explorer shows and in which mode: the latest view from the worker,
+//! the help overlay, the load prompt and the status message. Key presses turn
+//! into worker commands here, testable without a terminal.
+
+use std::path::PathBuf;
+
+use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+
+use super::keys::{Action, action};
+use super::view::View;
+use super::worker::{Command, Tone, Update};
+
+/// The explorer's state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct App {
+    /// The newest view of the run.
+    pub view: Option<View>,
+    /// Help overlay open.
+    pub help: bool,
+    /// The load prompt's text, while it is open.
+    pub prompt: Option<String>,
+    /// The latest status message.
+    pub message: Option<(String, Tone)>,
+    /// The user asked to leave.
+    pub quit: bool,
+    /// Colours on (off under `NO_COLOR`).
+    pub color: bool,
+}
+
+impl App {
+    /// An explorer with no view yet.
+    pub fn new(color: bool) -> Self {
+        Self {
+            view: None,
+            help: false,
+            prompt: None,
+            message: None,
+            quit: false,
+            color,
+        }
+    }
+
+    /// Take in what the worker sent.
+    pub fn apply(&mut self, update: Update) {
+        match update {
+            Update::View(view) => self.view = Some(*view),
+            Update::Message(text, tone) => self.message = Some((text, tone)),
+        }
+    }
+
+    /// A key press; returns the command for the worker, if any.
+    pub fn on_key(&mut self, key: KeyEvent) -> Option<Command> {
+        if self.prompt.is_some() {
+            return self.on_prompt_key(key);
+        }
+        let act = action(key)?;
+        if self.help && !matches!(act, Action::Help | Action::Quit) {
+            return None;
+        }
+        match act {
+            Action::Help => {
+                self.help = !self.help;
+                None
+            }
+            Action::Quit if self.help && key.code == KeyCode::Esc => {
+                self.help = false;
+                None
+            }
+            Action::Quit => {
+                self.quit = true;
+                Some(Command::Quit)
+            }
+            Action::Load => {
+                self.prompt = Some(String::new());
+                None
+            }
+            Action::TogglePause => Some(Command::TogglePause),
+            Action::Step => Some(Command::Step),
+            Action::StepBack => Some(Command::StepBack),
+            Action::RunToGoal => Some(Command::RunToGoal),
+            Action::Faster => Some(Command::Faster),
+            Action::Slower => Some(Command::Slower),
+            Action::Save => Some(Command::Save),
+            Action::Reset => Some(Command::Reset),
+            Action::TogglePolicy => Some(Command::TogglePolicy),
+        }
+    }
+
+    fn on_prompt_key(&mut self, key: KeyEvent) -> Option<Command> {
+        let text = self.prompt.as_mut()?;
+        match key.code {
+            KeyCode::Esc => {
+                self.prompt = None;
+                None
+            }
+            KeyCode::Char('c') if key.modifiers.contains(KeyModifiers::CONTROL) => {
+                self.prompt = None;
+                None
+            }
+            KeyCode::Enter => {
+                let path = text.trim().to_string();
+                self.prompt = None;
+                Some(Command::Load((!path.is_empty()).then(|| PathBuf::from(path))))
+            }
+            KeyCode::Backspace => {
+                text.pop();
+                None
+            }
+            KeyCode::Char(c) => {
+                text.push(c);
+                None
+            }
+            _ => None,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn key(code: KeyCode) -> KeyEvent {
+        KeyEvent::new(code, KeyModifiers::NONE)
+    }
+
+    #[test]
+    fn keys_become_commands() {
+        let mut app = App::new(true);
+        assert_eq!(app.on_key(key(KeyCode::Char(' '))), Some(Command::TogglePause));
+        assert_eq!(app.on_key(key(KeyCode::Right)), Some(Command::Step));
+        assert_eq!(app.on_key(key(KeyCode::Left)), Some(Command::StepBack));
+        assert_eq!(app.on_key(key(KeyCode::Char('s'))), Some(Command::Save));
+        assert!(!app.quit);
+        assert_eq!(app.on_key(key(KeyCode::Char('q'))), Some(Command::Quit));
+        assert!(app.quit);
+    }
+
+    #[test]
+    fn help_overlay_swallows_keys_until_closed() {
+        let mut app = App::new(true);
+        assert_eq!(app.on_key(key(KeyCode::Char('?'))), None);
+        assert!(app.help);
+        assert_eq!(app.on_key(key(KeyCode::Char(' '))), None);
+        assert_eq!(app.on_key(key(KeyCode::Esc)), None);
+        assert!(!app.help && !app.quit);
+        app.on_key(key(KeyCode::F(1)));
+        assert_eq!(app.on_key(key(KeyCode::Char('q'))), Some(Command::Quit));
+    }
+
+    #[test]
+    fn the_load_prompt_takes_a_path_or_nothing() {
+        let mut app = App::new(true);
+        assert_eq!(app.on_key(key(KeyCode::Char('l'))), None);
+        for c in "a/b.ronx".chars() {
+            app.on_key(key(KeyCode::Char(c)));
+        }
+        app.on_key(key(KeyCode::Backspace));
+        assert_eq!(app.prompt.as_deref(), Some("a/b.ron"));
+        assert_eq!(
+            app.on_key(key(KeyCode::Enter)),
+            Some(Command::Load(Some("a/b.ron".into())))
+        );
+        app.on_key(key(KeyCode::Char('l')));
+        assert_eq!(app.on_key(key(KeyCode::Enter)), Some(Command::Load(None)));
+        app.on_key(key(KeyCode::Char('l')));
+        assert_eq!(app.on_key(key(KeyCode::Char('q'))), None);
+        assert_eq!(app.on_key(key(KeyCode::Esc)), None);
+        assert_eq!(app.prompt, None);
+        assert!(!app.quit);
+    }
+
+    #[test]
+    fn messages_and_views_are_kept() {
+        let mut app = App::new(true);
+        app.apply(Update::Message("saved x".into(), Tone::Info));
+        assert_eq!(app.message, Some(("saved x".into(), Tone::Info)));
+    }
+}

@@ -1,0 +1,469 @@
+//! The thread that owns the simulation. Commands arrive on one channel; views
+//! and messages leave on another, a view at most once per frame (never one per
+//! iteration). The worker never waits on the UI: it stops when the UI's end of
+//! either channel is gone.
+
+use std::collections::VecDeque;
+use std::path::{Path, PathBuf};
+use std::sync::mpsc::{Receiver, RecvTimeoutError, Sender, TryRecvError};
+use std::time::{Duration, Instant};
+
+use super::history::History;
+use super::view::{Extras, Mode, Speed, View, push_trail};
+use crate::sim::robot::Trunk;
+use crate::sim::run::{Event, Run};
+use crate::sim::snapshot;
+
+/// What the UI asks of the worker.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Command {
+    /// Pause if running, run if paused.
+    TogglePause,
+    /// One iteration forward (pauses first).
+    Step,
+    /// One iteration back (pauses first).
+    StepBack,
+    /// Run until the current goal is achieved, then pause.
+    RunToGoal,
+    /// Up the speed ladder.
+    Faster,
+    /// Down the speed ladder.
+    Slower,
+    /// Save a snapshot into the snapshot directory.
+    Save,
+    /// Load the newest snapshot in the directory, or the given file.
+    Load(Option<PathBuf>),
+    /// Start the run again from its preset and seed.
+    Reset,
+    /// Switch between ALVIS and the random baseline.
+    TogglePolicy,
+    /// Stop the thread.
+    Quit,
+}
+
+/// How a message should look.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Tone {
+    /// Something happened as asked.
+    Info,
+    /// Something went wrong; nothing changed.
+    Error,
+}
+
+/// What the worker tells the UI.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Update {
+    /// The latest state of the run.
+    View(Box<View>),
+    /// A line for the status bar.
+    Message(String, Tone),
+}
+
+/// The worker's settings.
+#[derive(Clone, Debug)]
+pub struct Options {
+    /// Where `s` saves and `l` looks.
+    pub snapshot_dir: PathBuf,
+    /// Start paused.
+    pub paused: bool,
+    /// Starting speed.
+    pub speed: Speed,
+    /// Checking snapshots' checksums.
+    pub allow_edited: bool,
+}
+
+const FRAME: Duration = Duration::from_millis(33);
+const BATCH: u32 = 2048;
+
+/// The simulation side of the explorer.
+pub struct Worker {
+    run: Run,
+    history: History,
+    trail: VecDeque<(f64, f64)>,
+    mode: Mode,
+    speed: Speed,
+    options: Options,
+    rate: RateMeter,
+    budget: f64,
+    last_tick: Instant,
+}
+
+/// Iterations per second over the last second or so.
+struct RateMeter {
+    since: Instant,
+    count: u64,
+    rate: f64,
+}
+
+impl RateMeter {
+    fn add(&mut self, n: u64) {
+        self.count += n;
+        let elapsed = self.since.elapsed();
+        if elapsed >= Duration::from_millis(500) {
+            self.rate = self.count as f64 / elapsed.as_secs_f64();
+            self.count = 0;
+            self.since = Instant::now();
+        }
+    }
+}
+
+impl Worker {
+    /// A worker for `run`.
+    pub fn new(run: Run, options: Options) -> Self {
+        let mut history = History::default();
+        history.restart(&run);
+        Self {
+            run,
+            history,
+            trail: VecDeque::new(),
+            mode: if options.paused { Mode::Paused } else { Mode::Running },
+            speed: options.speed,
+            options,
+            rate: RateMeter {
+                since: Instant::now(),
+                count: 0,
+                rate: 0.0,
+            },
+            budget: 0.0,
+            last_tick: Instant::now(),
+        }
+    }
+
+    /// The run as it stands.
+    pub fn run(&self) -> &Run {
+        &self.run
+    }
+
+    /// The view of the current state.
+    pub fn view(&self) -> View {
+        let back = self.history.earliest().map_or(0, |e| self.run.total_iterations - e);
+        View::of(
+            &self.run,
+            Extras {
+                trail: self.trail.iter().copied().collect(),
+                mode: self.mode,
+                speed: self.speed,
+                rate: if self.mode == Mode::Paused { 0.0 } else { self.rate.rate },
+                back_available: back,
+            },
+        )
+    }
+
+    fn step_once(&mut self) -> Event {
+        let event = self.run.step();
+        self.history.record(&self.run);
+        push_trail(
+            &mut self.trail,
+            Trunk::tip(&self.run.preset.robot.forward(&self.run.arm.theta)),
+        );
+        event
+    }
+
+    /// Advance by up to `n` iterations; stops early (and pauses) when running
+    /// to a goal and one ends.
+    pub fn advance(&mut self, n: u32) -> u32 {
+        for done in 0..n {
+            let ended = self.step_once().ended().is_some();
+            if ended && self.mode == Mode::ToGoal {
+                self.mode = Mode::Paused;
+                return done + 1;
+            }
+        }
+        n
+    }
+
+    fn restart(&mut self, run: Run) {
+        self.run = run;
+        self.history.restart(&self.run);
+        self.trail.clear();
+    }
+
+    /// Carry out one command; the reply, if any, is a status message.
+    pub fn handle(&mut self, command: Command) -> Option<(String, Tone)> {
+        match command {
+            Command::TogglePause => {
+                self.mode = if self.mode == Mode::Paused {
+                    Mode::Running
+                } else {
+                    Mode::Paused
+                };
+                self.last_tick = Instant::now();
+                None
+            }
+            Command::Step => {
+                self.mode = Mode::Paused;
+                self.advance(1);
+                None
+            }
+            Command::StepBack => {
+                self.mode = Mode::Paused;
+                Some(self.step_back())
+            }
+            Command::RunToGoal => {
+                self.mode = Mode::ToGoal;
+                self.last_tick = Instant::now();
+                None
+            }
+            Command::Faster => {
+                self.speed = self.speed.faster();
+                None
+            }
+            Command::Slower => {
+                self.speed = self.speed.slower();
+                None
+            }
+            Command::Save => Some(self.save()),
+            Command::Load(path) => Some(self.load(path)),
+            Command::Reset => {
+                let mut preset = self.run.preset.clone();
+                preset.policy = self.run.policy;
+                self.restart(Run::new(preset, self.run.net.clone()));
+                Some((
+                    format!(
+                        "reset: preset '{}', seed {}",
+                        self.run.preset.name, self.run.preset.seed
+                    ),
+                    Tone::Info,
+                ))
+            }
+            Command::TogglePolicy => {
+                self.run.policy = self.run.policy.toggled();
+                self.history.restart(&self.run);
+                Some((format!("policy: {}", self.run.policy), Tone::Info))
+            }
+            Command::Quit => None,
+        }
+    }
+
+    fn step_back(&mut self) -> (String, Tone) {
+        let Some(target) = self.run.total_iterations.checked_sub(1) else {
+            return ("already at the first iteration".into(), Tone::Info);
+        };
+        match self.history.replay(target) {
+            Some(replay) => {
+                self.run = replay.run;
+                self.trail = replay.trail;
+                (format!("back to iteration {target}"), Tone::Info)
+            }
+            None => (
+                "no further back: history starts at the last reset, load or policy switch, or 2,304+ iterations ago"
+                    .into(),
+                Tone::Info,
+            ),
+        }
+    }
+
+    fn save(&self) -> (String, Tone) {
+        let dir = &self.options.snapshot_dir;
+        if let Err(e) = std::fs::create_dir_all(dir) {
+            return (format!("save failed: {}: {e}", dir.display()), Tone::Error);
+        }
+        let name = format!(
+            "{}-seed{}-iter{}.ron",
+            self.run.preset.name, self.run.preset.seed, self.run.total_iterations
+        );
+        let path = dir.join(name);
+        match snapshot::save(&self.run, &path) {
+            Ok(()) => (format!("saved {}", path.display()), Tone::Info),
+            Err(e) => (format!("save failed: {e}"), Tone::Error),
+        }
+    }
+
+    fn load(&mut self, path: Option<PathBuf>) -> (String, Tone) {
+        let path = match path.map_or_else(|| newest_snapshot(&self.options.snapshot_dir), Ok) {
+            Ok(p) => p,
+            Err(message) => return (message, Tone::Error),
+        };
+        match snapshot::load(&path, self.options.allow_edited) {
+            Ok(run) => {
+                let replaced = run.preset.name != self.run.preset.name || run.preset != self.run.preset;
+                let note = if replaced {
+                    format!(" (its own preset '{}' replaces the current one)", run.preset.name)
+                } else {
+                    String::new()
+                };
+                self.restart(run);
+                self.mode = Mode::Paused;
+                (format!("loaded {}{note}", path.display()), Tone::Info)
+            }
+            Err(e) => (format!("load failed: {e}"), Tone::Error),
+        }
+    }
+
+    /// How many iterations the current speed allows now.
+    fn due(&mut self) -> u32 {
+        let now = Instant::now();
+        let elapsed = now.duration_since(self.last_tick).as_secs_f64();
+        self.last_tick = now;
+        match self.speed {
+            Speed::Unthrottled => BATCH,
+            Speed::PerSecond(rate) => {
+                self.budget = (self.budget + elapsed * f64::from(rate)).min(f64::from(rate).max(1.0));
+                let n = self.budget.floor();
+                self.budget -= n;
+                n as u32
+            }
+        }
+    }
+
+    /// The thread's loop: until Quit or until the UI is gone.
+    pub fn serve(mut self, commands: &Receiver<Command>, updates: &Sender<Update>) {
+        let mut last_view = Instant::now().checked_sub(FRAME).unwrap_or_else(Instant::now);
+        let mut dirty = true;
+        loop {
+            let command = if self.mode == Mode::Paused {
+                match commands.recv_timeout(FRAME) {
+                    Ok(c) => Some(c),
+                    Err(RecvTimeoutError::Timeout) => None,
+                    Err(RecvTimeoutError::Disconnected) => return,
+                }
+            } else {
+                match commands.try_recv() {
+                    Ok(c) => Some(c),
+                    Err(TryRecvError::Empty) => None,
+                    Err(TryRecvError::Disconnected) => return,
+                }
+            };
+            if let Some(command) = command {
+                if command == Command::Quit {
+                    return;
+                }
+                if let Some((text, tone)) = self.handle(command) {
+                    if updates.send(Update::Message(text, tone)).is_err() {
+                        return;
+                    }
+                }
+                dirty = true;
+            }
+            if self.mode != Mode::Paused {
+                let n = self.due();
+                let done = self.advance(n);
+                self.rate.add(u64::from(done));
+                dirty |= done > 0;
+                if n == 0 {
+                    std::thread::sleep(Duration::from_millis(2));
+                }
+            }
+            if dirty && (self.mode == Mode::Paused || last_view.elapsed() >= FRAME) {
+                if updates.send(Update::View(Box::new(self.view()))).is_err() {
+                    return;
+                }
+                last_view = Instant::now();
+                dirty = false;
+            }
+        }
+    }
+}
+
+/// The most recently modified `.ron` file in `dir`.
+pub fn newest_snapshot(dir: &Path) -> Result<PathBuf, String> {
+    let entries = std::fs::read_dir(dir).map_err(|e| format!("load failed: {}: {e}", dir.display()))?;
+    entries
+        .filter_map(Result::ok)
+        .filter(|e| e.path().extension().is_some_and(|x| x == "ron"))
+        .filter_map(|e| Some((e.metadata().ok()?.modified().ok()?, e.path())))
+        .max()
+        .map(|(_, p)| p)
+        .ok_or_else(|| format!("load failed: no snapshots in {}", dir.display()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::preset::{DEFAULT_PRESET, Preset};
+
+    fn worker(dir: &Path) -> Worker {
+        let (preset, origin) = Preset::load(DEFAULT_PRESET).unwrap();
+        let net = preset.load_network(&origin).unwrap();
+        Worker::new(
+            Run::new(preset, net),
+            Options {
+                snapshot_dir: dir.to_path_buf(),
+                paused: true,
+                speed: Speed::PerSecond(10),
+                allow_edited: false,
+            },
+        )
+    }
+
+    fn temp_dir(name: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("alvis-worker-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        dir
+    }
+
+    #[test]
+    fn step_back_then_forward_shows_the_same_states() {
+        let mut w = worker(&temp_dir("back"));
+        let mut views = Vec::new();
+        for _ in 0..300 {
+            w.handle(Command::Step);
+            views.push(w.run().clone());
+        }
+        // views[i] is the state after i + 1 iterations.
+        for i in (250..299).rev() {
+            w.handle(Command::StepBack);
+            assert!(w.run() == &views[i], "back at iteration {}", i + 1);
+        }
+        for (i, view) in views.iter().enumerate().skip(251) {
+            w.handle(Command::Step);
+            assert!(w.run() == view, "forward at iteration {}", i + 1);
+        }
+    }
+
+    #[test]
+    fn run_to_goal_pauses_right_after_a_goal_ends() {
+        let mut w = worker(&temp_dir("goal"));
+        w.handle(Command::RunToGoal);
+        let before = w.run().history.len();
+        while w.mode == Mode::ToGoal {
+            w.advance(BATCH);
+        }
+        assert_eq!(w.run().history.len(), before + 1);
+        assert_eq!(w.run().iterations_this_goal, 0);
+    }
+
+    #[test]
+    fn save_then_load_restores_the_run_and_bad_files_change_nothing() {
+        let dir = temp_dir("save");
+        let mut w = worker(&dir);
+        w.advance(100);
+        let (msg, tone) = w.handle(Command::Save).unwrap();
+        assert_eq!(tone, Tone::Info, "{msg}");
+        let saved = w.run().clone();
+        w.advance(100);
+        let (msg, tone) = w.handle(Command::Load(None)).unwrap();
+        assert_eq!(tone, Tone::Info, "{msg}");
+        assert!(w.run() == &saved, "the loaded run differs from the saved one");
+        let bad = dir.join("zz-bad.ron");
+        std::fs::write(&bad, "(format_version: 1, checksum: \"x\", run: (").unwrap();
+        let (msg, tone) = w.handle(Command::Load(Some(bad))).unwrap();
+        assert_eq!(tone, Tone::Error);
+        assert!(msg.contains("zz-bad.ron"), "{msg}");
+        assert!(w.run() == &saved, "the loaded run differs from the saved one");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_failed_save_reports_and_keeps_running() {
+        let dir = temp_dir("unwritable");
+        std::fs::write(&dir, "a file where the directory should be").unwrap();
+        let mut w = worker(&dir);
+        let (msg, tone) = w.handle(Command::Save).unwrap();
+        assert_eq!(tone, Tone::Error, "{msg}");
+        w.advance(10);
+        assert_eq!(w.run().total_iterations, 10);
+        std::fs::remove_file(&dir).unwrap();
+    }
+
+    #[test]
+    fn policy_switch_and_reset() {
+        let mut w = worker(&temp_dir("policy"));
+        w.advance(50);
+        w.handle(Command::TogglePolicy);
+        assert_eq!(w.run().policy, crate::sim::policy::Policy::Random);
+        w.handle(Command::Reset);
+        assert_eq!(w.run().total_iterations, 0);
+        assert_eq!(w.run().policy, crate::sim::policy::Policy::Random);
+    }
+}

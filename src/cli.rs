@@ -1,0 +1,171 @@
+//! The command line.
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+
+use crate::report::sweep::Axis;
+use crate::sim::policy::Policy;
+
+/// Watch, probe and reproduce Ackley's ALVIS (Associative Learning Via
+/// Inhibitory Search, 1988).
+///
+/// With no arguments, opens the explorer on the `paper` preset with the
+/// shipped network, running ALVIS at once. `--headless` runs the paper's
+/// Figure 7 experiment instead (or, with --steps, one run without a terminal).
+#[derive(Debug, Parser)]
+#[command(name = "alvis-tui", version, about, long_about, max_term_width = 100)]
+pub struct Cli {
+    /// What to do instead of opening the explorer.
+    #[command(subcommand)]
+    pub command: Option<Command>,
+    /// Which run.
+    #[command(flatten)]
+    pub setup: SetupArgs,
+    /// Headless mode.
+    #[command(flatten)]
+    pub headless: HeadlessArgs,
+    /// Snapshots.
+    #[command(flatten)]
+    pub snapshot: SnapshotArgs,
+}
+
+/// The policy names on the command line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum PolicyArg {
+    /// ALVIS, Figure 4.
+    Alvis,
+    /// Uniform random joint changes in ±q.
+    Random,
+}
+
+impl From<PolicyArg> for Policy {
+    fn from(p: PolicyArg) -> Self {
+        match p {
+            PolicyArg::Alvis => Policy::Alvis,
+            PolicyArg::Random => Policy::Random,
+        }
+    }
+}
+
+/// Choosing the preset and changing it for one run.
+#[derive(Debug, Args)]
+pub struct SetupArgs {
+    /// A shipped preset (paper, figure4-literal, fast) or a preset file.
+    #[arg(long, global = true, value_name = "NAME|FILE", default_value = "paper")]
+    pub preset: String,
+    /// Seed of the run (overrides the preset's); the base seed of an experiment.
+    #[arg(long, global = true, value_name = "N")]
+    pub seed: Option<u64>,
+    /// The controller (overrides the preset's).
+    #[arg(long, global = true, value_enum)]
+    pub policy: Option<PolicyArg>,
+    /// Override one preset parameter, e.g. `--set alvis.k_r=2 --set alvis.q=0.1`.
+    #[arg(long = "set", global = true, value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+}
+
+/// The headless front end.
+#[derive(Debug, Args)]
+pub struct HeadlessArgs {
+    /// Run without a terminal: the Figure 7 experiment, or one run with --steps.
+    #[arg(long)]
+    pub headless: bool,
+    /// Repetitions of the experiment.
+    #[arg(long, default_value_t = 75, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    pub reps: u32,
+    /// Goals per repetition.
+    #[arg(long, default_value_t = 500, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    pub goals: u32,
+    /// Worker threads (default: all cores).
+    #[arg(long, global = true, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    pub threads: Option<u32>,
+    /// Print the summary as one JSON object.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the time-per-goal curve (goal, mean, 95% band) as CSV.
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+    /// Draw Figure 7 (with the random baseline run on the same seeds) as SVG.
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<PathBuf>,
+    /// One run of N iterations instead of the experiment.
+    #[arg(long, value_name = "N")]
+    pub steps: Option<u64>,
+    /// With --steps: print the explorer's screen as text.
+    #[arg(long, requires = "steps")]
+    pub render: bool,
+    /// Screen size for --render, WIDTHxHEIGHT.
+    #[arg(long, default_value = "120x40", value_name = "WxH", value_parser = parse_size)]
+    pub size: (u16, u16),
+}
+
+/// Saving and loading runs.
+#[derive(Debug, Args)]
+pub struct SnapshotArgs {
+    /// Start from a saved snapshot (explorer, or headless with --steps).
+    #[arg(long, value_name = "SNAPSHOT")]
+    pub load: Option<PathBuf>,
+    /// Headless with --steps: save the final state to FILE.
+    #[arg(long, value_name = "FILE", requires = "steps")]
+    pub save: Option<PathBuf>,
+    /// Where the explorer's `s` key saves snapshots.
+    #[arg(long, value_name = "DIR", default_value = "snapshots")]
+    pub snapshot_dir: PathBuf,
+    /// Load a snapshot whose checksum does not match (one edited by hand).
+    #[arg(long)]
+    pub allow_edited: bool,
+}
+
+/// Other jobs.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Train the forward-kinematics network for the preset's trunk.
+    Train {
+        /// Where to write the network (RON).
+        #[arg(long, value_name = "FILE", default_value = "presets/trunk-net.ron")]
+        out: PathBuf,
+        /// Adam steps (16 random configurations each).
+        #[arg(long, default_value_t = 300_000, value_name = "N")]
+        steps: u64,
+    },
+    /// Run the experiment over a grid of parameter values and print a table.
+    Sweep {
+        /// One axis of the grid, `name=v1,v2,...` (repeatable; names as for --set).
+        #[arg(long, required = true, value_name = "NAME=V1,V2")]
+        grid: Vec<Axis>,
+        /// Repetitions per grid point.
+        #[arg(long, default_value_t = 20, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+        reps: u32,
+        /// Goals per repetition.
+        #[arg(long, default_value_t = 500, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+        goals: u32,
+    },
+}
+
+fn parse_size(s: &str) -> Result<(u16, u16), String> {
+    let (w, h) = s.split_once(['x', 'X']).ok_or("expected WIDTHxHEIGHT, e.g. 120x40")?;
+    let parse = |v: &str| v.parse::<u16>().ok().filter(|n| (1..=1000).contains(n));
+    match (parse(w), parse(h)) {
+        (Some(w), Some(h)) => Ok((w, h)),
+        _ => Err(format!("'{s}' is not a size between 1x1 and 1000x1000")),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn argument_definitions_are_consistent() {
+        Cli::command().debug_assert();
+    }
+
+    #[test]
+    fn sizes_parse() {
+        assert_eq!(parse_size("80x24"), Ok((80, 24)));
+        assert!(parse_size("80").is_err());
+        assert!(parse_size("0x10").is_err());
+    }
+}

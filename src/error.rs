@@ -1,0 +1,23 @@
+//! The errors that reach the edge of the program, each printed as one line.
+
+use crate::sim::error::{FieldError, LoadError};
+
+/// Everything that can stop a command.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// A preset, network or snapshot could not be loaded or saved.
+    #[error(transparent)]
+    Load(#[from] LoadError),
+    /// A `--set` override was refused.
+    #[error("--set {0}")]
+    Set(FieldError),
+    /// The terminal could not be driven.
+    #[error("terminal: {0}")]
+    Terminal(#[from] std::io::Error),
+    /// The simulation thread stopped unexpectedly.
+    #[error("simulation thread: {0}")]
+    Worker(String),
+}
+
+/// Results at the edge.
+pub type Result<T> = std::result::Result<T, Error>;

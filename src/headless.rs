@@ -1,0 +1,220 @@
+//! The headless front end: the Figure 7 experiment, single runs, training and
+//! sweeps, writing to stdout and files instead of a terminal screen.
+
+use std::io::IsTerminal;
+use std::path::Path;
+
+use indicatif::{ProgressBar, ProgressStyle};
+
+use std::collections::VecDeque;
+
+use crate::app::state::App;
+use crate::app::view::{Extras, Mode, Speed, View, push_trail};
+use crate::cli::{HeadlessArgs, SnapshotArgs};
+use crate::error::Result;
+use crate::report::{csv, summary::Summary, svg, sweep};
+use crate::setup::Setup;
+use crate::sim::experiment::{self, Outcome, Plan};
+use crate::sim::fk_train::{self, TrainConfig};
+use crate::sim::net_file::{NETWORK_FORMAT, NetworkFile};
+use crate::sim::policy::Policy;
+use crate::sim::robot::Trunk;
+use crate::sim::run::Run;
+use crate::sim::{atomic, snapshot};
+use crate::ui;
+
+/// Worker threads: `--threads`, or every core.
+pub fn threads(requested: Option<u32>) -> u32 {
+    requested.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get() as u32))
+}
+
+fn bar(total: u64, what: &str) -> ProgressBar {
+    let bar = if std::io::stderr().is_terminal() {
+        ProgressBar::new(total)
+    } else {
+        ProgressBar::hidden()
+    };
+    bar.set_style(
+        ProgressStyle::with_template("{prefix} [{bar:40}] {pos}/{len} {msg} ({eta})")
+            .expect("the template is valid")
+            .progress_chars("=> "),
+    );
+    bar.set_prefix(what.to_string());
+    bar
+}
+
+fn run_with_bar(setup: &Setup, plan: Plan, what: &str) -> Outcome {
+    let progress = bar(u64::from(plan.reps) * u64::from(plan.goals), what);
+    let outcome = experiment::run(&setup.preset, &setup.net, plan, &mut |done, _| {
+        progress.set_position(done);
+    });
+    progress.finish_and_clear();
+    outcome
+}
+
+/// `--headless` without `--steps`: the experiment, its summary, CSV and plot.
+pub fn experiment(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
+    let plan = Plan {
+        reps: args.reps,
+        goals: args.goals,
+        seed: setup.preset.seed,
+        threads: threads(args.threads),
+    };
+    let outcome = run_with_bar(setup, plan, setup.preset.policy.name());
+    let summary = Summary::new(&setup.preset, &outcome);
+    if let Some(path) = &args.out {
+        atomic::write(path, csv::curve(&outcome).as_bytes())?;
+    }
+    if let Some(path) = &args.plot {
+        plot(setup, &outcome, path)?;
+    }
+    if args.json {
+        println!("{}", summary.to_json());
+    } else {
+        print!("{}", summary.to_text());
+    }
+    Ok(())
+}
+
+/// Figure 7: the run's curve, binned by ten goals, against the random
+/// baseline run on the same plan.
+fn plot(setup: &Setup, outcome: &Outcome, path: &Path) -> Result<()> {
+    let mut random = setup.clone();
+    random.preset.policy = Policy::Random;
+    let baseline = if setup.preset.policy == Policy::Random {
+        outcome.mean_between(1, outcome.plan.goals).mean
+    } else {
+        let other = run_with_bar(&random, outcome.plan, "random baseline");
+        other.mean_between(1, other.plan.goals).mean
+    };
+    let points = outcome.binned(10);
+    let label = format!(
+        "{} (preset {}), mean of {} runs",
+        setup.preset.policy.name(),
+        setup.preset.name,
+        outcome.plan.reps
+    );
+    let level = format!("random joint changes: {baseline:.0}");
+    let title = format!(
+        "Average time per goal over {} runs (Ackley 1988, Figure 7)",
+        outcome.plan.reps
+    );
+    let svg = svg::figure7(
+        &title,
+        outcome.plan.goals,
+        &[svg::Series {
+            label: &label,
+            points: &points,
+        }],
+        &[svg::Level {
+            label: &level,
+            value: baseline,
+        }],
+    );
+    Ok(atomic::write(path, svg.as_bytes())?)
+}
+
+/// `train`: fit a network to the preset's trunk and write it.
+pub fn train(setup: &Setup, out: &Path, steps: u64) -> Result<()> {
+    let config = TrainConfig {
+        steps,
+        ..TrainConfig::default()
+    };
+    let progress = bar(steps, "training");
+    let start = std::time::Instant::now();
+    let net = fk_train::train(&setup.preset.robot, &config, &mut |s| progress.set_position(s));
+    progress.finish_and_clear();
+    let holdout = fk_train::evaluate(
+        &net,
+        &setup.preset.robot,
+        fk_train::holdout_seed(&config),
+        config.holdout,
+    );
+    let file = NetworkFile {
+        format_version: NETWORK_FORMAT,
+        robot: setup.preset.robot.clone(),
+        training: config,
+        holdout,
+        net,
+    };
+    atomic::write(out, file.to_ron().as_bytes())?;
+    println!(
+        "trained {steps} steps in {:.1} s; held-out mean tip error {:.5} ({:.3}% of the arm's length); wrote {}",
+        start.elapsed().as_secs_f64(),
+        holdout.mean_tip_error,
+        100.0 * holdout.mean_tip_error_fraction,
+        out.display()
+    );
+    Ok(())
+}
+
+/// `sweep`: the experiment over a grid, as a Markdown table.
+pub fn sweep(setup: &Setup, grid: &[sweep::Axis], reps: u32, goals: u32, threads_arg: Option<u32>) -> Result<()> {
+    let points = sweep::presets(&setup.preset, grid).map_err(crate::error::Error::Set)?;
+    let plan = Plan {
+        reps,
+        goals,
+        seed: setup.preset.seed,
+        threads: threads(threads_arg),
+    };
+    eprintln!("{} grid points x {reps} repetitions x {goals} goals", points.len());
+    let table = sweep::run(&points, &setup.net, plan, grid, &mut |row| eprint!("{row}"));
+    print!("{table}");
+    Ok(())
+}
+
+/// `--headless --steps N`: one run (fresh, or from `--load`), N iterations,
+/// then `--save`, and the screen (`--render`) or a one-line summary.
+pub fn steps(setup: &Setup, args: &HeadlessArgs, snapshots: &SnapshotArgs) -> Result<()> {
+    let mut run = match &snapshots.load {
+        Some(path) => snapshot::load(path, snapshots.allow_edited)?,
+        None => Run::new(setup.preset.clone(), setup.net.clone()),
+    };
+    let n = args.steps.unwrap_or(0);
+    let mut trail = VecDeque::new();
+    let start = std::time::Instant::now();
+    for _ in 0..n {
+        run.step();
+        push_trail(&mut trail, Trunk::tip(&run.preset.robot.forward(&run.arm.theta)));
+    }
+    let wall = start.elapsed().as_secs_f64();
+    if let Some(path) = &snapshots.save {
+        snapshot::save(&run, path)?;
+    }
+    if args.render {
+        let mut app = App::new(false);
+        let extras = Extras {
+            trail: trail.into(),
+            mode: Mode::Paused,
+            speed: Speed::PerSecond(100),
+            rate: 0.0,
+            back_available: 0,
+        };
+        app.view = Some(View::of(&run, extras));
+        print!("{}", ui::render_to_string(&app, args.size.0, args.size.1));
+    } else {
+        let view = View::of(
+            &run,
+            Extras {
+                trail: Vec::new(),
+                mode: Mode::Paused,
+                speed: Speed::Unthrottled,
+                rate: 0.0,
+                back_available: 0,
+            },
+        );
+        println!(
+            "{} on preset '{}': iteration {}, goals achieved {} ({} capped), mean time per goal {}, current goal \"touch {}\" for {} iterations ({:.2} M iterations/s)",
+            run.policy,
+            run.preset.name,
+            run.total_iterations,
+            view.achieved,
+            view.capped,
+            view.mean_time.map_or("-".into(), |m| format!("{m:.1}")),
+            view.goal_label(),
+            run.iterations_this_goal,
+            n as f64 / wall.max(1e-9) / 1e6,
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,36 @@
+//! `alvis-tui`: parse the command line, hand off, report errors in one line.
+
+use std::process::ExitCode;
+
+use clap::Parser;
+
+use alvis_tui::cli::{Cli, Command};
+use alvis_tui::error::Result;
+use alvis_tui::setup::Setup;
+use alvis_tui::{explorer, headless};
+
+fn run(cli: &Cli) -> Result<()> {
+    let setup = Setup::from_args(&cli.setup)?;
+    match &cli.command {
+        Some(Command::Train { out, steps }) => headless::train(&setup, out, *steps),
+        Some(Command::Sweep { grid, reps, goals }) => {
+            headless::sweep(&setup, grid, *reps, *goals, cli.headless.threads)
+        }
+        None if cli.headless.headless && cli.headless.steps.is_some() => {
+            headless::steps(&setup, &cli.headless, &cli.snapshot)
+        }
+        None if cli.headless.headless => headless::experiment(&setup, &cli.headless),
+        None => explorer::run(setup, &cli.snapshot),
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(&cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("alvis-tui: {e}");
+            ExitCode::from(2)
+        }
+    }
+}

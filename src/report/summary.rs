@@ -1,0 +1,123 @@
+//! The summary of a Figure 7 experiment, as text for people and JSON for
+//! scripts.
+
+use serde::Serialize;
+
+use crate::sim::experiment::Outcome;
+use crate::sim::preset::Preset;
+
+/// One experiment in numbers. Field names are the `--json` keys.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Summary {
+    /// `alvis` or `random`.
+    pub policy: String,
+    /// The preset's name.
+    pub preset: String,
+    /// The Figure 4 reading (`Figure4Literal` or `DontBeOutputNoise`).
+    pub variant: String,
+    /// Repetitions.
+    pub reps: u32,
+    /// Goals per repetition.
+    pub goals: u32,
+    /// Base seed.
+    pub seed: u64,
+    /// Mean iterations per goal over every goal of every repetition.
+    pub mean_iterations_per_goal: f64,
+    /// 95% half-width of that mean over repetitions.
+    pub mean_ci95: f64,
+    /// Mean over the first tenth of the goals: the learning phase.
+    pub early_iterations_per_goal: f64,
+    /// First goal counted in the steady state (one-based).
+    pub steady_from_goal: u32,
+    /// Mean iterations per goal from `steady_from_goal` on.
+    pub steady_iterations_per_goal: f64,
+    /// 95% half-width of the steady mean over repetitions.
+    pub steady_ci95: f64,
+    /// Goals abandoned at the iteration cap (counted in the means at the cap).
+    pub capped_goals: u64,
+    /// The preset's iteration cap per goal.
+    pub cap: u64,
+    /// The preset's recorded random-baseline level.
+    pub random_baseline: f64,
+    /// Steady state over the random-baseline level.
+    pub steady_over_random: f64,
+    /// Iterations over all repetitions.
+    pub total_iterations: u64,
+    /// Iterations per second of wall time.
+    pub iterations_per_second: f64,
+    /// Wall time in seconds.
+    pub wall_seconds: f64,
+    /// Worker threads.
+    pub threads: u32,
+}
+
+impl Summary {
+    /// Summarise an outcome of `preset`.
+    pub fn new(preset: &Preset, outcome: &Outcome) -> Self {
+        let goals = outcome.plan.goals;
+        let all = outcome.mean_between(1, goals);
+        let steady = outcome.mean_between(outcome.steady_from(), goals);
+        let wall = outcome.wall.as_secs_f64();
+        Self {
+            policy: preset.policy.name().to_string(),
+            preset: preset.name.clone(),
+            variant: format!("{:?}", preset.alvis.variant),
+            reps: outcome.plan.reps,
+            goals,
+            seed: outcome.plan.seed,
+            mean_iterations_per_goal: all.mean,
+            mean_ci95: all.ci95,
+            early_iterations_per_goal: outcome.mean_between(1, (goals / 10).max(1)).mean,
+            steady_from_goal: outcome.steady_from(),
+            steady_iterations_per_goal: steady.mean,
+            steady_ci95: steady.ci95,
+            capped_goals: outcome.capped_goals(),
+            cap: preset.max_iterations_per_goal,
+            random_baseline: preset.random_baseline,
+            steady_over_random: steady.mean / preset.random_baseline,
+            total_iterations: outcome.total_iterations,
+            iterations_per_second: outcome.total_iterations as f64 / wall.max(1e-9),
+            wall_seconds: wall,
+            threads: outcome.plan.threads,
+        }
+    }
+
+    /// The summary as one JSON object.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("a summary always serialises")
+    }
+
+    /// The summary for people.
+    pub fn to_text(&self) -> String {
+        let total_goals = u64::from(self.reps) * u64::from(self.goals);
+        format!(
+            "{policy} on preset '{preset}' ({variant}): {reps} repetitions x {goals} goals, seed {seed}\n\
+             mean time per goal      {mean:8.1} ± {mci:.1} iterations (all goals)\n\
+             first {early_n:<4} goals        {early:8.1}\n\
+             steady state (goals {from}-{goals}) {steady:8.1} ± {sci:.1}   ({ratio:.2} x the random baseline of {rb})\n\
+             capped goals            {capped} of {total_goals} (cap {cap} iterations per goal)\n\
+             total iterations        {total} in {wall:.2} s on {threads} threads ({rate:.2} M iterations/s)\n",
+            policy = self.policy,
+            preset = self.preset,
+            variant = self.variant,
+            reps = self.reps,
+            goals = self.goals,
+            seed = self.seed,
+            mean = self.mean_iterations_per_goal,
+            mci = self.mean_ci95,
+            early_n = (self.goals / 10).max(1),
+            early = self.early_iterations_per_goal,
+            from = self.steady_from_goal,
+            steady = self.steady_iterations_per_goal,
+            sci = self.steady_ci95,
+            ratio = self.steady_over_random,
+            rb = self.random_baseline,
+            capped = self.capped_goals,
+            cap = self.cap,
+            total = self.total_iterations,
+            wall = self.wall_seconds,
+            threads = self.threads,
+            rate = self.iterations_per_second / 1e6,
+        )
+    }
+}

@@ -1,0 +1,230 @@
+//! Figure 7 as SVG: average time-per-goal against goals achieved, one line
+//! (with its 95% band) per series, and horizontal reference lines.
+
+use std::fmt::Write;
+
+use crate::sim::experiment::Estimate;
+
+/// One curve: points of (goals achieved, estimate).
+pub struct Series<'a> {
+    /// Legend text.
+    pub label: &'a str,
+    /// Binned points.
+    pub points: &'a [(u32, Estimate)],
+}
+
+/// A horizontal reference line.
+pub struct Level<'a> {
+    /// Legend text.
+    pub label: &'a str,
+    /// Its height.
+    pub value: f64,
+}
+
+const W: f64 = 720.0;
+const H: f64 = 440.0;
+const LEFT: f64 = 70.0;
+const RIGHT: f64 = 20.0;
+const TOP: f64 = 40.0;
+const BOTTOM: f64 = 60.0;
+const COLOURS: [&str; 6] = ["#1f4e9c", "#b8461b", "#2c7f3f", "#7a3c99", "#8a6d1a", "#444444"];
+
+/// A "nice" step near `range / 5`.
+fn tick_step(range: f64) -> f64 {
+    let raw = range / 5.0;
+    let mag = 10f64.powf(raw.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .iter()
+        .map(|m| m * mag)
+        .find(|s| *s >= raw)
+        .unwrap_or(10.0 * mag)
+}
+
+/// Draw the figure.
+pub fn figure7(title: &str, goals: u32, series: &[Series<'_>], levels: &[Level<'_>]) -> String {
+    let y_max = series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|(_, e)| e.mean + e.ci95))
+        .chain(levels.iter().map(|l| l.value))
+        .filter(|v| v.is_finite())
+        .fold(1.0, f64::max)
+        * 1.08;
+    let x_max = f64::from(goals.max(1));
+    let px = |x: f64| LEFT + x / x_max * (W - LEFT - RIGHT);
+    let py = |y: f64| H - BOTTOM - y / y_max * (H - TOP - BOTTOM);
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{W}" height="{H}" viewBox="0 0 {W} {H}" font-family="sans-serif" font-size="12">"#
+    );
+    let _ = writeln!(s, r#"<rect width="{W}" height="{H}" fill="white"/>"#);
+    let _ = writeln!(
+        s,
+        r#"<text x="{}" y="22" text-anchor="middle" font-size="14">{title}</text>"#,
+        W / 2.0
+    );
+    axes(&mut s, x_max, y_max, &px, &py);
+    for (i, series) in series.iter().enumerate() {
+        let colour = COLOURS[i % COLOURS.len()];
+        let upper: Vec<String> = series
+            .points
+            .iter()
+            .map(|(g, e)| format!("{:.1},{:.1}", px(f64::from(*g)), py(e.mean + e.ci95)))
+            .collect();
+        let lower: Vec<String> = series
+            .points
+            .iter()
+            .rev()
+            .map(|(g, e)| format!("{:.1},{:.1}", px(f64::from(*g)), py((e.mean - e.ci95).max(0.0))))
+            .collect();
+        let _ = writeln!(
+            s,
+            r#"<polygon points="{} {}" fill="{colour}" fill-opacity="0.15" stroke="none"/>"#,
+            upper.join(" "),
+            lower.join(" ")
+        );
+        let line: Vec<String> = series
+            .points
+            .iter()
+            .map(|(g, e)| format!("{:.1},{:.1}", px(f64::from(*g)), py(e.mean)))
+            .collect();
+        let _ = writeln!(
+            s,
+            r#"<polyline points="{}" fill="none" stroke="{colour}" stroke-width="2"/>"#,
+            line.join(" ")
+        );
+        legend(&mut s, i, series.label, colour, false);
+    }
+    for (j, level) in levels.iter().enumerate() {
+        let i = series.len() + j;
+        let colour = COLOURS[i % COLOURS.len()];
+        let y = py(level.value);
+        let _ = writeln!(
+            s,
+            r#"<line x1="{LEFT}" y1="{y:.1}" x2="{:.1}" y2="{y:.1}" stroke="{colour}" stroke-width="1.5" stroke-dasharray="6 4"/>"#,
+            W - RIGHT
+        );
+        legend(&mut s, i, level.label, colour, true);
+    }
+    s.push_str("</svg>\n");
+    s
+}
+
+fn axes(s: &mut String, x_max: f64, y_max: f64, px: &dyn Fn(f64) -> f64, py: &dyn Fn(f64) -> f64) {
+    let (x0, y0) = (px(0.0), py(0.0));
+    let _ = writeln!(
+        s,
+        r#"<line x1="{x0}" y1="{y0}" x2="{}" y2="{y0}" stroke="black"/>"#,
+        px(x_max)
+    );
+    let _ = writeln!(
+        s,
+        r#"<line x1="{x0}" y1="{y0}" x2="{x0}" y2="{}" stroke="black"/>"#,
+        py(y_max)
+    );
+    let xs = tick_step(x_max);
+    let mut x = 0.0;
+    while x <= x_max + 1e-9 {
+        let _ = writeln!(
+            s,
+            r#"<text x="{:.1}" y="{:.1}" text-anchor="middle">{x}</text>"#,
+            px(x),
+            y0 + 18.0
+        );
+        x += xs;
+    }
+    let ys = tick_step(y_max);
+    let mut y = 0.0;
+    while y <= y_max {
+        let _ = writeln!(
+            s,
+            r##"<line x1="{x0}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="#dddddd"/>"##,
+            py(y),
+            W - RIGHT,
+            py(y)
+        );
+        let _ = writeln!(
+            s,
+            r#"<text x="{:.1}" y="{:.1}" text-anchor="end">{y}</text>"#,
+            x0 - 6.0,
+            py(y) + 4.0
+        );
+        y += ys;
+    }
+    let _ = writeln!(
+        s,
+        r#"<text x="{:.1}" y="{:.1}" text-anchor="middle">goals achieved</text>"#,
+        (LEFT + W - RIGHT) / 2.0,
+        H - 18.0
+    );
+    let _ = writeln!(
+        s,
+        r#"<text x="18" y="{:.1}" text-anchor="middle" transform="rotate(-90 18 {:.1})">average time per goal (iterations)</text>"#,
+        (TOP + H - BOTTOM) / 2.0,
+        (TOP + H - BOTTOM) / 2.0
+    );
+}
+
+fn legend(s: &mut String, i: usize, label: &str, colour: &str, dashed: bool) {
+    let y = TOP + 8.0 + 18.0 * i as f64;
+    let x = W - RIGHT - 260.0;
+    let dash = if dashed { r#" stroke-dasharray="6 4""# } else { "" };
+    let _ = writeln!(
+        s,
+        r#"<line x1="{x}" y1="{y}" x2="{}" y2="{y}" stroke="{colour}" stroke-width="2"{dash}/>"#,
+        x + 28.0
+    );
+    let _ = writeln!(s, r#"<text x="{}" y="{}">{}</text>"#, x + 34.0, y + 4.0, escape(label));
+}
+
+fn escape(text: &str) -> String {
+    text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ticks_are_round_numbers() {
+        assert_eq!(tick_step(500.0), 100.0);
+        assert_eq!(tick_step(1080.0), 500.0);
+        assert_eq!(tick_step(37.0), 10.0);
+    }
+
+    #[test]
+    fn the_figure_has_a_line_per_series_and_level() {
+        let points = [
+            (
+                10,
+                Estimate {
+                    mean: 400.0,
+                    ci95: 20.0,
+                },
+            ),
+            (
+                20,
+                Estimate {
+                    mean: 300.0,
+                    ci95: 10.0,
+                },
+            ),
+        ];
+        let svg = figure7(
+            "t",
+            20,
+            &[Series {
+                label: "ALVIS",
+                points: &points,
+            }],
+            &[Level {
+                label: "random <q>",
+                value: 490.0,
+            }],
+        );
+        assert_eq!(svg.matches("<polyline").count(), 1);
+        assert_eq!(svg.matches("stroke-dasharray").count(), 2);
+        assert!(svg.contains("random &lt;q&gt;"));
+        assert!(svg.starts_with("<svg") && svg.ends_with("</svg>\n"));
+    }
+}

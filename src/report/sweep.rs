@@ -1,0 +1,123 @@
+//! Parameter sweeps: the same experiment over the Cartesian product of
+//! `--set` values, as a Markdown table. This is how the open values of the
+//! presets were chosen.
+
+use crate::sim::error::FieldError;
+use crate::sim::experiment::{self, Plan};
+use crate::sim::fk_net::FkNet;
+use crate::sim::preset::Preset;
+
+use super::summary::Summary;
+
+/// One axis of the grid: a parameter name and its values.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Axis {
+    /// A `--set` name.
+    pub name: String,
+    /// The values to try.
+    pub values: Vec<String>,
+}
+
+impl std::str::FromStr for Axis {
+    type Err = String;
+
+    /// `name=v1,v2,v3`.
+    fn from_str(s: &str) -> Result<Self, String> {
+        let (name, values) = s.split_once('=').ok_or("expected name=v1,v2,...")?;
+        let values: Vec<String> = values
+            .split(',')
+            .map(|v| v.trim().to_string())
+            .filter(|v| !v.is_empty())
+            .collect();
+        if values.is_empty() {
+            return Err(format!("{name}: no values"));
+        }
+        Ok(Self {
+            name: name.trim().to_string(),
+            values,
+        })
+    }
+}
+
+/// Every combination of the axes' values, as `name=value` lists.
+pub fn combinations(axes: &[Axis]) -> Vec<Vec<String>> {
+    axes.iter().fold(vec![Vec::new()], |acc, axis| {
+        acc.iter()
+            .flat_map(|prefix| {
+                axis.values.iter().map(move |v| {
+                    let mut next = prefix.clone();
+                    next.push(format!("{}={v}", axis.name));
+                    next
+                })
+            })
+            .collect()
+    })
+}
+
+/// Check that every combination makes a valid preset before anything runs.
+pub fn presets(base: &Preset, axes: &[Axis]) -> Result<Vec<(Vec<String>, Preset)>, FieldError> {
+    combinations(axes)
+        .into_iter()
+        .map(|assignments| {
+            let mut preset = base.clone();
+            for a in &assignments {
+                preset.set(a)?;
+            }
+            Ok((assignments, preset))
+        })
+        .collect()
+}
+
+/// Run every point and return the table. `on_point` hears each finished row.
+pub fn run(
+    points: &[(Vec<String>, Preset)],
+    net: &FkNet,
+    plan: Plan,
+    axes: &[Axis],
+    on_point: &mut dyn FnMut(&str),
+) -> String {
+    let mut header: Vec<String> = axes.iter().map(|a| a.name.clone()).collect();
+    header.extend([
+        "mean".into(),
+        "steady".into(),
+        "± 95%".into(),
+        "capped".into(),
+        "steady / random".into(),
+    ]);
+    let mut table = format!("| {} |\n|{}\n", header.join(" | "), "---|".repeat(header.len()));
+    for (assignments, preset) in points {
+        let outcome = experiment::run(preset, net, plan, &mut |_, _| {});
+        let s = Summary::new(preset, &outcome);
+        let mut cells: Vec<String> = assignments
+            .iter()
+            .map(|a| a.split_once('=').map_or(a.clone(), |(_, v)| v.to_string()))
+            .collect();
+        cells.extend([
+            format!("{:.1}", s.mean_iterations_per_goal),
+            format!("{:.1}", s.steady_iterations_per_goal),
+            format!("{:.1}", s.steady_ci95),
+            s.capped_goals.to_string(),
+            format!("{:.3}", s.steady_over_random),
+        ]);
+        let row = format!("| {} |\n", cells.join(" | "));
+        on_point(&row);
+        table.push_str(&row);
+    }
+    table
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_grid_is_the_cartesian_product() {
+        let axes: Vec<Axis> = ["a=1,2".parse().unwrap(), "b=x,y,z".parse().unwrap()].into();
+        let combos = combinations(&axes);
+        assert_eq!(combos.len(), 6);
+        assert_eq!(combos[0], ["a=1", "b=x"]);
+        assert_eq!(combos[5], ["a=2", "b=z"]);
+        assert!("nothing".parse::<Axis>().is_err());
+        assert!("a=".parse::<Axis>().is_err());
+    }
+}

@@ -1,0 +1,35 @@
+//! Turning the command line's preset choice into a preset and its network.
+
+use crate::cli::SetupArgs;
+use crate::error::{Error, Result};
+use crate::sim::fk_net::FkNet;
+use crate::sim::preset::{Origin, Preset};
+
+/// A loaded, overridden and validated preset with its network.
+#[derive(Clone, Debug)]
+pub struct Setup {
+    /// The preset after --seed, --policy and --set.
+    pub preset: Preset,
+    /// Where it came from.
+    pub origin: Origin,
+    /// Its trained network.
+    pub net: FkNet,
+}
+
+impl Setup {
+    /// Load `--preset`, apply the overrides in order, load the network.
+    pub fn from_args(args: &SetupArgs) -> Result<Self> {
+        let (mut preset, origin) = Preset::load(&args.preset)?;
+        if let Some(seed) = args.seed {
+            preset.seed = seed;
+        }
+        if let Some(policy) = args.policy {
+            preset.policy = policy.into();
+        }
+        for assignment in &args.set {
+            preset.set(assignment).map_err(Error::Set)?;
+        }
+        let net = preset.load_network(&origin)?;
+        Ok(Self { preset, origin, net })
+    }
+}

@@ -1,0 +1,312 @@
+//! ALVIS, Figure 4: one do-be and m competitive don't-be units per goal, their
+//! outputs combined into an error on the position units, that error run back
+//! through the forward-kinematics network into a joint move, and the
+//! reinforcement rules of steps 5 and 6.
+
+use serde::{Deserialize, Serialize};
+
+use super::arm::{Arm, Body};
+use super::goals::Keypad;
+use super::rng::SimRng;
+use super::robot::{Angles, Config};
+use super::units::SphericalUnit;
+
+/// Which reading of Figure 4 runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Variant {
+    /// Figure 4 exactly as printed (with the evident w⁺ → w⁻ reading of step
+    /// 6.1). The noise ξ reaches only the winner's input weights, so its push
+    /// s⁻(x − w⁻) fades as it catches up with the arm, and once the arm rests
+    /// against its joint limits the search stalls.
+    Figure4Literal,
+    /// Deviation: step 6.1 adds the same ξ to the winning don't-be's output
+    /// weights as well, so the repeller never sits exactly on the arm and the
+    /// search keeps moving, as the paper's prose describes.
+    DontBeOutputNoise,
+}
+
+/// The parameters of Figure 4.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AlvisParams {
+    /// Don't-be units per goal (the paper: 4).
+    pub m: u32,
+    /// Gain from e(θ) to the joint change (step 4).
+    pub k_r: f64,
+    /// Largest joint change per iteration, radians (step 4; also the random
+    /// baseline's step).
+    pub q: f64,
+    /// Radius scale: r = k_s / max(.1, s).
+    pub k_s: f64,
+    /// Rate at which the winning don't-be moves to the arm (step 6.1).
+    pub eta: f64,
+    /// Positive reinforcement p⁺ (step 5).
+    pub p_plus: f64,
+    /// Negative reinforcement p⁻ (step 6).
+    pub p_minus: f64,
+    /// Half-width of the uniform noise ξ of step 6.1 (the paper: 0.01).
+    pub xi: f64,
+    /// Strength cap (the paper: 5).
+    pub strength_cap: f64,
+    /// Half-width of step 0's "small random values" for all weights.
+    pub init_weight_scale: f64,
+    /// Literal Figure 4, or the named deviation.
+    pub variant: Variant,
+}
+
+/// What one ALVIS iteration did.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Iteration {
+    /// Index (within the goal's subnetwork) of the don't-be that won step 2.
+    pub winner: usize,
+    /// Whether X' satisfied the goal (step 5) or not (step 6).
+    pub satisfied: bool,
+}
+
+/// The ALVIS network: a do-be/don't-be subnetwork per goal.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Alvis {
+    /// d⁺_t for each goal t.
+    pub do_be: Vec<SphericalUnit>,
+    /// d⁻_t1..d⁻_tm for each goal t, goal-major.
+    pub dont_be: Vec<SphericalUnit>,
+}
+
+/// Step 4's move: Δθᵢ = min(q, max(−q, k_r e(θᵢ))).
+pub fn limited_step(e_theta: &Angles, k_r: f64, q: f64) -> Angles {
+    e_theta.map(|e| (k_r * e).clamp(-q, q))
+}
+
+impl Alvis {
+    /// Step 0: every strength zero, every weight a small random value.
+    pub fn new(goals: usize, params: &AlvisParams, rng: &mut SimRng) -> Self {
+        let mut unit = || SphericalUnit::random(rng, params.init_weight_scale, params.k_s);
+        let do_be = (0..goals).map(|_| unit()).collect();
+        let dont_be = (0..goals * params.m as usize).map(|_| unit()).collect();
+        Self { do_be, dont_be }
+    }
+
+    /// Don't-be units per goal.
+    pub fn m(&self) -> usize {
+        self.dont_be.len() / self.do_be.len().max(1)
+    }
+
+    /// The don't-be subnetwork of goal `t`.
+    pub fn dont_bes(&self, t: usize) -> &[SphericalUnit] {
+        let m = self.m();
+        &self.dont_be[t * m..(t + 1) * m]
+    }
+
+    fn dont_be_mut(&mut self, t: usize, i: usize) -> &mut SphericalUnit {
+        let m = self.m();
+        &mut self.dont_be[t * m + i]
+    }
+
+    /// Step 2's competition: the don't-be of goal `t` with the largest
+    /// activation at `x` (the first, on a tie).
+    pub fn winner(&self, t: usize, x: &Config) -> usize {
+        let mut best = (0, f64::NEG_INFINITY);
+        for (i, unit) in self.dont_bes(t).iter().enumerate() {
+            let d = unit.activation(x);
+            if d > best.1 {
+                best = (i, d);
+            }
+        }
+        best.0
+    }
+
+    /// Step 3: e(xᵢ) = s⁺(w⁺ᵢ − xᵢ) + s⁻*(xᵢ − w⁻*ᵢ): pulled towards the do-be's
+    /// recorded success, pushed away from the winning don't-be.
+    pub fn error(&self, t: usize, winner: usize, x: &Config) -> Config {
+        let attract = &self.do_be[t];
+        let repel = &self.dont_bes(t)[winner];
+        (attract.w_out - x) * attract.strength + (x - repel.w_out) * repel.strength
+    }
+
+    /// Steps 2–6 once for goal `t`: compete, form the error, move the arm
+    /// through the network's error channel, then reinforce.
+    pub fn iterate(
+        &mut self,
+        params: &AlvisParams,
+        body: &Body<'_>,
+        goals: &Keypad,
+        arm: &mut Arm,
+        t: usize,
+        rng: &mut SimRng,
+    ) -> Iteration {
+        let winner = self.winner(t, &arm.x);
+        let error = self.error(t, winner, &arm.x);
+        let e_theta = body.net.input_gradient(&body.net.forward(&arm.theta), &error);
+        let theta = body
+            .trunk
+            .clip(&(arm.theta + limited_step(&e_theta, params.k_r, params.q)));
+        arm.move_to(body, theta);
+        let satisfied = goals.satisfied(t, arm.real_tip(body));
+        if satisfied {
+            self.reinforce_positive(params, t, &arm.x);
+        } else {
+            self.reinforce_negative(params, t, winner, &arm.x, rng);
+        }
+        Iteration { winner, satisfied }
+    }
+
+    /// Step 5.1–5.4: record X' in the do-be, strengthen it, weaken every
+    /// don't-be of the goal.
+    pub fn reinforce_positive(&mut self, params: &AlvisParams, t: usize, x: &Config) {
+        let do_be = &mut self.do_be[t];
+        do_be.record(x);
+        do_be.grow(params.p_plus, params.strength_cap, params.k_s);
+        for i in 0..self.m() {
+            self.dont_be_mut(t, i).shrink(params.p_plus, params.k_s);
+        }
+    }
+
+    /// Step 6.1–6.4: the winning don't-be moves towards X' (with noise ξ) and
+    /// gains strength; the do-be loses strength.
+    pub fn reinforce_negative(&mut self, params: &AlvisParams, t: usize, winner: usize, x: &Config, rng: &mut SimRng) {
+        let xi = Config::from_fn(|_, _| rng.symmetric(params.xi));
+        let output_noise = params.variant == Variant::DontBeOutputNoise;
+        let unit = self.dont_be_mut(t, winner);
+        unit.track(x, params.eta, &xi, output_noise);
+        unit.grow(params.p_minus, params.strength_cap, params.k_s);
+        self.do_be[t].shrink(params.p_minus, params.k_s);
+    }
+
+    /// True when every unit is valid for the given strength cap.
+    pub fn is_valid(&self, cap: f64) -> bool {
+        self.do_be.iter().chain(&self.dont_be).all(|u| u.is_valid(cap))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::units::radius_for;
+
+    fn params() -> AlvisParams {
+        AlvisParams {
+            m: 2,
+            k_r: 1.0,
+            q: 0.1,
+            k_s: 0.5,
+            eta: 0.5,
+            p_plus: 1.0,
+            p_minus: 0.25,
+            xi: 0.01,
+            strength_cap: 5.0,
+            init_weight_scale: 0.0,
+            variant: Variant::Figure4Literal,
+        }
+    }
+
+    fn tiny() -> Alvis {
+        Alvis::new(2, &params(), &mut SimRng::seed_from(1))
+    }
+
+    #[test]
+    fn initial_state_follows_step_zero() {
+        let mut p = params();
+        p.init_weight_scale = 0.01;
+        let net = Alvis::new(3, &p, &mut SimRng::seed_from(1));
+        assert_eq!((net.do_be.len(), net.dont_be.len(), net.m()), (3, 6, 2));
+        for u in net.do_be.iter().chain(&net.dont_be) {
+            assert_eq!(u.strength, 0.0);
+            assert_eq!(u.radius, 5.0);
+            assert!(u.w_in.iter().chain(u.w_out.iter()).all(|w| w.abs() <= 0.01));
+        }
+        assert_ne!(net.do_be[0].w_in, net.do_be[1].w_in);
+    }
+
+    #[test]
+    fn the_nearest_or_widest_dont_be_wins() {
+        let mut net = tiny();
+        let x = Config::zeros();
+        net.dont_be[2].w_in = Config::repeat(1.0);
+        net.dont_be[3].w_in = Config::repeat(2.0);
+        assert_eq!(net.winner(1, &x), 0);
+        // A larger radius makes the farther unit respond more strongly.
+        net.dont_be[3].radius = 100.0;
+        assert_eq!(net.winner(1, &x), 1);
+        // Goal 0's units play no part in goal 1's competition.
+        net.dont_be[0].w_in = Config::zeros();
+        assert_eq!(net.winner(1, &x), 1);
+    }
+
+    #[test]
+    fn error_combines_attraction_and_repulsion() {
+        // Step 3 on one coordinate: s⁺ = 2, w⁺ = 3, s⁻ = 0.5, w⁻ = 1, x = 2:
+        // e = 2 (3 - 2) + 0.5 (2 - 1) = 2.5.
+        let mut net = tiny();
+        net.do_be[0].strength = 2.0;
+        net.do_be[0].w_out[0] = 3.0;
+        net.dont_be[1].strength = 0.5;
+        net.dont_be[1].w_out[0] = 1.0;
+        let mut x = Config::zeros();
+        x[0] = 2.0;
+        let e = net.error(0, 1, &x);
+        assert!((e[0] - 2.5).abs() < 1e-15);
+        assert_eq!(e[1], 0.0);
+    }
+
+    #[test]
+    fn move_is_scaled_by_k_r_and_clipped_at_q() {
+        let step = limited_step(&Angles::new(0.05, -0.05, 1.0, -1.0, 0.0), 2.0, 0.15);
+        assert_eq!(step, Angles::new(0.1, -0.1, 0.15, -0.15, 0.0));
+    }
+
+    #[test]
+    fn positive_reinforcement_records_strengthens_and_weakens_dont_bes() {
+        let mut net = tiny();
+        net.dont_be[2].strength = 1.5;
+        net.dont_be[3].strength = 0.5;
+        let x = Config::repeat(0.7);
+        net.reinforce_positive(&params(), 1, &x);
+        assert_eq!(net.do_be[1].w_in, x);
+        assert_eq!(net.do_be[1].w_out, x);
+        assert_eq!(net.do_be[1].strength, 1.0); // 5.2: 0 + 1 / (1 + 0)
+        assert_eq!(net.do_be[1].radius, 0.5); // 5.3: 0.5 / 1
+        assert_eq!(net.dont_be[2].strength, 0.5); // 5.4: 1.5 - 1
+        assert_eq!(net.dont_be[2].radius, 1.0);
+        assert_eq!(net.dont_be[3].strength, 0.0); // 5.4: max(0, 0.5 - 1)
+        assert_eq!(net.dont_be[3].radius, radius_for(0.5, 0.0));
+        // Goal 0 is untouched.
+        assert_eq!(net.do_be[0].strength, 0.0);
+    }
+
+    #[test]
+    fn negative_reinforcement_moves_and_strengthens_the_winner_only() {
+        let mut net = tiny();
+        net.do_be[0].strength = 1.0;
+        let x = Config::repeat(1.0);
+        let before = net.dont_be[1].clone();
+        net.reinforce_negative(&params(), 0, 1, &x, &mut SimRng::seed_from(5));
+        let after = &net.dont_be[1];
+        for i in 0..12 {
+            // 6.1 with eta = 0.5 from zero weights: w_ix = 0.5, w_xi = 0.5 + ξ.
+            assert_eq!(after.w_out[i], 0.5);
+            let xi = after.w_in[i] - 0.5;
+            assert!(xi.abs() <= 0.01 && xi != 0.0);
+        }
+        assert_eq!(after.strength, 0.25); // 6.2: 0 + 0.25 / 1
+        assert_eq!(after.radius, 2.0); // 6.3: 0.5 / 0.25
+        assert_eq!(net.do_be[0].strength, 0.75); // 6.4: 1 - 0.25
+        assert!((net.do_be[0].radius - 0.5 / 0.75).abs() < 1e-15);
+        assert_eq!(net.dont_be[0], tiny().dont_be[0]);
+        assert_ne!(before, *after);
+    }
+
+    #[test]
+    fn the_deviation_adds_the_same_noise_to_the_output_weights() {
+        let mut literal = tiny();
+        let mut deviated = tiny();
+        let mut p = params();
+        let x = Config::repeat(1.0);
+        literal.reinforce_negative(&p, 0, 0, &x, &mut SimRng::seed_from(5));
+        p.variant = Variant::DontBeOutputNoise;
+        deviated.reinforce_negative(&p, 0, 0, &x, &mut SimRng::seed_from(5));
+        let (l, d) = (&literal.dont_be[0], &deviated.dont_be[0]);
+        assert_eq!(l.w_in, d.w_in);
+        assert_eq!(d.w_out - l.w_out, d.w_in - l.w_out);
+    }
+}

@@ -1,0 +1,77 @@
+//! The arm as the agent knows it: joint angles θ and the current position
+//! units X (Figure 4's x₁..x_h).
+
+use serde::{Deserialize, Serialize};
+
+use super::fk_net::FkNet;
+use super::robot::{Angles, Config, Trunk};
+
+/// Where the current position units X come from.
+///
+/// Figure 4 step 4 says "forward propagate to produce a new configuration X'":
+/// read literally, X is the network's prediction. The paper's environment,
+/// though, reinforces the real arm. `Arm` reads X from the exact kinematics
+/// (the robot senses its body); `Network` reads it from the network's forward
+/// pass. Goal satisfaction is always judged on the real tip: reinforcement is
+/// the environment's.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum PositionSource {
+    /// X from the exact forward kinematics of the trunk.
+    Arm,
+    /// X from the network's forward pass.
+    Network,
+}
+
+/// The fixed parts of the world an agent acts in.
+#[derive(Clone, Copy, Debug)]
+pub struct Body<'a> {
+    /// The robot.
+    pub trunk: &'a Trunk,
+    /// The trained θ → X network.
+    pub net: &'a FkNet,
+    /// Where X comes from.
+    pub source: PositionSource,
+}
+
+impl Body<'_> {
+    /// The position units X for angles θ.
+    pub fn sense(&self, theta: &Angles) -> Config {
+        match self.source {
+            PositionSource::Arm => self.trunk.forward(theta),
+            PositionSource::Network => self.net.forward(theta).output,
+        }
+    }
+}
+
+/// Joint angles and the position units they produce.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Arm {
+    /// Joint angles θ, radians, within the limits.
+    pub theta: Angles,
+    /// Current position units X.
+    pub x: Config,
+}
+
+impl Arm {
+    /// The arm at angles θ, sensed through `body`.
+    pub fn at(body: &Body<'_>, theta: Angles) -> Self {
+        Self {
+            x: body.sense(&theta),
+            theta,
+        }
+    }
+
+    /// Move to θ' (already clipped) and sense the new X'.
+    pub fn move_to(&mut self, body: &Body<'_>, theta: Angles) {
+        *self = Self::at(body, theta);
+    }
+
+    /// The real tip, which decides whether a goal is satisfied.
+    pub fn real_tip(&self, body: &Body<'_>) -> (f64, f64) {
+        match body.source {
+            PositionSource::Arm => Trunk::tip(&self.x),
+            PositionSource::Network => Trunk::tip(&body.trunk.forward(&self.theta)),
+        }
+    }
+}

@@ -1,0 +1,87 @@
+//! Errors of the simulation core. Each names the file it concerns, so the
+//! reporting layer can print it as one line.
+
+use std::path::PathBuf;
+
+/// A problem with one field of a loaded or overridden value.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{field}: {problem}")]
+pub struct FieldError {
+    /// Dotted path of the field, as in `alvis.k_r`.
+    pub field: String,
+    /// What is wrong with it.
+    pub problem: String,
+}
+
+impl FieldError {
+    /// A problem with `field`.
+    pub fn new(field: impl Into<String>, problem: impl Into<String>) -> Self {
+        Self {
+            field: field.into(),
+            problem: problem.into(),
+        }
+    }
+}
+
+/// Why a preset, network or snapshot could not be loaded or saved.
+#[derive(Debug, thiserror::Error)]
+pub enum LoadError {
+    /// The file could not be read or written.
+    #[error("{path}: {action}: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// What was being attempted.
+        action: &'static str,
+        /// The operating system's reason.
+        source: std::io::Error,
+    },
+    /// The text is not valid RON for the expected shape.
+    #[error("{path}:{line}:{column}: {message}")]
+    Parse {
+        /// The file.
+        path: PathBuf,
+        /// One-based line of the problem.
+        line: usize,
+        /// One-based column of the problem.
+        column: usize,
+        /// The parser's message.
+        message: String,
+    },
+    /// The file parsed but a value in it is unusable.
+    #[error("{path}: {error}")]
+    Invalid {
+        /// The file.
+        path: PathBuf,
+        /// The field and its problem.
+        error: FieldError,
+    },
+    /// A preset name that is neither built in nor a file.
+    #[error("no preset named '{name}' (built in: {known}), and no file of that name")]
+    UnknownPreset {
+        /// What was asked for.
+        name: String,
+        /// The built-in names.
+        known: String,
+    },
+}
+
+impl LoadError {
+    /// Attach a file to a field error.
+    pub fn invalid(path: impl Into<PathBuf>, error: FieldError) -> Self {
+        Self::Invalid {
+            path: path.into(),
+            error,
+        }
+    }
+
+    /// Attach a file to a RON error, keeping its line and column.
+    pub fn parse(path: impl Into<PathBuf>, error: &ron::error::SpannedError) -> Self {
+        Self::Parse {
+            path: path.into(),
+            line: error.span.start.line,
+            column: error.span.start.col,
+            message: error.code.to_string(),
+        }
+    }
+}

@@ -1,0 +1,221 @@
+//! The paper's Figure 7 experiment: many independent repetitions, each run
+//! from a fresh network until a number of goals have been achieved, and the
+//! time-per-goal averaged over repetitions.
+//!
+//! Repetition `i` runs with seed `derive_seed(seed, i)` and its result is
+//! stored at index `i`, so the outcome does not depend on how many threads run
+//! or which thread ran which repetition.
+
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicU32, AtomicU64, Ordering};
+use std::time::{Duration, Instant};
+
+use super::fk_net::FkNet;
+use super::preset::Preset;
+use super::rng::derive_seed;
+use super::run::{GoalRecord, Run};
+
+/// What to run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Plan {
+    /// Independent repetitions (the paper: 75).
+    pub reps: u32,
+    /// Goals per repetition (the paper: 500).
+    pub goals: u32,
+    /// Base seed; repetition seeds derive from it.
+    pub seed: u64,
+    /// Worker threads.
+    pub threads: u32,
+}
+
+/// Everything an experiment produced.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Outcome {
+    /// The plan that ran.
+    pub plan: Plan,
+    /// Per repetition, every goal's record, in order.
+    pub runs: Vec<Vec<GoalRecord>>,
+    /// Iterations over all repetitions.
+    pub total_iterations: u64,
+    /// Wall-clock time.
+    pub wall: Duration,
+}
+
+/// The repetition seed of a plan.
+pub fn rep_seed(plan: &Plan, rep: u32) -> u64 {
+    derive_seed(plan.seed, u64::from(rep))
+}
+
+/// Run one repetition to completion.
+pub fn run_rep(preset: &Preset, net: &FkNet, plan: &Plan, rep: u32) -> Run {
+    let mut preset = preset.clone();
+    preset.seed = rep_seed(plan, rep);
+    let mut run = Run::new(preset, net.clone());
+    run.run_goals(plan.goals as usize);
+    run
+}
+
+/// One repetition's goal records and iteration count.
+type RepResult = (Vec<GoalRecord>, u64);
+
+/// Run the plan on `plan.threads` threads. `tick(goals_done, goals_total)` is
+/// called from the calling thread a few times a second and once at the end.
+pub fn run(preset: &Preset, net: &FkNet, plan: Plan, tick: &mut dyn FnMut(u64, u64)) -> Outcome {
+    let start = Instant::now();
+    let next = AtomicU32::new(0);
+    let done_reps = AtomicU32::new(0);
+    let done_goals = AtomicU64::new(0);
+    let results: Mutex<Vec<Option<RepResult>>> = Mutex::new(vec![None; plan.reps as usize]);
+    let total = u64::from(plan.reps) * u64::from(plan.goals);
+    std::thread::scope(|scope| {
+        for _ in 0..plan.threads.clamp(1, plan.reps.max(1)) {
+            scope.spawn(|| {
+                loop {
+                    let rep = next.fetch_add(1, Ordering::Relaxed);
+                    if rep >= plan.reps {
+                        break;
+                    }
+                    let run = run_rep(preset, net, &plan, rep);
+                    done_goals.fetch_add(u64::from(plan.goals), Ordering::Relaxed);
+                    results.lock().expect("no worker panics while holding the lock")[rep as usize] =
+                        Some((run.history, run.total_iterations));
+                    done_reps.fetch_add(1, Ordering::Release);
+                }
+            });
+        }
+        while done_reps.load(Ordering::Acquire) < plan.reps {
+            tick(done_goals.load(Ordering::Relaxed), total);
+            std::thread::sleep(Duration::from_millis(100));
+        }
+    });
+    tick(total, total);
+    let results = results.into_inner().expect("workers finished");
+    let mut runs = Vec::with_capacity(results.len());
+    let mut total_iterations = 0;
+    for (history, iterations) in results.into_iter().flatten() {
+        runs.push(history);
+        total_iterations += iterations;
+    }
+    Outcome {
+        plan,
+        runs,
+        total_iterations,
+        wall: start.elapsed(),
+    }
+}
+
+/// Mean and 95% confidence half-width of a sample.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Estimate {
+    /// Sample mean.
+    pub mean: f64,
+    /// 1.96 standard errors.
+    pub ci95: f64,
+}
+
+/// Mean and normal-approximation 95% half-width.
+pub fn estimate(values: &[f64]) -> Estimate {
+    let n = values.len() as f64;
+    if values.is_empty() {
+        return Estimate {
+            mean: f64::NAN,
+            ci95: f64::NAN,
+        };
+    }
+    let mean = values.iter().sum::<f64>() / n;
+    let var = if values.len() > 1 {
+        values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0)
+    } else {
+        0.0
+    };
+    Estimate {
+        mean,
+        ci95: 1.96 * (var / n).sqrt(),
+    }
+}
+
+impl Outcome {
+    /// The first goal (one-based) of the steady state: after the first fifth
+    /// of the goals, so goals 101-500 of the paper's 500.
+    pub fn steady_from(&self) -> u32 {
+        self.plan.goals / 5 + 1
+    }
+
+    /// Per goal number, the mean time over repetitions with its 95% band.
+    pub fn curve(&self) -> Vec<Estimate> {
+        (0..self.plan.goals as usize)
+            .map(|g| estimate(&self.runs.iter().map(|r| r[g].iterations as f64).collect::<Vec<_>>()))
+            .collect()
+    }
+
+    /// The curve averaged over consecutive bins of `width` goals.
+    pub fn binned(&self, width: u32) -> Vec<(u32, Estimate)> {
+        let width = width.max(1) as usize;
+        (0..self.plan.goals as usize)
+            .step_by(width)
+            .map(|start| {
+                let end = (start + width).min(self.plan.goals as usize);
+                let per_rep: Vec<f64> = self
+                    .runs
+                    .iter()
+                    .map(|r| r[start..end].iter().map(|g| g.iterations as f64).sum::<f64>() / (end - start) as f64)
+                    .collect();
+                (end as u32, estimate(&per_rep))
+            })
+            .collect()
+    }
+
+    /// Mean iterations per goal over goals `from..=to` (one-based), with a 95%
+    /// band over repetitions.
+    pub fn mean_between(&self, from: u32, to: u32) -> Estimate {
+        let (a, b) = ((from.max(1) - 1) as usize, (to as usize).min(self.plan.goals as usize));
+        let per_rep: Vec<f64> = self
+            .runs
+            .iter()
+            .map(|r| r[a..b].iter().map(|g| g.iterations as f64).sum::<f64>() / (b - a).max(1) as f64)
+            .collect();
+        estimate(&per_rep)
+    }
+
+    /// Goals abandoned at the iteration cap.
+    pub fn capped_goals(&self) -> u64 {
+        self.runs.iter().flatten().filter(|g| g.capped).count() as u64
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::preset::DEFAULT_PRESET;
+
+    fn paper() -> (Preset, FkNet) {
+        let (preset, origin) = Preset::load(DEFAULT_PRESET).unwrap();
+        let net = preset.load_network(&origin).unwrap();
+        (preset, net)
+    }
+
+    #[test]
+    fn results_do_not_depend_on_the_thread_count() {
+        let (preset, net) = paper();
+        let plan = |threads| Plan {
+            reps: 4,
+            goals: 10,
+            seed: 5,
+            threads,
+        };
+        let one = run(&preset, &net, plan(1), &mut |_, _| {});
+        let three = run(&preset, &net, plan(3), &mut |_, _| {});
+        assert_eq!(one.runs, three.runs);
+        assert_eq!(one.total_iterations, three.total_iterations);
+        let other = run(&preset, &net, Plan { seed: 6, ..plan(2) }, &mut |_, _| {});
+        assert_ne!(one.runs, other.runs);
+    }
+
+    #[test]
+    fn estimates_follow_the_textbook() {
+        let e = estimate(&[1.0, 2.0, 3.0, 4.0]);
+        assert_eq!(e.mean, 2.5);
+        // sd = sqrt(5/3), se = sd / 2.
+        assert!((e.ci95 - 1.96 * (5.0f64 / 3.0).sqrt() / 2.0).abs() < 1e-12);
+    }
+}

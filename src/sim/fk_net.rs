@@ -1,0 +1,156 @@
+//! The forward-kinematics network of the paper's second section: five
+//! real-valued inputs (the joint angles in radians), sixty hidden units in one
+//! layer, twelve linear outputs (the six joint points).
+//!
+//! Its reverse use is the heart of ALVIS: [`FkNet::input_gradient`] runs the
+//! error channel from the outputs all the way back to the inputs, turning an
+//! output-space error e(X) into a joint-space error e(θ) (Figure 2's algorithm,
+//! step 2; Figure 4's step 4).
+//!
+//! # Hidden activation
+//! The paper does not name its squashing function. We use the algebraic
+//! sigmoid σ(z) = z / √(1 + z²): smooth, bounded in (−1, 1), and built only
+//! from operations IEEE 754 rounds exactly (+, ×, ÷, √), so that a trained
+//! network gives the same bits on every machine — `exp` and `tanh` come from
+//! the platform's maths library and may differ in the last place. It is also
+//! several times cheaper than `exp`, which matters in a loop that runs a
+//! million times a second.
+
+use nalgebra::{SMatrix, SVector};
+use serde::{Deserialize, Serialize};
+
+use super::rng::SimRng;
+use super::robot::{Angles, COORDS, Config, JOINTS};
+
+/// Hidden units (the paper: sixty).
+pub const HIDDEN: usize = 60;
+
+/// Input-to-hidden weights.
+pub type W1 = SMatrix<f64, HIDDEN, JOINTS>;
+/// Hidden-to-output weights.
+pub type W2 = SMatrix<f64, COORDS, HIDDEN>;
+/// A hidden-layer vector.
+pub type Hidden = SVector<f64, HIDDEN>;
+
+/// The 5-60-12 network's weights and biases.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FkNet {
+    /// Input-to-hidden weights (column-major).
+    pub w1: W1,
+    /// Hidden biases.
+    pub b1: Hidden,
+    /// Hidden-to-output weights (column-major).
+    pub w2: W2,
+    /// Output biases.
+    pub b2: Config,
+}
+
+/// What one forward pass leaves behind for the backward pass.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Forward {
+    /// `1 / √(1 + z²)` per hidden unit: σ(z) = z·s and σ'(z) = s³.
+    pub slope_root: Hidden,
+    /// Hidden activations σ(z).
+    pub hidden: Hidden,
+    /// The predicted configuration.
+    pub output: Config,
+}
+
+impl FkNet {
+    /// A network with small random weights, ready for training.
+    pub fn random(rng: &mut SimRng) -> Self {
+        // Inputs span about three radians: weights of order one put the hidden
+        // units' knees inside the input range.
+        let w1 = W1::from_fn(|_, _| rng.symmetric(1.0));
+        let b1 = Hidden::from_fn(|_, _| rng.symmetric(2.0));
+        let scale = 1.0 / (HIDDEN as f64).sqrt();
+        let w2 = W2::from_fn(|_, _| rng.symmetric(scale));
+        Self {
+            w1,
+            b1,
+            w2,
+            b2: Config::zeros(),
+        }
+    }
+
+    /// Forward propagation of activations.
+    pub fn forward(&self, theta: &Angles) -> Forward {
+        let mut z = self.b1;
+        z.gemv(1.0, &self.w1, theta, 1.0);
+        let slope_root = z.map(|z| 1.0 / (1.0 + z * z).sqrt());
+        let hidden = z.component_mul(&slope_root);
+        let mut output = self.b2;
+        output.gemv(1.0, &self.w2, &hidden, 1.0);
+        Forward {
+            slope_root,
+            hidden,
+            output,
+        }
+    }
+
+    /// The error channel run backwards: the output error `e(X)` propagated
+    /// through the trained weights to the inputs, giving `e(θ) = Jᵀ e(X)` for the
+    /// network's Jacobian J at the point of `fwd`. The weights do not change.
+    pub fn input_gradient(&self, fwd: &Forward, output_error: &Config) -> Angles {
+        let delta = self.hidden_delta(fwd, output_error);
+        self.w1.tr_mul(&delta)
+    }
+
+    /// The error arriving at the hidden units' net inputs.
+    pub(crate) fn hidden_delta(&self, fwd: &Forward, output_error: &Config) -> Hidden {
+        let back = self.w2.tr_mul(output_error);
+        back.zip_map(&fwd.slope_root, |b, s| b * s * s * s)
+    }
+
+    /// True when every weight and bias is a finite number.
+    pub fn is_finite(&self) -> bool {
+        self.w1.iter().all(|v| v.is_finite())
+            && self.b1.iter().all(|v| v.is_finite())
+            && self.w2.iter().all(|v| v.is_finite())
+            && self.b2.iter().all(|v| v.is_finite())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn input_gradient_matches_central_differences() {
+        let mut rng = SimRng::seed_from(11);
+        let net = FkNet::random(&mut rng);
+        let theta = Angles::new(0.3, 1.2, 2.9, 0.8, 1.9);
+        let error = Config::from_fn(|_, _| rng.symmetric(1.0));
+        let analytic = net.input_gradient(&net.forward(&theta), &error);
+        // e(θ) is the gradient of e(X)·X with e(X) held fixed.
+        let h = 1e-6;
+        for j in 0..JOINTS {
+            let mut up = theta;
+            let mut down = theta;
+            up[j] += h;
+            down[j] -= h;
+            let numeric = (net.forward(&up).output - net.forward(&down).output).dot(&error) / (2.0 * h);
+            assert!(
+                (numeric - analytic[j]).abs() < 1e-7 * (1.0 + numeric.abs()),
+                "joint {j}: {numeric} vs {}",
+                analytic[j]
+            );
+        }
+    }
+
+    #[test]
+    fn activation_is_bounded_and_odd() {
+        let mut net = FkNet::random(&mut SimRng::seed_from(2));
+        net.w1.fill(0.0);
+        net.b1 = Hidden::from_fn(|i, _| i as f64 - 30.0);
+        let fwd = net.forward(&Angles::zeros());
+        for (i, h) in fwd.hidden.iter().enumerate() {
+            let z = i as f64 - 30.0;
+            assert!(h.abs() < 1.0);
+            assert!((h - z / (1.0 + z * z).sqrt()).abs() < 1e-15);
+        }
+        assert_eq!(fwd.hidden[30], 0.0);
+        assert_eq!(fwd.hidden[29], -fwd.hidden[31]);
+    }
+}

@@ -1,0 +1,127 @@
+//! The goals: a set of stimuli, each tied to a target region of the plane
+//! (Figure 4, step 0: "a set G of goals and a mapping from G to regions of
+//! space"). The default layout is a telephone keypad, twelve square keys in a
+//! 3 × 4 grid, after the paper's goals "touch 5", "touch 3" and "touch *".
+//! A goal is satisfied when the tip `a` lies inside its key.
+
+use serde::{Deserialize, Serialize};
+
+/// The keypad's labels in reading order.
+pub const KEYPAD_LABELS: [&str; 12] = ["1", "2", "3", "4", "5", "6", "7", "8", "9", "*", "0", "#"];
+
+/// A rectangular grid of square keys, as written in a preset.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Keypad {
+    /// Centre of the whole grid.
+    pub center: (f64, f64),
+    /// Distance between the centres of neighbouring keys.
+    pub pitch: f64,
+    /// Side of each square key (at most the pitch, so keys never overlap).
+    pub key_size: f64,
+    /// Keys per row.
+    pub columns: u32,
+    /// One label per key, in reading order (left to right, top to bottom).
+    pub labels: Vec<String>,
+}
+
+/// One target region: an axis-aligned square.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Region {
+    /// Centre of the square.
+    pub center: (f64, f64),
+    /// Half the side.
+    pub half: f64,
+}
+
+impl Region {
+    /// True when `p` lies inside the square (edges included).
+    pub fn contains(&self, p: (f64, f64)) -> bool {
+        (p.0 - self.center.0).abs() <= self.half && (p.1 - self.center.1).abs() <= self.half
+    }
+}
+
+impl Keypad {
+    /// The number of goals n = |G|.
+    pub fn len(&self) -> usize {
+        self.labels.len()
+    }
+
+    /// True when there are no goals (a preset validation error).
+    pub fn is_empty(&self) -> bool {
+        self.labels.is_empty()
+    }
+
+    /// Rows of the grid.
+    pub fn rows(&self) -> u32 {
+        (self.labels.len() as u32).div_ceil(self.columns.max(1))
+    }
+
+    /// The region of goal `goal`.
+    pub fn region(&self, goal: usize) -> Region {
+        let columns = self.columns.max(1) as usize;
+        let (row, col) = (goal / columns, goal % columns);
+        let width = (columns - 1) as f64 * self.pitch;
+        let height = f64::from(self.rows() - 1) * self.pitch;
+        Region {
+            center: (
+                self.center.0 - width / 2.0 + col as f64 * self.pitch,
+                self.center.1 + height / 2.0 - row as f64 * self.pitch,
+            ),
+            half: self.key_size / 2.0,
+        }
+    }
+
+    /// Every region in goal order.
+    pub fn regions(&self) -> impl Iterator<Item = Region> + '_ {
+        (0..self.len()).map(|g| self.region(g))
+    }
+
+    /// Whether the tip satisfies goal `goal` (Figure 4, step 5).
+    pub fn satisfied(&self, goal: usize, tip: (f64, f64)) -> bool {
+        self.region(goal).contains(tip)
+    }
+
+    /// The goal whose key contains `p`, if any.
+    pub fn goal_at(&self, p: (f64, f64)) -> Option<usize> {
+        (0..self.len()).find(|&g| self.region(g).contains(p))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn keypad() -> Keypad {
+        Keypad {
+            center: (0.0, 1.0),
+            pitch: 0.2,
+            key_size: 0.1,
+            columns: 3,
+            labels: KEYPAD_LABELS.iter().map(|s| (*s).to_string()).collect(),
+        }
+    }
+
+    #[test]
+    fn keys_lie_on_a_telephone_grid() {
+        let pad = keypad();
+        assert_eq!(pad.rows(), 4);
+        let one = pad.region(0);
+        assert!((one.center.0 + 0.2).abs() < 1e-12 && (one.center.1 - 1.3).abs() < 1e-12);
+        let five = pad.region(4);
+        assert!(five.center.0.abs() < 1e-12 && (five.center.1 - 1.1).abs() < 1e-12);
+        let hash = pad.region(11);
+        assert!((hash.center.0 - 0.2).abs() < 1e-12 && (hash.center.1 - 0.7).abs() < 1e-12);
+    }
+
+    #[test]
+    fn satisfied_only_inside_the_key() {
+        let pad = keypad();
+        assert!(pad.satisfied(4, (0.0, 1.1)));
+        assert!(pad.satisfied(4, (0.049, 1.149)));
+        assert!(!pad.satisfied(4, (0.051, 1.1)));
+        assert!(!pad.satisfied(3, (0.0, 1.1)));
+        assert_eq!(pad.goal_at((0.2, 0.7)), Some(11));
+        assert_eq!(pad.goal_at((0.1, 0.7)), None);
+    }
+}

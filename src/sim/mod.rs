@@ -1,0 +1,19 @@
+//! The paper, knowing nothing of terminals.
+pub mod alvis;
+pub mod arm;
+pub mod atomic;
+pub mod error;
+pub mod experiment;
+pub mod fk_net;
+pub mod fk_train;
+pub mod goals;
+pub mod net_file;
+pub mod policy;
+pub mod preset;
+pub mod random_walk;
+pub mod rng;
+pub mod robot;
+pub mod run;
+pub mod snapshot;
+pub mod units;
+pub mod validate;

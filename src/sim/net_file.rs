@@ -1,0 +1,78 @@
+//! The trained network as stored in `presets/`: the weights together with the
+//! trunk they were trained for, how they were trained and how accurate they
+//! are on held-out angles.
+
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+use super::error::{FieldError, LoadError};
+use super::fk_net::FkNet;
+use super::fk_train::{Accuracy, TrainConfig};
+use super::robot::Trunk;
+
+/// The network file format this build writes and reads.
+pub const NETWORK_FORMAT: u32 = 1;
+
+/// A trained network with its provenance.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NetworkFile {
+    /// Always [`NETWORK_FORMAT`].
+    pub format_version: u32,
+    /// The trunk the network was trained on.
+    pub robot: Trunk,
+    /// How it was trained.
+    pub training: TrainConfig,
+    /// Its error on held-out angles.
+    pub holdout: Accuracy,
+    /// The weights.
+    pub net: FkNet,
+}
+
+impl NetworkFile {
+    /// Parse and validate network text; `path` names it in errors.
+    pub fn parse(text: &str, path: &Path) -> Result<Self, LoadError> {
+        let file: Self = ron::from_str(text).map_err(|e| LoadError::parse(path, &e))?;
+        if file.format_version != NETWORK_FORMAT {
+            return Err(LoadError::invalid(
+                path,
+                FieldError::new(
+                    "format_version",
+                    format!(
+                        "version {} is not supported (this build reads {NETWORK_FORMAT})",
+                        file.format_version
+                    ),
+                ),
+            ));
+        }
+        if !file.net.is_finite() {
+            return Err(LoadError::invalid(
+                path,
+                FieldError::new("net", "contains a NaN or infinite weight"),
+            ));
+        }
+        Ok(file)
+    }
+
+    /// The file's text.
+    pub fn to_ron(&self) -> String {
+        ron::ser::to_string_pretty(self, ron::ser::PrettyConfig::new().compact_arrays(true))
+            .expect("a network always serialises")
+    }
+
+    /// Refuse a network trained for another trunk.
+    pub fn check_robot(&self, robot: &Trunk, path: &Path) -> Result<(), LoadError> {
+        if &self.robot == robot {
+            Ok(())
+        } else {
+            Err(LoadError::invalid(
+                path,
+                FieldError::new(
+                    "robot",
+                    "the network was trained for a different trunk than the preset's (retrain it with `alvis-tui train`)",
+                ),
+            ))
+        }
+    }
+}

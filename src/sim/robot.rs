@@ -1,0 +1,246 @@
+//! The planar five-joint "trunk" robot of the paper's Figure 1.
+//!
+//! # Angle convention
+//! Each joint angle θᵢ is the interior angle between the two limbs the joint
+//! connects, limited to 4°..176° (paper, "Forward and inverse kinematics"), so
+//! 180° would be straight and the trunk always curls the same way, like a
+//! trunk. Joint 1 sits at the anchor `f` and is measured against a fixed base
+//! line that leaves the anchor towards −x; joints 2..5 sit at `e`, `d`, `c`
+//! and `b`. Walking out from the anchor, every joint turns the heading
+//! counter-clockwise by π − θᵢ, so the heading of limb k is
+//! `Σ_{j≤k} (π − θⱼ)` and the first limb leaves the anchor into the upper
+//! half-plane.
+//!
+//! # Points and coordinates
+//! The configuration vector X holds six (x, y) pairs in the paper's order,
+//! `a` (the tip) first and `f` (the anchor, constant) last: `[a_x, a_y, b_x,
+//! b_y, …, f_x, f_y]`. The first arm section is `a`–`b`.
+//! Segment lengths are listed from the anchor outwards: `f–e, e–d, d–c, c–b,
+//! b–a`.
+
+use nalgebra::{SMatrix, SVector};
+use serde::{Deserialize, Serialize};
+
+/// Number of joints (and network inputs).
+pub const JOINTS: usize = 5;
+/// Number of joint points `a..f`.
+pub const POINTS: usize = 6;
+/// Number of configuration coordinates (and network outputs).
+pub const COORDS: usize = 2 * POINTS;
+
+/// Joint angles θ in radians, θ₁ at the anchor.
+pub type Angles = SVector<f64, JOINTS>;
+/// A configuration X: the six joint points, tip first.
+pub type Config = SVector<f64, COORDS>;
+/// ∂X/∂θ.
+pub type Jacobian = SMatrix<f64, COORDS, JOINTS>;
+
+/// Names of the joint points in configuration order.
+pub const POINT_NAMES: [char; POINTS] = ['a', 'b', 'c', 'd', 'e', 'f'];
+
+/// The trunk's geometry and joint limits.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Trunk {
+    /// Limb lengths from the anchor outwards: f–e, e–d, d–c, c–b, b–a.
+    pub segment_lengths: [f64; JOINTS],
+    /// Position of the anchor `f`.
+    pub anchor: (f64, f64),
+    /// Smallest joint angle, degrees (the paper: 4).
+    pub min_angle_deg: f64,
+    /// Largest joint angle, degrees (the paper: 176).
+    pub max_angle_deg: f64,
+}
+
+impl Trunk {
+    /// Smallest legal angle v⁻ in radians.
+    pub fn min_angle(&self) -> f64 {
+        self.min_angle_deg.to_radians()
+    }
+
+    /// Largest legal angle v⁺ in radians.
+    pub fn max_angle(&self) -> f64 {
+        self.max_angle_deg.to_radians()
+    }
+
+    /// Total length of the arm: the reach of a straightened trunk.
+    pub fn total_length(&self) -> f64 {
+        self.segment_lengths.iter().sum()
+    }
+
+    /// Clip every angle against `[v⁻, v⁺]` (Figure 4 step 4).
+    pub fn clip(&self, theta: &Angles) -> Angles {
+        let (lo, hi) = (self.min_angle(), self.max_angle());
+        theta.map(|t| t.clamp(lo, hi))
+    }
+
+    /// True when every angle is finite and within the limits.
+    pub fn is_legal(&self, theta: &Angles) -> bool {
+        let (lo, hi) = (self.min_angle(), self.max_angle());
+        theta.iter().all(|t| t.is_finite() && (lo..=hi).contains(t))
+    }
+
+    /// Headings of the five limbs, anchor outwards.
+    fn headings(theta: &Angles) -> [f64; JOINTS] {
+        let mut heading = 0.0;
+        let mut out = [0.0; JOINTS];
+        for (h, t) in out.iter_mut().zip(theta.iter()) {
+            heading += std::f64::consts::PI - t;
+            *h = heading;
+        }
+        out
+    }
+
+    /// Exact forward kinematics: the configuration X for angles θ.
+    ///
+    /// Trigonometry goes through the `libm` crate, a software implementation,
+    /// so the same angles give the same bits on every platform.
+    pub fn forward(&self, theta: &Angles) -> Config {
+        let mut x = Config::zeros();
+        let (mut px, mut py) = self.anchor;
+        x[2 * (POINTS - 1)] = px;
+        x[2 * (POINTS - 1) + 1] = py;
+        for (k, h) in Self::headings(theta).iter().enumerate() {
+            px += self.segment_lengths[k] * libm::cos(*h);
+            py += self.segment_lengths[k] * libm::sin(*h);
+            let point = POINTS - 2 - k;
+            x[2 * point] = px;
+            x[2 * point + 1] = py;
+        }
+        x
+    }
+
+    /// The analytic Jacobian ∂X/∂θ of [`Trunk::forward`].
+    ///
+    /// Raising θⱼ turns every limb from j outwards clockwise, so a point
+    /// beyond joint j moves by Σ Lₖ (sin hₖ, −cos hₖ) over the limbs k ≥ j
+    /// that lead to it.
+    pub fn jacobian(&self, theta: &Angles) -> Jacobian {
+        let headings = Self::headings(theta);
+        let mut jac = Jacobian::zeros();
+        for point in 0..POINTS - 1 {
+            let limbs = POINTS - 1 - point;
+            for j in 0..limbs {
+                for (k, h) in headings.iter().enumerate().take(limbs).skip(j) {
+                    jac[(2 * point, j)] += self.segment_lengths[k] * libm::sin(*h);
+                    jac[(2 * point + 1, j)] -= self.segment_lengths[k] * libm::cos(*h);
+                }
+            }
+        }
+        jac
+    }
+
+    /// The tip `a` of a configuration.
+    pub fn tip(x: &Config) -> (f64, f64) {
+        (x[0], x[1])
+    }
+
+    /// Point `i` (0 = `a`, 5 = `f`) of a configuration.
+    pub fn point(x: &Config, i: usize) -> (f64, f64) {
+        (x[2 * i], x[2 * i + 1])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn unit_trunk() -> Trunk {
+        Trunk {
+            segment_lengths: [1.0; JOINTS],
+            anchor: (0.0, 0.0),
+            min_angle_deg: 4.0,
+            max_angle_deg: 176.0,
+        }
+    }
+
+    fn deg(values: [f64; JOINTS]) -> Angles {
+        Angles::from_iterator(values.iter().map(|d| d.to_radians()))
+    }
+
+    fn assert_point(x: &Config, i: usize, expected: (f64, f64)) {
+        let (px, py) = Trunk::point(x, i);
+        assert!(
+            (px - expected.0).abs() < 1e-12 && (py - expected.1).abs() < 1e-12,
+            "point {}: ({px}, {py}) != {expected:?}",
+            POINT_NAMES[i]
+        );
+    }
+
+    #[test]
+    fn right_angles_trace_a_square_spiral() {
+        // Every turn is 90° counter-clockwise: up, left, down, right, up.
+        let x = unit_trunk().forward(&deg([90.0; JOINTS]));
+        assert_point(&x, 5, (0.0, 0.0));
+        assert_point(&x, 4, (0.0, 1.0));
+        assert_point(&x, 3, (-1.0, 1.0));
+        assert_point(&x, 2, (-1.0, 0.0));
+        assert_point(&x, 1, (0.0, 0.0));
+        assert_point(&x, 0, (0.0, 1.0));
+    }
+
+    #[test]
+    fn obtuse_first_joint_leans_right_and_the_rest_curl_left() {
+        // θ1 = 150° turns 30°: heading 30°. θ2 = 120° turns 60° more: 90°.
+        let trunk = Trunk {
+            segment_lengths: [2.0, 1.0, 1.0, 1.0, 0.5],
+            anchor: (1.0, -1.0),
+            ..unit_trunk()
+        };
+        let x = trunk.forward(&deg([150.0, 120.0, 180.0, 180.0, 90.0]));
+        let s3 = 3f64.sqrt();
+        assert_point(&x, 4, (1.0 + s3, 0.0));
+        assert_point(&x, 3, (1.0 + s3, 1.0));
+        assert_point(&x, 1, (1.0 + s3, 3.0));
+        // The last 90° joint turns the tip section to point along -x.
+        assert_point(&x, 0, (0.5 + s3, 3.0));
+    }
+
+    #[test]
+    fn limb_lengths_are_preserved() {
+        let trunk = Trunk {
+            segment_lengths: [0.3, 0.25, 0.2, 0.15, 0.1],
+            ..unit_trunk()
+        };
+        let x = trunk.forward(&deg([17.0, 44.0, 91.0, 133.0, 170.0]));
+        for k in 0..JOINTS {
+            let (ox, oy) = Trunk::point(&x, POINTS - 1 - k);
+            let (nx, ny) = Trunk::point(&x, POINTS - 2 - k);
+            let length = (nx - ox).hypot(ny - oy);
+            assert!((length - trunk.segment_lengths[k]).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn clip_respects_the_joint_limits() {
+        let trunk = unit_trunk();
+        let clipped = trunk.clip(&Angles::new(0.0, 3.2, 1.0, -1.0, 4.0));
+        assert_eq!(clipped[0], 4f64.to_radians());
+        assert_eq!(clipped[1], 176f64.to_radians());
+        assert_eq!(clipped[2], 1.0);
+        assert!(trunk.is_legal(&clipped));
+        assert!(!trunk.is_legal(&Angles::new(0.0, 1.0, 1.0, 1.0, 1.0)));
+        assert!(!trunk.is_legal(&Angles::new(f64::NAN, 1.0, 1.0, 1.0, 1.0)));
+    }
+
+    #[test]
+    fn jacobian_matches_central_differences() {
+        let trunk = Trunk {
+            segment_lengths: [0.3, 0.25, 0.2, 0.15, 0.1],
+            ..unit_trunk()
+        };
+        let theta = deg([37.0, 101.0, 66.0, 150.0, 12.0]);
+        let jac = trunk.jacobian(&theta);
+        let h = 1e-6;
+        for j in 0..JOINTS {
+            let mut up = theta;
+            let mut down = theta;
+            up[j] += h;
+            down[j] -= h;
+            let numeric = (trunk.forward(&up) - trunk.forward(&down)) / (2.0 * h);
+            for i in 0..COORDS {
+                assert!((numeric[i] - jac[(i, j)]).abs() < 1e-8, "d x{i} / d theta{j}");
+            }
+        }
+    }
+}

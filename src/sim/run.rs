@@ -1,0 +1,229 @@
+//! One run: the arm, the policy that moves it, the random generator, the
+//! counters and the time-per-goal history. [`Run::step`] is one iteration of
+//! the paper's loop; everything a run is serialises, so a run can be saved and
+//! resumed bit for bit.
+
+use serde::{Deserialize, Serialize};
+
+use super::alvis::Alvis;
+use super::arm::{Arm, Body};
+use super::fk_net::FkNet;
+use super::fk_train::random_angles;
+use super::policy::Policy;
+use super::preset::Preset;
+use super::random_walk;
+use super::rng::SimRng;
+
+/// How one goal ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct GoalRecord {
+    /// The goal's index.
+    pub goal: u32,
+    /// Iterations from its presentation to its end: the paper's time-per-goal.
+    pub iterations: u64,
+    /// True when the goal was abandoned at the preset's iteration cap.
+    pub capped: bool,
+}
+
+/// What one iteration did.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Event {
+    /// The goal is still being searched for.
+    Searching,
+    /// The goal was satisfied (step 5); a new goal has been chosen.
+    Achieved(GoalRecord),
+    /// The goal hit the iteration cap and was abandoned; a new goal has been
+    /// chosen.
+    Capped(GoalRecord),
+}
+
+impl Event {
+    /// The record of the goal that ended, if one did.
+    pub fn ended(&self) -> Option<GoalRecord> {
+        match self {
+            Event::Searching => None,
+            Event::Achieved(r) | Event::Capped(r) => Some(*r),
+        }
+    }
+}
+
+/// The whole state of a run.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Run {
+    /// Every parameter.
+    pub preset: Preset,
+    /// The trained θ → X network.
+    pub net: FkNet,
+    /// The controller now moving the arm.
+    pub policy: Policy,
+    /// The ALVIS network (kept while the random policy runs, so switching
+    /// back resumes what was learned).
+    pub alvis: Alvis,
+    /// The arm.
+    pub arm: Arm,
+    /// The current goal t.
+    pub goal: u32,
+    /// Iterations spent on the current goal.
+    pub iterations_this_goal: u64,
+    /// Iterations since the run began.
+    pub total_iterations: u64,
+    /// Every goal ended so far, in order.
+    pub history: Vec<GoalRecord>,
+    /// The run's random generator.
+    pub rng: SimRng,
+}
+
+/// The parts of a preset and network an iteration reads.
+pub fn body<'a>(preset: &'a Preset, net: &'a FkNet) -> Body<'a> {
+    Body {
+        trunk: &preset.robot,
+        net,
+        source: preset.position_source,
+    }
+}
+
+impl Run {
+    /// Figure 4 step 0 (units with small random weights, a random legal θ),
+    /// then step 1 (the first goal), all from the preset's seed.
+    pub fn new(preset: Preset, net: FkNet) -> Self {
+        let mut rng = SimRng::seed_from(preset.seed);
+        let alvis = Alvis::new(preset.goals.len(), &preset.alvis, &mut rng);
+        let theta = random_angles(&preset.robot, &mut rng);
+        let arm = Arm::at(&body(&preset, &net), theta);
+        let goal = rng.below(preset.goals.len() as u32);
+        Self {
+            policy: preset.policy,
+            preset,
+            net,
+            alvis,
+            arm,
+            goal,
+            iterations_this_goal: 0,
+            total_iterations: 0,
+            history: Vec::new(),
+            rng,
+        }
+    }
+
+    /// One iteration of the current policy, then the bookkeeping of a goal's
+    /// end: step 5.5's "go to step 1", or abandonment at the cap.
+    pub fn step(&mut self) -> Event {
+        let body = body(&self.preset, &self.net);
+        let t = self.goal as usize;
+        let satisfied = match self.policy {
+            Policy::Alvis => {
+                self.alvis
+                    .iterate(
+                        &self.preset.alvis,
+                        &body,
+                        &self.preset.goals,
+                        &mut self.arm,
+                        t,
+                        &mut self.rng,
+                    )
+                    .satisfied
+            }
+            Policy::Random => {
+                random_walk::iterate(&body, self.preset.alvis.q, &mut self.arm, &mut self.rng);
+                self.preset.goals.satisfied(t, self.arm.real_tip(&body))
+            }
+        };
+        self.iterations_this_goal += 1;
+        self.total_iterations += 1;
+        let capped = !satisfied && self.iterations_this_goal >= self.preset.max_iterations_per_goal;
+        if !satisfied && !capped {
+            return Event::Searching;
+        }
+        let record = GoalRecord {
+            goal: self.goal,
+            iterations: self.iterations_this_goal,
+            capped,
+        };
+        self.history.push(record);
+        self.iterations_this_goal = 0;
+        self.goal = self.rng.below(self.preset.goals.len() as u32);
+        if capped {
+            Event::Capped(record)
+        } else {
+            Event::Achieved(record)
+        }
+    }
+
+    /// Step until `goals` goals have ended (achieved or capped).
+    pub fn run_goals(&mut self, goals: usize) {
+        while self.history.len() < goals {
+            self.step();
+        }
+    }
+
+    /// The winning don't-be of the current goal at the current position
+    /// (step 2), as the explorer shows it.
+    pub fn winner(&self) -> usize {
+        self.alvis.winner(self.goal as usize, &self.arm.x)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::preset::DEFAULT_PRESET;
+
+    fn run(policy: Policy, seed: u64) -> Run {
+        let (mut preset, origin) = Preset::load(DEFAULT_PRESET).unwrap();
+        let net = preset.load_network(&origin).unwrap();
+        preset.seed = seed;
+        preset.policy = policy;
+        Run::new(preset, net)
+    }
+
+    #[test]
+    fn same_seed_same_run_different_seed_different_run() {
+        for policy in [Policy::Alvis, Policy::Random] {
+            let mut a = run(policy, 3);
+            let mut b = run(policy, 3);
+            let mut c = run(policy, 4);
+            for _ in 0..3000 {
+                a.step();
+                b.step();
+                c.step();
+            }
+            assert_eq!(a, b);
+            assert_ne!(a.arm, c.arm);
+        }
+    }
+
+    #[test]
+    fn counters_and_history_agree() {
+        let mut r = run(Policy::Alvis, 9);
+        r.run_goals(20);
+        let sum: u64 = r.history.iter().map(|g| g.iterations).sum();
+        assert_eq!(sum + r.iterations_this_goal, r.total_iterations);
+        assert!(r.preset.robot.is_legal(&r.arm.theta));
+        assert!(r.alvis.is_valid(r.preset.alvis.strength_cap));
+    }
+
+    #[test]
+    fn achieving_a_goal_records_the_tip_in_its_do_be() {
+        let mut r = run(Policy::Alvis, 2);
+        loop {
+            let goal = r.goal as usize;
+            if let Event::Achieved(rec) = r.step() {
+                assert_eq!(rec.goal as usize, goal);
+                assert_eq!(r.alvis.do_be[goal].w_out, r.arm.x);
+                assert!(r.alvis.do_be[goal].strength > 0.0);
+                break;
+            }
+        }
+    }
+
+    #[test]
+    fn a_goal_is_abandoned_at_the_cap() {
+        let mut r = run(Policy::Random, 1);
+        r.preset.max_iterations_per_goal = 1;
+        let event = r.step();
+        let rec = event.ended().expect("a cap of one ends every goal");
+        assert_eq!(rec.iterations, 1);
+        assert_eq!(matches!(event, Event::Capped(_)), rec.capped);
+    }
+}

@@ -1,0 +1,61 @@
+//! Small checks shared by every loader: each returns a [`FieldError`] that
+//! names the field and what is wrong.
+
+use super::error::FieldError;
+
+/// A finite number.
+pub fn finite(field: &str, v: f64) -> Result<(), FieldError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(FieldError::new(field, format!("must be a finite number, got {v}")))
+    }
+}
+
+/// A finite number in `lo..=hi`.
+pub fn in_range(field: &str, v: f64, lo: f64, hi: f64) -> Result<(), FieldError> {
+    finite(field, v)?;
+    if (lo..=hi).contains(&v) {
+        Ok(())
+    } else {
+        Err(FieldError::new(
+            field,
+            format!("must be between {lo} and {hi}, got {v}"),
+        ))
+    }
+}
+
+/// A finite number above zero.
+pub fn positive(field: &str, v: f64) -> Result<(), FieldError> {
+    finite(field, v)?;
+    if v > 0.0 {
+        Ok(())
+    } else {
+        Err(FieldError::new(field, format!("must be greater than 0, got {v}")))
+    }
+}
+
+/// Every number of a list finite.
+pub fn all_finite<'a>(field: &str, values: impl IntoIterator<Item = &'a f64>) -> Result<(), FieldError> {
+    for (i, v) in values.into_iter().enumerate() {
+        if !v.is_finite() {
+            return Err(FieldError::new(
+                format!("{field}[{i}]"),
+                format!("must be a finite number, got {v}"),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// A count within bounds.
+pub fn count(field: &str, v: u64, lo: u64, hi: u64) -> Result<(), FieldError> {
+    if (lo..=hi).contains(&v) {
+        Ok(())
+    } else {
+        Err(FieldError::new(
+            field,
+            format!("must be between {lo} and {hi}, got {v}"),
+        ))
+    }
+}

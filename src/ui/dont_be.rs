@@ -1,0 +1,90 @@
+//! The don't-be subnetwork (the middle display of Figures 5 and 6): the m
+//! don't-be units of the current goal as ghost arms, the winner of step 2's
+//! competition drawn distinctly, each with its strength.
+
+use ratatui::Frame;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::style::Style;
+use ratatui::symbols::Marker;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::canvas::Canvas;
+use ratatui::widgets::{Block, Paragraph};
+
+use super::shapes;
+use super::theme::Theme;
+use crate::app::view::View;
+use crate::sim::robot::Trunk;
+
+/// Draw the don't-be pane.
+pub fn render(frame: &mut Frame<'_>, area: Rect, view: &View, theme: Theme) {
+    let block = Block::bordered().title(format!(" Don't-be · winner {} ", view.winner + 1));
+    let inner = block.inner(area);
+    frame.render_widget(block, area);
+    let rows = (view.dont_bes.len() as u16).min(inner.height.saturating_sub(3) / 2);
+    let [canvas_area, list_area] = inner.layout(&Layout::vertical([Constraint::Min(1), Constraint::Length(rows)]));
+    let (x, y) = shapes::workspace(
+        &view.trunk,
+        &view.goals,
+        canvas_area.outer(ratatui::layout::Margin::new(1, 1)),
+    );
+    let canvas = Canvas::default()
+        .marker(Marker::Braille)
+        .x_bounds(x)
+        .y_bounds(y)
+        .paint(|ctx| {
+            shapes::keypad(ctx, &view.goals, view.goal, (theme.key(), theme.goal()), false);
+            ctx.layer();
+            for (i, unit) in view.dont_bes.iter().enumerate().filter(|(i, _)| *i != view.winner) {
+                shapes::arm(ctx, &unit.ghost, theme.dont_be());
+                label(ctx, &unit.ghost, format!("{}", i + 1), Style::new().fg(theme.dont_be()));
+            }
+            ctx.layer();
+            if let Some(w) = view.dont_bes.get(view.winner) {
+                shapes::arm(ctx, &w.ghost, theme.winner());
+                shapes::joints(ctx, &w.ghost, theme.winner());
+                label(
+                    ctx,
+                    &w.ghost,
+                    format!("[{}]", view.winner + 1),
+                    Style::new()
+                        .fg(theme.winner())
+                        .add_modifier(ratatui::style::Modifier::BOLD),
+                );
+            }
+        });
+    frame.render_widget(canvas, canvas_area);
+    let lines: Vec<Line<'_>> = view
+        .dont_bes
+        .iter()
+        .enumerate()
+        .take(rows as usize)
+        .map(|(i, u)| {
+            let win = i == view.winner;
+            let mark = if win { "►" } else { " " };
+            let style = if win { theme.strong() } else { theme.dim() };
+            Line::from(vec![Span::styled(
+                format!(
+                    "{mark}{} s⁻ {:.3} r⁻ {:.2} d {:.2}",
+                    i + 1,
+                    u.strength,
+                    u.radius,
+                    u.activation
+                ),
+                style,
+            )])
+        })
+        .collect();
+    frame.render_widget(Paragraph::new(lines), list_area);
+}
+
+fn label(
+    ctx: &mut ratatui::widgets::canvas::Context<'_>,
+    ghost: &crate::sim::robot::Config,
+    text: String,
+    style: Style,
+) {
+    let tip = Trunk::tip(ghost);
+    if tip.0.is_finite() && tip.1.is_finite() {
+        ctx.print(tip.0, tip.1, Span::styled(text, style));
+    }
+}

@@ -1,0 +1,37 @@
+//! The help overlay: the key table and what the panes show.
+
+use ratatui::Frame;
+use ratatui::layout::{Constraint, Flex, Layout, Rect};
+use ratatui::text::Line;
+use ratatui::widgets::{Block, Clear, Paragraph, Wrap};
+
+use super::theme::Theme;
+use crate::app::keys::KEYS;
+
+/// Draw the overlay centred in `area`.
+pub fn render(frame: &mut Frame<'_>, area: Rect, theme: Theme) {
+    let mut lines: Vec<Line<'_>> = KEYS
+        .iter()
+        .map(|(k, what)| Line::from(format!(" {k:<10} {what}")))
+        .collect();
+    lines.push(Line::raw(""));
+    lines.push(Line::styled(
+        " Arm: keys, current goal highlighted, trunk and tip trail.",
+        theme.dim(),
+    ));
+    lines.push(Line::styled(
+        " Do-be: the goal's recorded success as a ghost arm.",
+        theme.dim(),
+    ));
+    lines.push(Line::styled(
+        " Don't-be: the goal's m repellers, [winner] of step 2.",
+        theme.dim(),
+    ));
+    let width = 64.min(area.width);
+    let height = (lines.len() as u16 + 2).min(area.height);
+    let [row] = area.layout(&Layout::vertical([Constraint::Length(height)]).flex(Flex::Center));
+    let [popup] = row.layout(&Layout::horizontal([Constraint::Length(width)]).flex(Flex::Center));
+    frame.render_widget(Clear, popup);
+    let block = Block::bordered().title(" Help · ? h F1 or Esc to close ");
+    frame.render_widget(Paragraph::new(lines).block(block).wrap(Wrap { trim: false }), popup);
+}

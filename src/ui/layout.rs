@@ -1,0 +1,62 @@
+//! The screen.
+//!
+//! ```text
+//! ┌ Arm · goal ─────────────────┐┌ Do-be ────────┐┌ Don't-be units ─┐
+//! │ keys, trunk, tip trail      ││ ghost arm     ││ m ghost arms,   │
+//! │                             ││ s⁺ r⁺ d⁺      ││ [winner], s⁻    │
+//! └─────────── iterations ──────┘└───────────────┘└─────────────────┘
+//! ┌ Time per goal · mean · random baseline ──────────────────────────┐
+//! │ recent goals' times, the run's mean, the baseline level          │
+//! └──────────────────────────────────────────────────────────────────┘
+//!  STATUS  policy · preset · goal · achieved · iter · mean · speed
+//!  message, or the load prompt
+//!  keys
+//! ```
+//! Below [`MIN_SIZE`] the screen says it is too small instead.
+
+use ratatui::Frame;
+use ratatui::layout::{Constraint, Layout};
+use ratatui::text::Line;
+use ratatui::widgets::Paragraph;
+
+use super::theme::Theme;
+use super::{arm, do_be, dont_be, help, status, time_per_goal, too_small};
+use crate::app::state::App;
+
+/// The smallest usable terminal.
+pub const MIN_SIZE: (u16, u16) = (60, 18);
+
+/// Draw the whole screen for `app`.
+pub fn render(frame: &mut Frame<'_>, app: &App) {
+    let area = frame.area();
+    if area.width < MIN_SIZE.0 || area.height < MIN_SIZE.1 {
+        too_small::render(frame, area, MIN_SIZE);
+        return;
+    }
+    let theme = Theme::new(app.color);
+    let Some(view) = &app.view else {
+        frame.render_widget(Paragraph::new(Line::from(" starting the simulation…")), area);
+        return;
+    };
+    let chart_height = (area.height / 4).clamp(5, 12);
+    let [panes, chart, status_area, message, footer] = area.layout(&Layout::vertical([
+        Constraint::Min(8),
+        Constraint::Length(chart_height),
+        Constraint::Length(1),
+        Constraint::Length(1),
+        Constraint::Length(1),
+    ]));
+    let [arm_area, do_be_area, dont_be_area] = panes.layout(&Layout::horizontal([
+        Constraint::Percentage(44),
+        Constraint::Percentage(28),
+        Constraint::Percentage(28),
+    ]));
+    arm::render(frame, arm_area, view, theme);
+    do_be::render(frame, do_be_area, view, theme);
+    dont_be::render(frame, dont_be_area, view, theme);
+    time_per_goal::render(frame, chart, view, theme);
+    status::render(frame, [status_area, message, footer], app, view, theme);
+    if app.help {
+        help::render(frame, area, theme);
+    }
+}

@@ -1,0 +1,95 @@
+//! The status line, the message line (or the load prompt) and the key footer.
+
+use ratatui::Frame;
+use ratatui::layout::Rect;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::Paragraph;
+
+use super::theme::Theme;
+use crate::app::state::App;
+use crate::app::view::{Mode, View};
+use crate::app::worker::Tone;
+
+/// The status line of a view, in a shorter form on narrow screens.
+pub fn status_line(view: &View, theme: Theme, width: u16) -> Line<'static> {
+    let mode = match view.mode {
+        Mode::Running => "RUNNING",
+        Mode::Paused => "PAUSED",
+        Mode::ToGoal => "TO GOAL",
+    };
+    let mean = view.mean_time.map_or("-".into(), |m| format!("{m:.0}"));
+    let rate = if view.rate >= 1e5 {
+        format!("{:.2}M it/s", view.rate / 1e6)
+    } else {
+        format!("{:.0} it/s", view.rate)
+    };
+    let policy = view.policy.name().to_uppercase();
+    let long = format!(
+        " {policy} · preset {} · goal {} · {} achieved, {} capped · iteration {} · mean {mean} · speed {} · {rate}",
+        view.preset,
+        view.goal_label(),
+        view.achieved,
+        view.capped,
+        view.total_iterations,
+        view.speed.label(),
+    );
+    let text = if long.chars().count() + mode.len() + 2 <= width as usize {
+        long
+    } else {
+        format!(
+            " {policy} {} │ goal {} │ goals {}{} │ it {} │ mean {mean} │ {} {rate}",
+            view.preset,
+            view.goal_label(),
+            view.achieved,
+            if view.capped > 0 {
+                format!(" +{} capped", view.capped)
+            } else {
+                String::new()
+            },
+            view.total_iterations,
+            view.speed.label(),
+        )
+    };
+    Line::from(vec![
+        Span::styled(
+            format!(" {mode} "),
+            theme.strong().add_modifier(ratatui::style::Modifier::REVERSED),
+        ),
+        Span::raw(text),
+    ])
+}
+
+/// The footer: the main keys, shorter on narrow screens.
+pub fn footer(theme: Theme, width: u16) -> Line<'static> {
+    let text = if width >= 110 {
+        " space pause · → step · ← back · g to goal · +/- speed · s save · l load · r reset · p policy · ? help · q quit"
+    } else {
+        " ␣:pause →←:step g:goal +-:speed s:save l:load r:reset p:policy ?:help q:quit"
+    };
+    Line::styled(text, theme.dim())
+}
+
+/// Draw the three bottom lines.
+pub fn render(frame: &mut Frame<'_>, area: [Rect; 3], app: &App, view: &View, theme: Theme) {
+    frame.render_widget(Paragraph::new(status_line(view, theme, area[0].width)), area[0]);
+    let message = match (&app.prompt, &app.message) {
+        (Some(text), _) => Line::from(vec![
+            Span::styled(
+                " load snapshot (Enter: newest in the snapshot directory; Esc: cancel): ",
+                theme.strong(),
+            ),
+            Span::raw(format!("{text}▏")),
+        ]),
+        (None, Some((text, Tone::Error))) => Line::styled(format!(" {text}"), theme.error()),
+        (None, Some((text, Tone::Info))) => Line::raw(format!(" {text}")),
+        (None, None) => Line::styled(
+            format!(
+                " {:?} · {} iterations back available",
+                view.variant, view.back_available
+            ),
+            theme.dim(),
+        ),
+    };
+    frame.render_widget(Paragraph::new(message), area[1]);
+    frame.render_widget(Paragraph::new(footer(theme, area[2].width)), area[2]);
+}

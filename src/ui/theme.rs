@@ -1,0 +1,70 @@
+//! Colours from the terminal's own palette (the sixteen named colours), and
+//! none at all under `NO_COLOR`.
+
+use ratatui::style::{Color, Modifier, Style};
+
+/// The colours of the explorer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Theme {
+    color: bool,
+}
+
+impl Theme {
+    /// Colours on or off.
+    pub fn new(color: bool) -> Self {
+        Self { color }
+    }
+
+    fn pick(self, c: Color) -> Color {
+        if self.color { c } else { Color::Reset }
+    }
+
+    /// The arm.
+    pub fn arm(self) -> Color {
+        self.pick(Color::Cyan)
+    }
+    /// Target keys.
+    pub fn key(self) -> Color {
+        self.pick(Color::DarkGray)
+    }
+    /// The current goal's key.
+    pub fn goal(self) -> Color {
+        self.pick(Color::Yellow)
+    }
+    /// The do-be's ghost arm.
+    pub fn do_be(self) -> Color {
+        self.pick(Color::Green)
+    }
+    /// A losing don't-be's ghost arm.
+    pub fn dont_be(self) -> Color {
+        self.pick(Color::Magenta)
+    }
+    /// The winning don't-be's ghost arm.
+    pub fn winner(self) -> Color {
+        self.pick(Color::LightRed)
+    }
+    /// The tip trail, oldest to newest.
+    pub fn trail(self, age: usize) -> Color {
+        self.pick([Color::DarkGray, Color::Gray, Color::White][age.min(2)])
+    }
+    /// The random-baseline level.
+    pub fn baseline(self) -> Color {
+        self.pick(Color::Red)
+    }
+    /// Text that stands out.
+    pub fn strong(self) -> Style {
+        Style::new().add_modifier(Modifier::BOLD)
+    }
+    /// An error message.
+    pub fn error(self) -> Style {
+        Style::new().fg(self.pick(Color::LightRed)).add_modifier(Modifier::BOLD)
+    }
+    /// Secondary text.
+    pub fn dim(self) -> Style {
+        if self.color {
+            Style::new().fg(Color::DarkGray)
+        } else {
+            Style::new()
+        }
+    }
+}

@@ -1,8 +1,11 @@
 //! The command line.
 
+use std::fmt::Write;
 use std::path::PathBuf;
 
-use clap::{Args, Parser, Subcommand, ValueEnum};
+use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand, ValueEnum};
+
+use crate::app::keys::KEYS;
 
 use crate::report::sweep::Axis;
 use crate::sim::policy::Policy;
@@ -143,6 +146,51 @@ pub enum Command {
     },
 }
 
+const EXAMPLES: &[(&str, &str)] = &[
+    ("alvis-tui", "the explorer on the paper preset"),
+    ("alvis-tui --preset figure4-literal", "watch Figure 4 as printed stall"),
+    ("alvis-tui --headless", "Figure 7: 75 runs x 500 goals"),
+    ("alvis-tui --headless --policy random", "the random baseline"),
+    (
+        "alvis-tui --headless --plot fig7.svg --out fig7.csv",
+        "Figure 7 as SVG and CSV",
+    ),
+    (
+        "alvis-tui --headless --steps 3000 --render --size 120x40",
+        "the screen as text",
+    ),
+    (
+        "alvis-tui sweep --grid alvis.k_r=0.5,1,2 --reps 20",
+        "a parameter sweep",
+    ),
+];
+
+/// The text after `--help`: the explorer's keys and a few examples.
+fn epilogue() -> String {
+    let mut text = String::from("Explorer keys:\n");
+    for (key, what) in KEYS {
+        let _ = writeln!(text, "  {key:<10} {what}");
+    }
+    text.push_str("\nExamples:\n");
+    for (command, what) in EXAMPLES {
+        let _ = writeln!(text, "  {command:<58} {what}");
+    }
+    text
+}
+
+impl Cli {
+    /// The command definition, with the key table after the options.
+    pub fn command_with_help() -> clap::Command {
+        Cli::command().after_long_help(epilogue())
+    }
+
+    /// Parse the process's arguments (exits with usage on error).
+    pub fn parse_args() -> Self {
+        let matches = Self::command_with_help().get_matches();
+        Self::from_arg_matches(&matches).unwrap_or_else(|e| e.exit())
+    }
+}
+
 fn parse_size(s: &str) -> Result<(u16, u16), String> {
     let (w, h) = s.split_once(['x', 'X']).ok_or("expected WIDTHxHEIGHT, e.g. 120x40")?;
     let parse = |v: &str| v.parse::<u16>().ok().filter(|n| (1..=1000).contains(n));
@@ -155,11 +203,10 @@ fn parse_size(s: &str) -> Result<(u16, u16), String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use clap::CommandFactory;
 
     #[test]
     fn argument_definitions_are_consistent() {
-        Cli::command().debug_assert();
+        Cli::command_with_help().debug_assert();
     }
 
     #[test]

@@ -9,7 +9,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use std::collections::VecDeque;
 
 use crate::app::state::App;
-use crate::app::view::{Extras, Mode, Speed, View, push_trail};
+use crate::app::view::{View, push_trail};
 use crate::cli::{HeadlessArgs, SnapshotArgs};
 use crate::error::Result;
 use crate::report::{csv, summary::Summary, svg, sweep};
@@ -18,7 +18,6 @@ use crate::sim::experiment::{self, Outcome, Plan};
 use crate::sim::fk_train::{self, TrainConfig};
 use crate::sim::net_file::{NETWORK_FORMAT, NetworkFile};
 use crate::sim::policy::Policy;
-use crate::sim::robot::Trunk;
 use crate::sim::run::Run;
 use crate::sim::{atomic, snapshot};
 use crate::ui;
@@ -175,34 +174,18 @@ pub fn steps(setup: &Setup, args: &HeadlessArgs, snapshots: &SnapshotArgs) -> Re
     let start = std::time::Instant::now();
     for _ in 0..n {
         run.step();
-        push_trail(&mut trail, Trunk::tip(&run.preset.robot.forward(&run.arm.theta)));
+        push_trail(&mut trail, run.tip());
     }
     let wall = start.elapsed().as_secs_f64();
     if let Some(path) = &snapshots.save {
         snapshot::save(&run, path)?;
     }
+    let view = View::still(&run, trail.into());
     if args.render {
         let mut app = App::new(false);
-        let extras = Extras {
-            trail: trail.into(),
-            mode: Mode::Paused,
-            speed: Speed::PerSecond(100),
-            rate: 0.0,
-            back_available: 0,
-        };
-        app.view = Some(View::of(&run, extras));
+        app.view = Some(view);
         print!("{}", ui::render_to_string(&app, args.size.0, args.size.1));
     } else {
-        let view = View::of(
-            &run,
-            Extras {
-                trail: Vec::new(),
-                mode: Mode::Paused,
-                speed: Speed::Unthrottled,
-                rate: 0.0,
-                back_available: 0,
-            },
-        );
         println!(
             "{} on preset '{}': iteration {}, goals achieved {} ({} capped), mean time per goal {}, current goal \"touch {}\" for {} iterations ({:.2} M iterations/s)",
             run.policy,

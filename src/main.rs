@@ -2,8 +2,6 @@
 
 use std::process::ExitCode;
 
-use clap::Parser;
-
 use alvis_tui::cli::{Cli, Command};
 use alvis_tui::error::Result;
 use alvis_tui::setup::Setup;
@@ -25,7 +23,7 @@ fn run(cli: &Cli) -> Result<()> {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = Cli::parse_args();
     match run(&cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

@@ -3,15 +3,16 @@
 //! function of its state, replaying from a checkpoint reproduces exactly the
 //! states that were on screen.
 //!
-//! Memory is bounded by [`CHECKPOINTS`] copies of the run (a few tens of
-//! kilobytes each, the network included), which covers at least
-//! `(CHECKPOINTS - 1) * INTERVAL` = 2,304 iterations back.
+//! Memory is bounded by [`CHECKPOINTS`] copies of the run without its goal
+//! history (about 22 KB each, the network included: 220 KB in all), which
+//! cover at least `(CHECKPOINTS - 1) * INTERVAL` = 2,304 iterations back. The
+//! goal history only grows by appending, so a checkpoint keeps its length and
+//! a replay takes the prefix of the live history.
 
 use std::collections::VecDeque;
 
 use super::view::{TRAIL, push_trail};
-use crate::sim::robot::Trunk;
-use crate::sim::run::Run;
+use crate::sim::run::{GoalRecord, Run};
 
 /// Iterations between checkpoints.
 pub const INTERVAL: u64 = 256;
@@ -21,7 +22,27 @@ pub const CHECKPOINTS: usize = 10;
 /// The checkpoints of the current stretch of run.
 #[derive(Clone, Debug, Default)]
 pub struct History {
-    checkpoints: VecDeque<Run>,
+    checkpoints: VecDeque<Checkpoint>,
+}
+
+/// A run without its history, and how long the history was.
+#[derive(Clone, Debug)]
+struct Checkpoint {
+    run: Run,
+    goals: usize,
+}
+
+impl Checkpoint {
+    fn of(run: &Run) -> Self {
+        Self {
+            run: run.without_history(),
+            goals: run.history.len(),
+        }
+    }
+
+    fn iteration(&self) -> u64 {
+        self.run.total_iterations
+    }
 }
 
 /// A replayed state with the tip trail that led to it.
@@ -38,7 +59,7 @@ impl History {
     /// replaying across such a change would not reproduce it.
     pub fn restart(&mut self, run: &Run) {
         self.checkpoints.clear();
-        self.checkpoints.push_back(run.clone());
+        self.checkpoints.push_back(Checkpoint::of(run));
     }
 
     /// Note the run after a step; keeps a checkpoint every [`INTERVAL`].
@@ -46,37 +67,40 @@ impl History {
         let due = self
             .checkpoints
             .back()
-            .is_none_or(|c| run.total_iterations >= c.total_iterations + INTERVAL);
+            .is_none_or(|c| run.total_iterations >= c.iteration() + INTERVAL);
         if due {
             if self.checkpoints.len() == CHECKPOINTS {
                 self.checkpoints.pop_front();
             }
-            self.checkpoints.push_back(run.clone());
+            self.checkpoints.push_back(Checkpoint::of(run));
         }
     }
 
     /// The earliest iteration that can be replayed.
     pub fn earliest(&self) -> Option<u64> {
-        self.checkpoints.front().map(|c| c.total_iterations)
+        self.checkpoints.front().map(Checkpoint::iteration)
     }
 
-    /// The run as it was at iteration `target`, with its trail; `None` when
-    /// `target` is older than every checkpoint. Checkpoints after `target` are
-    /// dropped: the future is replayed again as the user steps forward.
-    pub fn replay(&mut self, target: u64) -> Option<Replay> {
+    /// The run as it was at iteration `target`, with its trail, given the
+    /// live run's goal history; `None` when `target` is older than every
+    /// checkpoint. Checkpoints after `target` are dropped: the future is
+    /// replayed again as the user steps forward.
+    pub fn replay(&mut self, target: u64, history: &[GoalRecord]) -> Option<Replay> {
         let from = target.saturating_sub(TRAIL as u64);
         let start = self
             .checkpoints
             .iter()
-            .rposition(|c| c.total_iterations <= from)
-            .or_else(|| self.checkpoints.iter().rposition(|c| c.total_iterations <= target))?;
-        let mut run = self.checkpoints[start].clone();
+            .rposition(|c| c.iteration() <= from)
+            .or_else(|| self.checkpoints.iter().rposition(|c| c.iteration() <= target))?;
+        let checkpoint = &self.checkpoints[start];
+        let mut run = checkpoint.run.clone();
+        run.history = history[..checkpoint.goals].to_vec();
         let mut trail = VecDeque::with_capacity(TRAIL);
         while run.total_iterations < target {
             run.step();
-            push_trail(&mut trail, Trunk::tip(&run.preset.robot.forward(&run.arm.theta)));
+            push_trail(&mut trail, run.tip());
         }
-        self.checkpoints.retain(|c| c.total_iterations <= target);
+        self.checkpoints.retain(|c| c.iteration() <= target);
         Some(Replay { run, trail })
     }
 }
@@ -107,7 +131,7 @@ mod tests {
         for back in [1u64, 2, 255, 256, 257, 1999, 2000] {
             let target = 3000 - back;
             let mut copy = history.clone();
-            let replay = copy.replay(target).unwrap();
+            let replay = copy.replay(target, &live.history).unwrap();
             assert_eq!(replay.run, states[target as usize - 1], "{back} back");
             assert!(!replay.trail.is_empty());
         }
@@ -123,6 +147,6 @@ mod tests {
             history.record(&live);
         }
         assert_eq!(history.checkpoints.len(), CHECKPOINTS);
-        assert!(history.replay(10).is_none());
+        assert!(history.replay(10, &live.history).is_none());
     }
 }

@@ -7,7 +7,7 @@ use crate::sim::alvis::Variant;
 use crate::sim::goals::Keypad;
 use crate::sim::policy::Policy;
 use crate::sim::robot::{Config, Trunk};
-use crate::sim::run::Run;
+use crate::sim::run::{GoalRecord, Run};
 use crate::sim::units::SphericalUnit;
 
 /// How many tip positions the fading trail keeps.
@@ -146,6 +146,45 @@ pub struct View {
     pub back_available: u64,
 }
 
+/// Running totals over a run's goal history, kept up to date one goal at a
+/// time so that a frame never rescans a long history.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Tally {
+    /// Goals achieved.
+    pub achieved: u64,
+    /// Goals abandoned at the cap.
+    pub capped: u64,
+    /// Iterations spent on ended goals.
+    pub spent: u64,
+}
+
+impl Tally {
+    /// The totals of a whole history.
+    pub fn of(history: &[GoalRecord]) -> Self {
+        let mut tally = Self::default();
+        for record in history {
+            tally.add(record);
+        }
+        tally
+    }
+
+    /// Count one more ended goal.
+    pub fn add(&mut self, record: &GoalRecord) {
+        if record.capped {
+            self.capped += 1;
+        } else {
+            self.achieved += 1;
+        }
+        self.spent += record.iterations;
+    }
+
+    /// Mean iterations per ended goal.
+    pub fn mean(&self) -> Option<f64> {
+        let ended = self.achieved + self.capped;
+        (ended > 0).then(|| self.spent as f64 / ended as f64)
+    }
+}
+
 /// What the worker (or the headless renderer) knows beyond the run.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Extras {
@@ -159,6 +198,8 @@ pub struct Extras {
     pub rate: f64,
     /// Steps back available.
     pub back_available: u64,
+    /// Totals over the goal history.
+    pub tally: Tally,
 }
 
 /// Append a tip to a bounded trail.
@@ -175,9 +216,6 @@ impl View {
         let t = run.goal as usize;
         let x = &run.arm.x;
         let arm = run.preset.robot.forward(&run.arm.theta);
-        let achieved = run.history.iter().filter(|g| !g.capped).count() as u64;
-        let ended = run.history.len() as u64;
-        let spent: u64 = run.history.iter().map(|g| g.iterations).sum();
         let recent_from = run.history.len().saturating_sub(RECENT_GOALS);
         Self {
             preset: run.preset.name.clone(),
@@ -193,9 +231,9 @@ impl View {
             winner: run.winner(),
             iterations_this_goal: run.iterations_this_goal,
             total_iterations: run.total_iterations,
-            achieved,
-            capped: ended - achieved,
-            mean_time: (ended > 0).then(|| spent as f64 / ended as f64),
+            achieved: extras.tally.achieved,
+            capped: extras.tally.capped,
+            mean_time: extras.tally.mean(),
             recent_times: run.history[recent_from..].iter().map(|g| g.iterations).collect(),
             random_baseline: run.preset.random_baseline,
             cap: run.preset.max_iterations_per_goal,
@@ -204,6 +242,22 @@ impl View {
             rate: extras.rate,
             back_available: extras.back_available,
         }
+    }
+
+    /// The view of a paused run outside the explorer (headless rendering and
+    /// tests), with the given tip trail.
+    pub fn still(run: &Run, trail: Vec<(f64, f64)>) -> Self {
+        Self::of(
+            run,
+            Extras {
+                trail,
+                mode: Mode::Paused,
+                speed: Speed::PerSecond(100),
+                rate: 0.0,
+                back_available: 0,
+                tally: Tally::of(&run.history),
+            },
+        )
     }
 
     /// The current goal's label.

@@ -9,8 +9,7 @@ use std::sync::mpsc::{Receiver, RecvTimeoutError, Sender, TryRecvError};
 use std::time::{Duration, Instant};
 
 use super::history::History;
-use super::view::{Extras, Mode, Speed, View, push_trail};
-use crate::sim::robot::Trunk;
+use super::view::{Extras, Mode, Speed, Tally, View, push_trail};
 use crate::sim::run::{Event, Run};
 use crate::sim::snapshot;
 
@@ -80,6 +79,7 @@ pub struct Worker {
     run: Run,
     history: History,
     trail: VecDeque<(f64, f64)>,
+    tally: Tally,
     mode: Mode,
     speed: Speed,
     options: Options,
@@ -112,10 +112,12 @@ impl Worker {
     pub fn new(run: Run, options: Options) -> Self {
         let mut history = History::default();
         history.restart(&run);
+        let tally = Tally::of(&run.history);
         Self {
             run,
             history,
             trail: VecDeque::new(),
+            tally,
             mode: if options.paused { Mode::Paused } else { Mode::Running },
             speed: options.speed,
             options,
@@ -145,17 +147,18 @@ impl Worker {
                 speed: self.speed,
                 rate: if self.mode == Mode::Paused { 0.0 } else { self.rate.rate },
                 back_available: back,
+                tally: self.tally,
             },
         )
     }
 
     fn step_once(&mut self) -> Event {
         let event = self.run.step();
+        if let Some(record) = event.ended() {
+            self.tally.add(&record);
+        }
         self.history.record(&self.run);
-        push_trail(
-            &mut self.trail,
-            Trunk::tip(&self.run.preset.robot.forward(&self.run.arm.theta)),
-        );
+        push_trail(&mut self.trail, self.run.tip());
         event
     }
 
@@ -176,6 +179,7 @@ impl Worker {
         self.run = run;
         self.history.restart(&self.run);
         self.trail.clear();
+        self.tally = Tally::of(&self.run.history);
     }
 
     /// Carry out one command; the reply, if any, is a status message.
@@ -239,10 +243,11 @@ impl Worker {
         let Some(target) = self.run.total_iterations.checked_sub(1) else {
             return ("already at the first iteration".into(), Tone::Info);
         };
-        match self.history.replay(target) {
+        match self.history.replay(target, &self.run.history) {
             Some(replay) => {
                 self.run = replay.run;
                 self.trail = replay.trail;
+                self.tally = Tally::of(&self.run.history);
                 (format!("back to iteration {target}"), Tone::Info)
             }
             None => (

@@ -150,11 +150,35 @@ impl Run {
         }
     }
 
+    /// A copy of everything but the goal history, which only ever grows by
+    /// appending: a checkpoint keeps its length instead of a copy of it.
+    #[must_use]
+    pub fn without_history(&self) -> Run {
+        Run {
+            preset: self.preset.clone(),
+            net: self.net.clone(),
+            policy: self.policy,
+            alvis: self.alvis.clone(),
+            arm: self.arm.clone(),
+            goal: self.goal,
+            iterations_this_goal: self.iterations_this_goal,
+            total_iterations: self.total_iterations,
+            history: Vec::new(),
+            rng: self.rng.clone(),
+        }
+    }
+
     /// Step until `goals` goals have ended (achieved or capped).
     pub fn run_goals(&mut self, goals: usize) {
         while self.history.len() < goals {
             self.step();
         }
+    }
+
+    /// The real tip `a` of the arm now (no extra kinematics when X is read
+    /// from the arm).
+    pub fn tip(&self) -> (f64, f64) {
+        self.arm.real_tip(&body(&self.preset, &self.net))
     }
 
     /// The winning don't-be of the current goal at the current position

@@ -1,0 +1,250 @@
+//! The binary as users run it: help, headless output, resume across
+//! processes, and refusals of bad input.
+
+mod common;
+
+use std::fs;
+
+use common::{alvis, stderr, stdout, temp_dir};
+
+#[test]
+fn help_text() {
+    let dir = temp_dir("help");
+    let out = alvis(&["--help"], &dir);
+    assert!(out.status.success());
+    insta::assert_snapshot!(stdout(&out));
+}
+
+#[test]
+fn json_summary_of_a_small_fixed_run() {
+    let dir = temp_dir("json");
+    let out = alvis(
+        &[
+            "--headless",
+            "--reps",
+            "3",
+            "--goals",
+            "20",
+            "--seed",
+            "7",
+            "--json",
+            "--threads",
+            "2",
+        ],
+        &dir,
+    );
+    assert!(out.status.success(), "{}", stderr(&out));
+    let value: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+    insta::assert_json_snapshot!(value, {
+        ".wall_seconds" => "[wall time]",
+        ".iterations_per_second" => "[rate]",
+    });
+}
+
+#[test]
+fn the_summary_does_not_depend_on_the_thread_count() {
+    let dir = temp_dir("threads");
+    let summary = |threads: &str| {
+        let out = alvis(
+            &[
+                "--headless",
+                "--reps",
+                "4",
+                "--goals",
+                "15",
+                "--json",
+                "--threads",
+                threads,
+            ],
+            &dir,
+        );
+        let mut v: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+        for key in ["wall_seconds", "iterations_per_second", "threads"] {
+            v.as_object_mut().unwrap().remove(key);
+        }
+        v
+    };
+    assert_eq!(summary("1"), summary("3"));
+}
+
+#[test]
+fn csv_and_svg_outputs() {
+    let dir = temp_dir("outputs");
+    let out = alvis(
+        &[
+            "--headless",
+            "--reps",
+            "2",
+            "--goals",
+            "30",
+            "--out",
+            "c.csv",
+            "--plot",
+            "f.svg",
+        ],
+        &dir,
+    );
+    assert!(out.status.success(), "{}", stderr(&out));
+    let csv = fs::read_to_string(dir.join("c.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 31);
+    assert!(csv.starts_with("goal,mean,ci95_low,ci95_high\n1,"));
+    let svg = fs::read_to_string(dir.join("f.svg")).unwrap();
+    assert!(svg.contains("<polyline") && svg.contains("random joint changes"));
+}
+
+/// Running 2N iterations straight gives exactly the state of N, save, load
+/// in a fresh process, N more.
+#[test]
+fn resume_across_processes_is_bit_identical() {
+    let dir = temp_dir("resume");
+    for policy in ["alvis", "random"] {
+        let straight = alvis(
+            &[
+                "--headless",
+                "--policy",
+                policy,
+                "--steps",
+                "1234",
+                "--save",
+                "straight.ron",
+            ],
+            &dir,
+        );
+        assert!(straight.status.success(), "{}", stderr(&straight));
+        assert!(
+            alvis(
+                &["--headless", "--policy", policy, "--steps", "617", "--save", "half.ron"],
+                &dir
+            )
+            .status
+            .success()
+        );
+        let resumed = alvis(
+            &[
+                "--headless",
+                "--load",
+                "half.ron",
+                "--steps",
+                "617",
+                "--save",
+                "resumed.ron",
+            ],
+            &dir,
+        );
+        assert!(resumed.status.success(), "{}", stderr(&resumed));
+        let a = fs::read(dir.join("straight.ron")).unwrap();
+        let b = fs::read(dir.join("resumed.ron")).unwrap();
+        assert!(a == b, "{policy}: resumed snapshot differs from the straight run");
+    }
+}
+
+#[test]
+fn headless_render_prints_the_explorer_screen() {
+    let dir = temp_dir("render");
+    let out = alvis(&["--headless", "--steps", "150", "--render", "--size", "80x24"], &dir);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let screen = stdout(&out);
+    assert_eq!(screen.lines().count(), 24);
+    assert!(
+        screen.contains("Arm")
+            && screen.contains("Do-be")
+            && screen.contains("Don't-be")
+            && screen.contains("Time per goal")
+    );
+}
+
+/// Every refusal: exit code 2, one line on stderr naming the file and the
+/// problem, nothing on stdout, and no file clobbered.
+#[test]
+fn bad_input_is_refused_in_one_line() {
+    let dir = temp_dir("bad");
+    let (preset, _) = common::preset("paper");
+    let good = ron::ser::to_string_pretty(&preset, ron::ser::PrettyConfig::new()).unwrap();
+    fs::write(dir.join("trunk-net.ron"), alvis_tui::sim::preset::BUILTIN_NETWORKS[0].1).unwrap();
+    fs::write(dir.join("truncated.ron"), &good[..good.len() / 2]).unwrap();
+    fs::write(dir.join("nan.ron"), good.replace("k_r: 1.0", "k_r: NaN")).unwrap();
+    fs::write(
+        dir.join("unknown-field.ron"),
+        good.replace("k_r: 1.0", "k_r: 1.0, k_x: 2.0"),
+    )
+    .unwrap();
+    fs::write(
+        dir.join("version.ron"),
+        good.replace("format_version: 1", "format_version: 2"),
+    )
+    .unwrap();
+    fs::write(
+        dir.join("segments.ron"),
+        good.replace("(0.3, 0.25, 0.2, 0.15, 0.1)", "(0.3, 0.25, 0.2, 0.15)"),
+    )
+    .unwrap();
+    fs::write(
+        dir.join("other-trunk.ron"),
+        good.replace("(0.3, 0.25, 0.2, 0.15, 0.1)", "(0.3, 0.25, 0.2, 0.15, 0.2)"),
+    )
+    .unwrap();
+    fs::write(
+        dir.join("snap.ron"),
+        "(format_version: 1, checksum: \"0\", run: (preset: (",
+    )
+    .unwrap();
+    fs::write(dir.join("keep.csv"), "precious").unwrap();
+    let cases: Vec<(&str, Vec<&str>)> = vec![
+        ("missing preset file", vec!["--headless", "--preset", "nowhere/p.ron"]),
+        ("unknown preset name", vec!["--headless", "--preset", "papr"]),
+        ("truncated preset", vec!["--headless", "--preset", "truncated.ron"]),
+        ("NaN in preset", vec!["--headless", "--preset", "nan.ron"]),
+        ("unknown field", vec!["--headless", "--preset", "unknown-field.ron"]),
+        ("newer format", vec!["--headless", "--preset", "version.ron"]),
+        ("wrong dimensions", vec!["--headless", "--preset", "segments.ron"]),
+        (
+            "network for another trunk",
+            vec!["--headless", "--preset", "other-trunk.ron"],
+        ),
+        ("unknown parameter", vec!["--headless", "--set", "alvis.k_x=1"]),
+        ("out of range", vec!["--headless", "--set", "alvis.eta=2"]),
+        ("not a number", vec!["--headless", "--set", "alvis.q=fast"]),
+        (
+            "truncated snapshot",
+            vec!["--headless", "--steps", "1", "--load", "snap.ron"],
+        ),
+        (
+            "missing snapshot",
+            vec!["--headless", "--steps", "1", "--load", "gone.ron"],
+        ),
+        (
+            "unwritable csv",
+            vec![
+                "--headless",
+                "--reps",
+                "1",
+                "--goals",
+                "1",
+                "--out",
+                "no/such/dir/c.csv",
+            ],
+        ),
+        (
+            "csv path is a directory",
+            vec!["--headless", "--reps", "1", "--goals", "1", "--out", "."],
+        ),
+        (
+            "bad preset, existing output",
+            vec!["--headless", "--preset", "nan.ron", "--out", "keep.csv"],
+        ),
+    ];
+    let mut report = String::new();
+    for (name, args) in cases {
+        let out = alvis(&args, &dir);
+        let err = stderr(&out);
+        assert_eq!(out.status.code(), Some(2), "{name}: {err}");
+        assert_eq!(err.lines().count(), 1, "{name}: {err}");
+        assert!(out.stdout.is_empty(), "{name}");
+        report.push_str(&format!("{name}:\n  {err}"));
+    }
+    assert_eq!(fs::read_to_string(dir.join("keep.csv")).unwrap(), "precious");
+    let tmp = dir.display().to_string();
+    insta::with_settings!({ filters => vec![(tmp.as_str(), "[dir]")] }, {
+        insta::assert_snapshot!(report);
+    });
+}

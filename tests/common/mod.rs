@@ -1,0 +1,50 @@
+//! Helpers shared by the integration tests.
+#![allow(dead_code)]
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+use alvis_tui::sim::fk_net::FkNet;
+use alvis_tui::sim::preset::Preset;
+use alvis_tui::sim::run::Run;
+
+/// A shipped preset and its network.
+pub fn preset(name: &str) -> (Preset, FkNet) {
+    let (preset, origin) = Preset::load(name).expect("shipped presets load");
+    let net = preset.load_network(&origin).expect("shipped networks load");
+    (preset, net)
+}
+
+/// A fresh run of a shipped preset.
+pub fn run(name: &str) -> Run {
+    let (preset, net) = preset(name);
+    Run::new(preset, net)
+}
+
+/// The binary, run with `args` in `dir`, without colour.
+pub fn alvis(args: &[&str], dir: &std::path::Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_alvis-tui"))
+        .args(args)
+        .current_dir(dir)
+        .env("NO_COLOR", "1")
+        .output()
+        .expect("the binary runs")
+}
+
+/// A fresh, empty directory for one test.
+pub fn temp_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("alvis-it-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Standard output as text.
+pub fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// Standard error as text.
+pub fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}

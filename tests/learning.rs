@@ -1,0 +1,133 @@
+//! The paper's claims, checked on the shipped presets.
+
+mod common;
+
+use alvis_tui::sim::experiment::{self, Plan};
+use alvis_tui::sim::fk_train::{self, TrainConfig, evaluate, holdout_seed};
+use alvis_tui::sim::net_file::NetworkFile;
+use alvis_tui::sim::policy::Policy;
+use alvis_tui::sim::preset::BUILTIN_NETWORKS;
+use alvis_tui::sim::run::Run;
+
+fn plan(reps: u32, goals: u32) -> Plan {
+    Plan {
+        reps,
+        goals,
+        seed: 1,
+        threads: 2,
+    }
+}
+
+#[test]
+fn the_shipped_network_is_accurate_to_one_percent_of_the_arm() {
+    let (_, text) = BUILTIN_NETWORKS[0];
+    let file = NetworkFile::parse(text, "presets/trunk-net.ron".as_ref()).unwrap();
+    let accuracy = evaluate(&file.net, &file.robot, holdout_seed(&file.training), 5_000);
+    assert!(accuracy.mean_tip_error_fraction < 0.01, "{accuracy:?}");
+    // The file's recorded accuracy is the one measured here.
+    assert_eq!(accuracy, file.holdout);
+}
+
+#[test]
+fn training_is_seeded_and_reduces_the_error() {
+    let (preset, _) = common::preset("paper");
+    let config = TrainConfig {
+        steps: 2_000,
+        ..TrainConfig::default()
+    };
+    let a = fk_train::train(&preset.robot, &config, &mut |_| {});
+    let b = fk_train::train(&preset.robot, &config, &mut |_| {});
+    assert_eq!(a, b);
+    let untrained = fk_train::train(
+        &preset.robot,
+        &TrainConfig {
+            steps: 0,
+            ..config.clone()
+        },
+        &mut |_| {},
+    );
+    let before = evaluate(&untrained, &preset.robot, 9, 500).mean_point_error;
+    let after = evaluate(&a, &preset.robot, 9, 500).mean_point_error;
+    assert!(after < before / 3.0, "{before} -> {after}");
+}
+
+#[test]
+fn later_goals_take_fewer_iterations_than_the_first() {
+    let (preset, net) = common::preset("paper");
+    let outcome = experiment::run(&preset, &net, plan(8, 60), &mut |_, _| {});
+    let first = outcome.mean_between(1, 10).mean;
+    let last = outcome.mean_between(41, 60).mean;
+    assert!(last < 0.8 * first, "first 10 goals {first:.0}, goals 41-60 {last:.0}");
+}
+
+/// Figure 7: about 300 against 490 in the paper. The paper preset must reach
+/// at most 0.65 of the random baseline, after a rapid decline.
+#[test]
+fn the_paper_preset_reproduces_figure_7() {
+    let (preset, net) = common::preset("paper");
+    let outcome = experiment::run(&preset, &net, plan(75, 500), &mut |_, _| {});
+    let early = outcome.mean_between(1, 50).mean;
+    let steady = outcome.mean_between(101, 500).mean;
+    assert!(steady <= 0.65 * preset.random_baseline, "steady {steady:.1}");
+    assert!(early > 1.3 * steady, "early {early:.1}, steady {steady:.1}");
+}
+
+/// The preset's recorded baseline level is what the random policy measures.
+#[test]
+fn the_random_baseline_is_calibrated_to_the_paper() {
+    let (mut preset, net) = common::preset("paper");
+    preset.policy = Policy::Random;
+    let outcome = experiment::run(&preset, &net, plan(75, 500), &mut |_, _| {});
+    let mean = outcome.mean_between(1, 500).mean;
+    assert!((mean - preset.random_baseline).abs() < 0.05, "measured {mean}");
+    assert!((mean - 490.0).abs() < 49.0, "the paper's 490 ± 10%: {mean}");
+    assert_eq!(outcome.capped_goals(), 0);
+}
+
+/// Figure 4 as printed stalls; the named deviation does not.
+#[test]
+fn the_literal_figure_stalls_and_the_deviation_keeps_searching() {
+    let capped = |name: &str| {
+        let (mut preset, net) = common::preset(name);
+        preset.max_iterations_per_goal = 3_000;
+        experiment::run(&preset, &net, plan(4, 10), &mut |_, _| {}).capped_goals()
+    };
+    assert!(capped("figure4-literal") >= 20, "most of 40 goals should stall");
+    assert!(capped("paper") <= 4);
+}
+
+/// k_s is shared by every unit of a subnetwork, so it cancels out of the
+/// don't-be competition; the do-be's radius never enters the error.
+#[test]
+fn k_s_changes_radii_only() {
+    let (preset, net) = common::preset("paper");
+    let mut other = preset.clone();
+    other.alvis.k_s = 3.7;
+    let mut a = Run::new(preset, net.clone());
+    let mut b = Run::new(other, net);
+    for _ in 0..20_000 {
+        a.step();
+        b.step();
+    }
+    assert_eq!(a.arm, b.arm);
+    assert_eq!(a.history, b.history);
+    assert_eq!(a.rng, b.rng);
+    assert_ne!(a.alvis.dont_be[0].radius, b.alvis.dont_be[0].radius);
+}
+
+#[test]
+fn the_fast_preset_beats_the_paper_by_far() {
+    let (preset, net) = common::preset("fast");
+    let outcome = experiment::run(&preset, &net, plan(10, 200), &mut |_, _| {});
+    let steady = outcome.mean_between(41, 200).mean;
+    assert!(steady < 0.1 * preset.random_baseline, "steady {steady:.1}");
+}
+
+#[test]
+fn position_units_can_come_from_the_network() {
+    let (mut preset, net) = common::preset("paper");
+    preset.set("position_source=network").unwrap();
+    let mut run = Run::new(preset, net.clone());
+    run.run_goals(5);
+    assert_eq!(run.arm.x, net.forward(&run.arm.theta).output);
+}

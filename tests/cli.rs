@@ -3,6 +3,7 @@
 
 mod common;
 
+use std::fmt::Write;
 use std::fs;
 
 use common::{alvis, stderr, stdout, temp_dir};
@@ -240,7 +241,7 @@ fn bad_input_is_refused_in_one_line() {
         assert_eq!(out.status.code(), Some(2), "{name}: {err}");
         assert_eq!(err.lines().count(), 1, "{name}: {err}");
         assert!(out.stdout.is_empty(), "{name}");
-        report.push_str(&format!("{name}:\n  {err}"));
+        let _ = write!(report, "{name}:\n  {err}");
     }
     assert_eq!(fs::read_to_string(dir.join("keep.csv")).unwrap(), "precious");
     let tmp = dir.display().to_string();

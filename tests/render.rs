@@ -5,7 +5,6 @@ mod common;
 
 use alvis_tui::app::state::App;
 use alvis_tui::app::view::{TRAIL, View, push_trail};
-use alvis_tui::sim::robot::Trunk;
 use alvis_tui::sim::run::{Event, Run};
 use alvis_tui::ui::render_to_string;
 

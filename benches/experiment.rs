@@ -18,7 +18,7 @@ fn figure7(c: &mut Criterion) {
     let mut group = c.benchmark_group("experiment");
     group.sample_size(10);
     group.bench_function("paper_75x500", |b| {
-        b.iter(|| experiment::run(&preset, &net, plan, &mut |_, _| {}))
+        b.iter(|| experiment::run(&preset, &net, plan, &mut |_, _| {}));
     });
     group.finish();
 }

@@ -36,7 +36,9 @@ pub fn render(frame: &mut Frame<'_>, area: Rect, view: &View, theme: Theme) {
             shapes::joints(ctx, &unit.ghost, theme.do_be());
         });
     frame.render_widget(canvas, canvas_area);
-    let note = if unit.strength == 0.0 { "none yet" } else { "recorded" };
+    // Negative reinforcement wears s⁺ down during a search, so zero strength
+    // does not mean nothing was recorded: the ghost arm shows what was.
+    let note = if unit.strength > 0.0 { "pulling" } else { "no pull" };
     let text = vec![
         Line::styled(
             format!("s⁺ {:.3}  r⁺ {:.3}", unit.strength, unit.radius),

@@ -4,31 +4,18 @@
 
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
-/// What a key asks for.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+use super::worker::Command;
+
+/// What a key asks for: a command for the simulation worker, or something
+/// the explorer does itself.
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Action {
-    /// Pause or resume.
-    TogglePause,
-    /// One iteration forward.
-    Step,
-    /// One iteration back.
-    StepBack,
-    /// Run until the next goal is achieved, then pause.
-    RunToGoal,
-    /// Faster.
-    Faster,
-    /// Slower.
-    Slower,
-    /// Save a snapshot.
-    Save,
-    /// Open the load prompt.
-    Load,
-    /// Reset the run.
-    Reset,
-    /// Switch policy.
-    TogglePolicy,
+    /// Forward to the worker.
+    Worker(Command),
     /// Open or close the help overlay.
     Help,
+    /// Open the load prompt.
+    Load,
     /// Leave.
     Quit,
 }
@@ -54,21 +41,22 @@ pub fn action(key: KeyEvent) -> Option<Action> {
     if key.modifiers.contains(KeyModifiers::CONTROL) {
         return matches!(key.code, KeyCode::Char('c')).then_some(Action::Quit);
     }
-    Some(match key.code {
-        KeyCode::Char(' ') => Action::TogglePause,
-        KeyCode::Right | KeyCode::Char('.') => Action::Step,
-        KeyCode::Left => Action::StepBack,
-        KeyCode::Char('g') => Action::RunToGoal,
-        KeyCode::Char('+' | '=') => Action::Faster,
-        KeyCode::Char('-') => Action::Slower,
-        KeyCode::Char('s') => Action::Save,
-        KeyCode::Char('l') => Action::Load,
-        KeyCode::Char('r') => Action::Reset,
-        KeyCode::Char('p') => Action::TogglePolicy,
-        KeyCode::Char('?' | 'h') | KeyCode::F(1) => Action::Help,
-        KeyCode::Char('q') | KeyCode::Esc => Action::Quit,
+    let command = match key.code {
+        KeyCode::Char(' ') => Command::TogglePause,
+        KeyCode::Right | KeyCode::Char('.') => Command::Step,
+        KeyCode::Left => Command::StepBack,
+        KeyCode::Char('g') => Command::RunToGoal,
+        KeyCode::Char('+' | '=') => Command::Faster,
+        KeyCode::Char('-') => Command::Slower,
+        KeyCode::Char('s') => Command::Save,
+        KeyCode::Char('r') => Command::Reset,
+        KeyCode::Char('p') => Command::TogglePolicy,
+        KeyCode::Char('l') => return Some(Action::Load),
+        KeyCode::Char('?' | 'h') | KeyCode::F(1) => return Some(Action::Help),
+        KeyCode::Char('q') | KeyCode::Esc => return Some(Action::Quit),
         _ => return None,
-    })
+    };
+    Some(Action::Worker(command))
 }
 
 #[cfg(test)]
@@ -81,18 +69,19 @@ mod tests {
 
     #[test]
     fn the_documented_keys_map_as_documented() {
-        assert_eq!(press(KeyCode::Char(' ')), Some(Action::TogglePause));
-        assert_eq!(press(KeyCode::Right), Some(Action::Step));
-        assert_eq!(press(KeyCode::Char('.')), Some(Action::Step));
-        assert_eq!(press(KeyCode::Left), Some(Action::StepBack));
-        assert_eq!(press(KeyCode::Char('g')), Some(Action::RunToGoal));
-        assert_eq!(press(KeyCode::Char('+')), Some(Action::Faster));
-        assert_eq!(press(KeyCode::Char('=')), Some(Action::Faster));
-        assert_eq!(press(KeyCode::Char('-')), Some(Action::Slower));
-        assert_eq!(press(KeyCode::Char('s')), Some(Action::Save));
+        let worker = |c| Some(Action::Worker(c));
+        assert_eq!(press(KeyCode::Char(' ')), worker(Command::TogglePause));
+        assert_eq!(press(KeyCode::Right), worker(Command::Step));
+        assert_eq!(press(KeyCode::Char('.')), worker(Command::Step));
+        assert_eq!(press(KeyCode::Left), worker(Command::StepBack));
+        assert_eq!(press(KeyCode::Char('g')), worker(Command::RunToGoal));
+        assert_eq!(press(KeyCode::Char('+')), worker(Command::Faster));
+        assert_eq!(press(KeyCode::Char('=')), worker(Command::Faster));
+        assert_eq!(press(KeyCode::Char('-')), worker(Command::Slower));
+        assert_eq!(press(KeyCode::Char('s')), worker(Command::Save));
+        assert_eq!(press(KeyCode::Char('r')), worker(Command::Reset));
+        assert_eq!(press(KeyCode::Char('p')), worker(Command::TogglePolicy));
         assert_eq!(press(KeyCode::Char('l')), Some(Action::Load));
-        assert_eq!(press(KeyCode::Char('r')), Some(Action::Reset));
-        assert_eq!(press(KeyCode::Char('p')), Some(Action::TogglePolicy));
         for k in [KeyCode::Char('?'), KeyCode::Char('h'), KeyCode::F(1)] {
             assert_eq!(press(k), Some(Action::Help));
         }

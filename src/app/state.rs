@@ -54,9 +54,6 @@ impl App {
             return self.on_prompt_key(key);
         }
         let act = action(key)?;
-        if self.help && !matches!(act, Action::Help | Action::Quit) {
-            return None;
-        }
         match act {
             Action::Help => {
                 self.help = !self.help;
@@ -70,19 +67,13 @@ impl App {
                 self.quit = true;
                 Some(Command::Quit)
             }
+            // The overlay covers the screen: other keys wait until it closes.
+            _ if self.help => None,
             Action::Load => {
                 self.prompt = Some(String::new());
                 None
             }
-            Action::TogglePause => Some(Command::TogglePause),
-            Action::Step => Some(Command::Step),
-            Action::StepBack => Some(Command::StepBack),
-            Action::RunToGoal => Some(Command::RunToGoal),
-            Action::Faster => Some(Command::Faster),
-            Action::Slower => Some(Command::Slower),
-            Action::Save => Some(Command::Save),
-            Action::Reset => Some(Command::Reset),
-            Action::TogglePolicy => Some(Command::TogglePolicy),
+            Action::Worker(command) => Some(command),
         }
     }
 

@@ -82,11 +82,10 @@ pub fn holdout_seed(config: &TrainConfig) -> u64 {
     config.seed ^ 0x0048_4f4c_444f_5554
 }
 
-/// First and second moment estimates for one parameter block.
-#[derive(Clone)]
-struct Moments<T> {
-    m: T,
-    v: T,
+/// Adam's first and second moment estimates, shaped like the gradients.
+struct Moments {
+    m: Grads,
+    v: Grads,
 }
 
 /// One Adam update over a flat slice of parameters.
@@ -119,6 +118,36 @@ impl Grads {
             w2: W2::zeros(),
             b2: Config::zeros(),
         }
+    }
+
+    /// The four parameter blocks of a network, as flat slices.
+    fn blocks_of(net: &mut FkNet) -> [&mut [f64]; 4] {
+        [
+            net.w1.as_mut_slice(),
+            net.b1.as_mut_slice(),
+            net.w2.as_mut_slice(),
+            net.b2.as_mut_slice(),
+        ]
+    }
+
+    /// The same blocks of the gradients.
+    fn blocks(&self) -> [&[f64]; 4] {
+        [
+            self.w1.as_slice(),
+            self.b1.as_slice(),
+            self.w2.as_slice(),
+            self.b2.as_slice(),
+        ]
+    }
+
+    /// The same blocks, mutable.
+    fn blocks_mut(&mut self) -> [&mut [f64]; 4] {
+        [
+            self.w1.as_mut_slice(),
+            self.b1.as_mut_slice(),
+            self.w2.as_mut_slice(),
+            self.b2.as_mut_slice(),
+        ]
     }
 
     /// Add the gradient of ½|net(θ) − target|² for one example.
@@ -154,40 +183,11 @@ pub fn train(trunk: &Trunk, config: &TrainConfig, progress: &mut dyn FnMut(u64))
         let t = step as f64;
         // Adam is invariant to the gradient's scale, so the batch sum needs no
         // division by the batch size.
-        let step_lr = lr;
-        let (m, v) = (&mut moments.m, &mut moments.v);
-        adam(
-            net.w1.as_mut_slice(),
-            grads.w1.as_slice(),
-            m.w1.as_mut_slice(),
-            v.w1.as_mut_slice(),
-            step_lr,
-            t,
-        );
-        adam(
-            net.b1.as_mut_slice(),
-            grads.b1.as_slice(),
-            m.b1.as_mut_slice(),
-            v.b1.as_mut_slice(),
-            step_lr,
-            t,
-        );
-        adam(
-            net.w2.as_mut_slice(),
-            grads.w2.as_slice(),
-            m.w2.as_mut_slice(),
-            v.w2.as_mut_slice(),
-            step_lr,
-            t,
-        );
-        adam(
-            net.b2.as_mut_slice(),
-            grads.b2.as_slice(),
-            m.b2.as_mut_slice(),
-            v.b2.as_mut_slice(),
-            step_lr,
-            t,
-        );
+        let blocks = Grads::blocks_of(&mut net);
+        let (m, v) = (moments.m.blocks_mut(), moments.v.blocks_mut());
+        for (((p, g), m), v) in blocks.into_iter().zip(grads.blocks()).zip(m).zip(v) {
+            adam(p, g, m, v, lr, t);
+        }
         lr *= decay;
         if step % 1000 == 0 || step == config.steps {
             progress(step);

@@ -3,39 +3,22 @@
 //! its strength and radius.
 
 use ratatui::Frame;
-use ratatui::layout::{Constraint, Layout, Rect};
-use ratatui::symbols::Marker;
+use ratatui::layout::Rect;
 use ratatui::text::Line;
-use ratatui::widgets::canvas::Canvas;
-use ratatui::widgets::{Block, Paragraph};
+use ratatui::widgets::Paragraph;
 
-use super::shapes;
 use super::theme::Theme;
+use super::{shapes, unit_pane};
 use crate::app::view::View;
 
 /// Draw the do-be pane.
 pub fn render(frame: &mut Frame<'_>, area: Rect, view: &View, theme: Theme) {
-    let block = Block::bordered().title(format!(" Do-be · \"touch {}\" ", view.goal_label()));
-    let inner = block.inner(area);
-    frame.render_widget(block, area);
-    let [canvas_area, text_area] = inner.layout(&Layout::vertical([Constraint::Min(1), Constraint::Length(2)]));
-    let (x, y) = shapes::workspace(
-        &view.trunk,
-        &view.goals,
-        canvas_area.outer(ratatui::layout::Margin::new(1, 1)),
-    );
     let unit = &view.do_be;
-    let canvas = Canvas::default()
-        .marker(Marker::Braille)
-        .x_bounds(x)
-        .y_bounds(y)
-        .paint(|ctx| {
-            shapes::keypad(ctx, &view.goals, view.goal, (theme.key(), theme.goal()), false);
-            ctx.layer();
-            shapes::arm(ctx, &unit.ghost, theme.do_be());
-            shapes::joints(ctx, &unit.ghost, theme.do_be());
-        });
-    frame.render_widget(canvas, canvas_area);
+    let title = format!(" Do-be · \"touch {}\" ", view.goal_label());
+    let text_area = unit_pane::render(frame, area, (title, 2), view, theme, |ctx| {
+        shapes::arm(ctx, &unit.ghost, theme.do_be());
+        shapes::joints(ctx, &unit.ghost, theme.do_be());
+    });
     // Negative reinforcement wears s⁺ down during a search, so zero strength
     // does not mean nothing was recorded: the ghost arm shows what was.
     let note = if unit.strength > 0.0 { "pulling" } else { "no pull" };

@@ -3,56 +3,36 @@
 //! competition drawn distinctly, each with its strength.
 
 use ratatui::Frame;
-use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::layout::Rect;
 use ratatui::style::Style;
-use ratatui::symbols::Marker;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::canvas::Canvas;
-use ratatui::widgets::{Block, Paragraph};
+use ratatui::widgets::Paragraph;
 
-use super::shapes;
 use super::theme::Theme;
+use super::{shapes, unit_pane};
 use crate::app::view::View;
 use crate::sim::robot::Trunk;
 
 /// Draw the don't-be pane.
 pub fn render(frame: &mut Frame<'_>, area: Rect, view: &View, theme: Theme) {
-    let block = Block::bordered().title(format!(" Don't-be · winner {} ", view.winner + 1));
-    let inner = block.inner(area);
-    frame.render_widget(block, area);
-    let rows = (view.dont_bes.len() as u16).min(inner.height.saturating_sub(3) / 2);
-    let [canvas_area, list_area] = inner.layout(&Layout::vertical([Constraint::Min(1), Constraint::Length(rows)]));
-    let (x, y) = shapes::workspace(
-        &view.trunk,
-        &view.goals,
-        canvas_area.outer(ratatui::layout::Margin::new(1, 1)),
-    );
-    let canvas = Canvas::default()
-        .marker(Marker::Braille)
-        .x_bounds(x)
-        .y_bounds(y)
-        .paint(|ctx| {
-            shapes::keypad(ctx, &view.goals, view.goal, (theme.key(), theme.goal()), false);
-            ctx.layer();
-            for (i, unit) in view.dont_bes.iter().enumerate().filter(|(i, _)| *i != view.winner) {
-                shapes::arm(ctx, &unit.ghost, theme.dont_be());
-                label(ctx, &unit.ghost, format!("{}", i + 1), Style::new().fg(theme.dont_be()));
-            }
-            ctx.layer();
-            if let Some(w) = view.dont_bes.get(view.winner) {
-                shapes::arm(ctx, &w.ghost, theme.winner());
-                shapes::joints(ctx, &w.ghost, theme.winner());
-                label(
-                    ctx,
-                    &w.ghost,
-                    format!("[{}]", view.winner + 1),
-                    Style::new()
-                        .fg(theme.winner())
-                        .add_modifier(ratatui::style::Modifier::BOLD),
-                );
-            }
-        });
-    frame.render_widget(canvas, canvas_area);
+    // Keep at least two canvas rows per list row.
+    let rows = (view.dont_bes.len() as u16).min(area.height.saturating_sub(5) / 2);
+    let title = format!(" Don't-be · winner {} ", view.winner + 1);
+    let list_area = unit_pane::render(frame, area, (title, rows), view, theme, |ctx| {
+        for (i, unit) in view.dont_bes.iter().enumerate().filter(|(i, _)| *i != view.winner) {
+            shapes::arm(ctx, &unit.ghost, theme.dont_be());
+            label(ctx, &unit.ghost, format!("{}", i + 1), Style::new().fg(theme.dont_be()));
+        }
+        ctx.layer();
+        if let Some(w) = view.dont_bes.get(view.winner) {
+            shapes::arm(ctx, &w.ghost, theme.winner());
+            shapes::joints(ctx, &w.ghost, theme.winner());
+            let bold = Style::new()
+                .fg(theme.winner())
+                .add_modifier(ratatui::style::Modifier::BOLD);
+            label(ctx, &w.ghost, format!("[{}]", view.winner + 1), bold);
+        }
+    });
     let lines: Vec<Line<'_>> = view
         .dont_bes
         .iter()

@@ -11,6 +11,7 @@ pub mod status;
 pub mod theme;
 pub mod time_per_goal;
 pub mod too_small;
+pub mod unit_pane;
 
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;

@@ -1,0 +1,41 @@
+//! The frame shared by the do-be and don't-be panes: a bordered workspace
+//! canvas with the keypad (current goal highlighted) under the pane's ghost
+//! arms, and a few lines of text below it.
+
+use ratatui::Frame;
+use ratatui::layout::{Constraint, Layout, Margin, Rect};
+use ratatui::symbols::Marker;
+use ratatui::widgets::Block;
+use ratatui::widgets::canvas::{Canvas, Context};
+
+use super::shapes;
+use super::theme::Theme;
+use crate::app::view::View;
+
+/// Draw the pane; `ghosts` paints over the keypad. Returns the text area of
+/// `text_rows` lines under the canvas.
+pub fn render(
+    frame: &mut Frame<'_>,
+    area: Rect,
+    (title, text_rows): (String, u16),
+    view: &View,
+    theme: Theme,
+    ghosts: impl Fn(&mut Context<'_>),
+) -> Rect {
+    let block = Block::bordered().title(title);
+    let inner = block.inner(area);
+    frame.render_widget(block, area);
+    let [canvas_area, text_area] = inner.layout(&Layout::vertical([Constraint::Min(1), Constraint::Length(text_rows)]));
+    let (x, y) = shapes::workspace(&view.trunk, &view.goals, canvas_area.outer(Margin::new(1, 1)));
+    let canvas = Canvas::default()
+        .marker(Marker::Braille)
+        .x_bounds(x)
+        .y_bounds(y)
+        .paint(|ctx| {
+            shapes::keypad(ctx, &view.goals, view.goal, (theme.key(), theme.goal()), false);
+            ctx.layer();
+            ghosts(ctx);
+        });
+    frame.render_widget(canvas, canvas_area);
+    text_area
+}

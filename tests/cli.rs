@@ -249,3 +249,55 @@ fn bad_input_is_refused_in_one_line() {
         insta::assert_snapshot!(report);
     });
 }
+
+/// The binary refuses damaged snapshots with exit code 2 and one line.
+#[test]
+fn damaged_snapshots_stop_the_binary_cleanly() {
+    let dir = temp_dir("damaged");
+    assert!(
+        alvis(&["--headless", "--steps", "700", "--save", "good.ron"], &dir)
+            .status
+            .success()
+    );
+    let good = fs::read_to_string(dir.join("good.ron")).unwrap();
+    let theta = good.find("theta: (").unwrap() + "theta: (".len();
+    let damaged = [
+        ("truncated.ron", good[..good.len() * 2 / 3].to_string()),
+        (
+            "flipped.ron",
+            good.replacen("format_version: 1", "format_version: 1}", 1),
+        ),
+        (
+            "nan.ron",
+            format!(
+                "{}NaN{}",
+                &good[..theta],
+                &good[theta + good[theta..].find(',').unwrap()..]
+            ),
+        ),
+        ("newer.ron", good.replacen("format_version: 1", "format_version: 2", 1)),
+        // Still valid RON and a valid run, but not the state the checksum was made of.
+        ("altered.ron", good.replacen("seed: 1,", "seed: 2,", 1)),
+    ];
+    for (name, text) in damaged {
+        fs::write(dir.join(name), text).unwrap();
+        let out = alvis(
+            &["--headless", "--steps", "1", "--load", name, "--save", "good.ron"],
+            &dir,
+        );
+        let err = stderr(&out);
+        assert_eq!(out.status.code(), Some(2), "{name}: {err}");
+        assert_eq!(err.lines().count(), 1, "{name}: {err}");
+        assert!(err.starts_with(&format!("alvis-tui: {name}")), "{name}: {err}");
+    }
+    assert_eq!(
+        fs::read_to_string(dir.join("good.ron")).unwrap(),
+        good,
+        "a failed load must not touch --save's file"
+    );
+    let edited = alvis(
+        &["--headless", "--steps", "1", "--load", "altered.ron", "--allow-edited"],
+        &dir,
+    );
+    assert!(edited.status.success(), "{}", stderr(&edited));
+}

@@ -33,6 +33,7 @@ pub struct Snapshot {
 /// Only the version, read first so that a newer format is named as such
 /// rather than as a parse error somewhere inside it.
 #[derive(Deserialize)]
+#[serde(rename = "Snapshot")]
 struct VersionProbe {
     format_version: u32,
 }

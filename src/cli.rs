@@ -9,6 +9,7 @@ use crate::app::keys::KEYS;
 
 use crate::report::sweep::Axis;
 use crate::sim::policy::Policy;
+use crate::sim::preset::RunMode;
 
 /// Watch, probe and reproduce Ackley's ALVIS (Associative Learning Via
 /// Inhibitory Search, 1988).
@@ -51,10 +52,28 @@ impl From<PolicyArg> for Policy {
     }
 }
 
+/// The modes on the command line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ModeArg {
+    /// The ALVIS loop.
+    Alvis,
+    /// The network alone reaching for a target arrow (Figures 2 and 3).
+    Reach,
+}
+
+impl From<ModeArg> for RunMode {
+    fn from(m: ModeArg) -> Self {
+        match m {
+            ModeArg::Alvis => RunMode::Alvis,
+            ModeArg::Reach => RunMode::Reach,
+        }
+    }
+}
+
 /// Choosing the preset and changing it for one run.
 #[derive(Debug, Args)]
 pub struct SetupArgs {
-    /// A shipped preset (paper, figure4-literal, fast) or a preset file.
+    /// A shipped preset (paper, figure4-literal, fast, figure2, figure3) or a preset file.
     #[arg(long, global = true, value_name = "NAME|FILE", default_value = "paper")]
     pub preset: String,
     /// Seed of the run (overrides the preset's); the base seed of an experiment.
@@ -63,6 +82,9 @@ pub struct SetupArgs {
     /// The controller (overrides the preset's).
     #[arg(long, global = true, value_enum)]
     pub policy: Option<PolicyArg>,
+    /// Start in ALVIS or in reaching mode (overrides the preset's).
+    #[arg(long, global = true, value_enum)]
+    pub mode: Option<ModeArg>,
     /// Override one preset parameter, e.g. `--set alvis.k_r=2 --set alvis.q=0.1`.
     #[arg(long = "set", global = true, value_name = "NAME=VALUE")]
     pub set: Vec<String>,
@@ -92,11 +114,11 @@ pub struct HeadlessArgs {
     /// Draw Figure 7 (with the random baseline run on the same seeds) as SVG.
     #[arg(long, value_name = "FILE.svg")]
     pub plot: Option<PathBuf>,
-    /// One run of N iterations instead of the experiment.
+    /// One run of N iterations instead of the experiment (reaching: the bound).
     #[arg(long, value_name = "N")]
     pub steps: Option<u64>,
-    /// With --steps: print the explorer's screen as text.
-    #[arg(long, requires = "steps")]
+    /// Print the explorer's screen as text (after --steps, or the reach).
+    #[arg(long)]
     pub render: bool,
     /// Screen size for --render, WIDTHxHEIGHT.
     #[arg(long, default_value = "120x40", value_name = "WxH", value_parser = parse_size)]

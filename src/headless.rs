@@ -9,7 +9,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use std::collections::VecDeque;
 
 use crate::app::state::App;
-use crate::app::view::{View, push_trail};
+use crate::app::view::{ReachView, View, push_trail};
 use crate::cli::{HeadlessArgs, SnapshotArgs};
 use crate::error::Result;
 use crate::report::{csv, summary::Summary, svg, sweep};
@@ -18,7 +18,8 @@ use crate::sim::experiment::{self, Outcome, Plan};
 use crate::sim::fk_train::{self, TrainConfig};
 use crate::sim::net_file::{NETWORK_FORMAT, NetworkFile};
 use crate::sim::policy::Policy;
-use crate::sim::run::Run;
+use crate::sim::reaching::{self, Reacher};
+use crate::sim::run::{Run, body};
 use crate::sim::{atomic, snapshot};
 use crate::ui;
 
@@ -197,6 +198,71 @@ pub fn steps(setup: &Setup, args: &HeadlessArgs, snapshots: &SnapshotArgs) -> Re
             view.goal_label(),
             run.iterations_this_goal,
             n as f64 / wall.max(1e-9) / 1e6,
+        );
+    }
+    Ok(())
+}
+
+/// What `--headless` prints for a reach.
+#[derive(serde::Serialize)]
+struct ReachSummary<'a> {
+    preset: &'a str,
+    errors: String,
+    k: f64,
+    tolerance: f64,
+    max_iterations: u32,
+    #[serde(flatten)]
+    outcome: reaching::Outcome,
+}
+
+/// A reaching preset headless: run to close enough or the bound (`--steps`
+/// sets the bound), then the outcome, or the strobe screen with `--render`.
+pub fn reach(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
+    let preset = &setup.preset;
+    let body = body(preset, &setup.net);
+    let mut settings = preset.reach.clone();
+    if let Some(n) = args.steps {
+        settings.max_iterations = n.clamp(1, 1_000_000) as u32;
+    }
+    let mut reacher = Reacher::new(&body, settings);
+    reacher.run_to_end(&body);
+    if args.render {
+        let mut app = App::new(false);
+        let mut view = View::still(&Run::new(preset.clone(), setup.net.clone()), Vec::new());
+        view.reach = Some(ReachView::of(&reacher, &preset.robot, true));
+        app.view = Some(view);
+        print!("{}", ui::render_to_string(&app, args.size.0, args.size.1));
+        return Ok(());
+    }
+    let summary = ReachSummary {
+        preset: &preset.name,
+        errors: format!("{:?}", reacher.settings.errors),
+        k: reacher.settings.k,
+        tolerance: reacher.settings.tolerance,
+        max_iterations: reacher.settings.max_iterations,
+        outcome: reacher.outcome(&preset.robot),
+    };
+    if args.json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&summary).expect("a summary always serialises")
+        );
+    } else {
+        let o = &summary.outcome;
+        println!(
+            "reach on preset '{}' with errors on {:?}: {} after {} iterations; head error {:.4}, tail error {:.4}, worst {:.4} (tolerance {})",
+            summary.preset,
+            reacher.settings.errors,
+            if o.converged {
+                "close enough"
+            } else {
+                "not close enough"
+            },
+            o.iterations,
+            o.head_error,
+            o.tail_error,
+            o.worst_error,
+            summary.tolerance,
         );
     }
     Ok(())

@@ -5,6 +5,7 @@ use std::process::ExitCode;
 use alvis_tui::cli::{Cli, Command};
 use alvis_tui::error::Result;
 use alvis_tui::setup::Setup;
+use alvis_tui::sim::preset::RunMode;
 use alvis_tui::{explorer, headless};
 
 fn run(cli: &Cli) -> Result<()> {
@@ -14,10 +15,13 @@ fn run(cli: &Cli) -> Result<()> {
         Some(Command::Sweep { grid, reps, goals }) => {
             headless::sweep(&setup, grid, *reps, *goals, cli.headless.threads)
         }
-        None if cli.headless.headless && cli.headless.steps.is_some() => {
-            headless::steps(&setup, &cli.headless, &cli.snapshot)
-        }
-        None if cli.headless.headless => headless::experiment(&setup, &cli.headless),
+        None if cli.headless.headless => match setup.preset.mode {
+            RunMode::Reach => headless::reach(&setup, &cli.headless),
+            RunMode::Alvis if cli.headless.steps.is_some() || cli.headless.render => {
+                headless::steps(&setup, &cli.headless, &cli.snapshot)
+            }
+            RunMode::Alvis => headless::experiment(&setup, &cli.headless),
+        },
         None => explorer::run(setup, &cli.snapshot),
     }
 }

@@ -26,6 +26,9 @@ impl Setup {
         if let Some(policy) = args.policy {
             preset.policy = policy.into();
         }
+        if let Some(mode) = args.mode {
+            preset.mode = mode.into();
+        }
         for assignment in &args.set {
             preset.set(assignment).map_err(Error::Set)?;
         }

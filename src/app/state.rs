@@ -53,7 +53,8 @@ impl App {
         if self.prompt.is_some() {
             return self.on_prompt_key(key);
         }
-        let act = action(key)?;
+        let reaching = self.view.as_ref().is_some_and(|v| v.reach.is_some());
+        let act = action(key, reaching)?;
         match act {
             Action::Help => {
                 self.help = !self.help;

@@ -6,6 +6,7 @@ use std::collections::VecDeque;
 use crate::sim::alvis::Variant;
 use crate::sim::goals::Keypad;
 use crate::sim::policy::Policy;
+use crate::sim::reaching::{Errors, Reacher};
 use crate::sim::robot::{Config, Trunk};
 use crate::sim::run::{GoalRecord, Run};
 use crate::sim::units::SphericalUnit;
@@ -144,6 +145,79 @@ pub struct View {
     pub rate: f64,
     /// How many iterations `←` can still go back.
     pub back_available: u64,
+    /// In reaching mode, what the reaching screen draws instead.
+    pub reach: Option<ReachView>,
+}
+
+/// The reaching screen (Figures 2 and 3).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ReachView {
+    /// The arrow's head h, for the tip `a`.
+    pub head: (f64, f64),
+    /// The arrow's tail t, for `b`.
+    pub tail: (f64, f64),
+    /// The target pose, when the target is one.
+    pub pose: Option<Config>,
+    /// Which outputs carry errors.
+    pub errors: Errors,
+    /// The arm now.
+    pub arm: Config,
+    /// The strobe: the arm after iterations 1, 2, 4, …, 256 (empty when off).
+    pub strobe: Vec<Config>,
+    /// Iterations since the target changed.
+    pub iterations: u32,
+    /// The bound on them.
+    pub max_iterations: u32,
+    /// Distance of `a` from h.
+    pub head_error: f64,
+    /// Distance of `b` from t.
+    pub tail_error: f64,
+    /// The largest distance of a targeted point.
+    pub worst_error: f64,
+    /// Within the tolerance.
+    pub converged: bool,
+    /// The tolerance.
+    pub tolerance: f64,
+    /// The scaling constant k.
+    pub k: f64,
+    /// The largest targeted-point distance after each iteration.
+    pub error_history: Vec<f64>,
+}
+
+impl ReachView {
+    /// In a few words: close enough, stuck at the bound, or still reaching.
+    pub fn state(&self) -> &'static str {
+        if self.converged {
+            "close enough"
+        } else if self.iterations >= self.max_iterations {
+            "stuck at the bound"
+        } else {
+            "reaching"
+        }
+    }
+
+    /// The view of a reach, with or without its strobe.
+    pub fn of(reacher: &Reacher, trunk: &Trunk, strobe: bool) -> Self {
+        let (head, tail) = reacher.settings.arrow(trunk);
+        let outcome = reacher.outcome(trunk);
+        Self {
+            head,
+            tail,
+            pose: reacher.settings.pose(trunk),
+            errors: reacher.settings.errors,
+            arm: trunk.forward(&reacher.theta),
+            strobe: if strobe { reacher.strobe.clone() } else { Vec::new() },
+            iterations: reacher.iterations,
+            max_iterations: reacher.settings.max_iterations,
+            head_error: outcome.head_error,
+            tail_error: outcome.tail_error,
+            worst_error: outcome.worst_error,
+            converged: outcome.converged,
+            tolerance: reacher.settings.tolerance,
+            k: reacher.settings.k,
+            error_history: reacher.errors.clone(),
+        }
+    }
 }
 
 /// Running totals over a run's goal history, kept up to date one goal at a
@@ -241,6 +315,7 @@ impl View {
             speed: extras.speed,
             rate: extras.rate,
             back_available: extras.back_available,
+            reach: None,
         }
     }
 

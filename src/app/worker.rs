@@ -9,7 +9,10 @@ use std::sync::mpsc::{Receiver, RecvTimeoutError, Sender, TryRecvError};
 use std::time::{Duration, Instant};
 
 use super::history::History;
-use super::view::{Extras, Mode, Speed, Tally, View, push_trail};
+use super::view::{Extras, Mode, ReachView, Speed, Tally, View, push_trail};
+use crate::sim::preset::RunMode;
+use crate::sim::reaching::{Errors, Reacher, Target};
+use crate::sim::run::body;
 use crate::sim::run::{Event, Run};
 use crate::sim::snapshot;
 
@@ -36,6 +39,21 @@ pub enum Command {
     Reset,
     /// Switch between ALVIS and the random baseline.
     TogglePolicy,
+    /// Switch between the ALVIS run and reaching (Figures 2 and 3).
+    ToggleMode,
+    /// Reaching: move one end of the target arrow by steps of [`ARROW_STEP`].
+    MoveArrow {
+        /// The tail (`b`'s target) rather than the head (`a`'s).
+        tail: bool,
+        /// Steps right (negative: left).
+        dx: i8,
+        /// Steps up (negative: down).
+        dy: i8,
+    },
+    /// Reaching: errors on the arrow only, or on every joint of the pose.
+    ToggleErrors,
+    /// Reaching: show or hide the logarithmic strobe.
+    ToggleStrobe,
     /// Stop the thread.
     Quit,
 }
@@ -72,6 +90,8 @@ pub struct Options {
 }
 
 const FRAME: Duration = Duration::from_millis(33);
+/// How far one key press moves an end of the target arrow.
+pub const ARROW_STEP: f64 = 0.02;
 const BATCH: u32 = 2048;
 
 /// The simulation side of the explorer.
@@ -80,6 +100,8 @@ pub struct Worker {
     history: History,
     trail: VecDeque<(f64, f64)>,
     tally: Tally,
+    reach: Option<Reacher>,
+    strobe: bool,
     mode: Mode,
     speed: Speed,
     options: Options,
@@ -113,11 +135,15 @@ impl Worker {
         let mut history = History::default();
         history.restart(&run);
         let tally = Tally::of(&run.history);
+        let reach = (run.preset.mode == RunMode::Reach)
+            .then(|| Reacher::new(&body(&run.preset, &run.net), run.preset.reach.clone()));
         Self {
             run,
             history,
             trail: VecDeque::new(),
             tally,
+            reach,
+            strobe: true,
             mode: if options.paused { Mode::Paused } else { Mode::Running },
             speed: options.speed,
             options,
@@ -139,7 +165,7 @@ impl Worker {
     /// The view of the current state.
     pub fn view(&self) -> View {
         let back = self.history.earliest().map_or(0, |e| self.run.total_iterations - e);
-        View::of(
+        let mut view = View::of(
             &self.run,
             Extras {
                 trail: self.trail.iter().copied().collect(),
@@ -149,7 +175,22 @@ impl Worker {
                 back_available: back,
                 tally: self.tally,
             },
-        )
+        );
+        view.reach = self
+            .reach
+            .as_ref()
+            .map(|r| ReachView::of(r, &self.run.preset.robot, self.strobe));
+        view
+    }
+
+    /// Whether the reaching demonstration, not the ALVIS run, is on.
+    pub fn reaching(&self) -> bool {
+        self.reach.is_some()
+    }
+
+    /// The reach in progress, if reaching.
+    pub fn reacher(&self) -> Option<&Reacher> {
+        self.reach.as_ref()
     }
 
     fn step_once(&mut self) -> Event {
@@ -165,6 +206,18 @@ impl Worker {
     /// Advance by up to `n` iterations; stops early (and pauses) when running
     /// to a goal and one ends.
     pub fn advance(&mut self, n: u32) -> u32 {
+        if let Some(reacher) = self.reach.as_mut() {
+            let body = body(&self.run.preset, &self.run.net);
+            let mut done = 0;
+            while done < n && !reacher.done() {
+                reacher.step(&body);
+                done += 1;
+            }
+            if reacher.done() && self.mode == Mode::ToGoal {
+                self.mode = Mode::Paused;
+            }
+            return done;
+        }
         for done in 0..n {
             let ended = self.step_once().ended().is_some();
             if ended && self.mode == Mode::ToGoal {
@@ -199,6 +252,9 @@ impl Worker {
                 self.advance(1);
                 None
             }
+            Command::StepBack if self.reaching() => {
+                Some(("stepping back is for the ALVIS run (m switches)".into(), Tone::Info))
+            }
             Command::StepBack => {
                 self.mode = Mode::Paused;
                 Some(self.step_back())
@@ -218,6 +274,11 @@ impl Worker {
             }
             Command::Save => Some(self.save()),
             Command::Load(path) => Some(self.load(path)),
+            Command::Reset if self.reaching() => {
+                let body = body(&self.run.preset, &self.run.net);
+                self.reach = Some(Reacher::new(&body, self.run.preset.reach.clone()));
+                Some(("reach restarted: the preset's start and target".into(), Tone::Info))
+            }
             Command::Reset => {
                 let mut preset = self.run.preset.clone();
                 preset.policy = self.run.policy;
@@ -235,8 +296,71 @@ impl Worker {
                 self.history.restart(&self.run);
                 Some((format!("policy: {}", self.run.policy), Tone::Info))
             }
+            Command::ToggleMode => {
+                self.reach = match self.reach {
+                    Some(_) => None,
+                    None => Some(Reacher::new(
+                        &body(&self.run.preset, &self.run.net),
+                        self.run.preset.reach.clone(),
+                    )),
+                };
+                self.last_tick = Instant::now();
+                let mode = if self.reaching() {
+                    "reaching through the network (Figures 2 and 3)"
+                } else {
+                    "ALVIS"
+                };
+                Some((format!("mode: {mode}"), Tone::Info))
+            }
+            Command::MoveArrow { tail, dx, dy } => self.move_arrow(tail, dx, dy),
+            Command::ToggleErrors => Some(self.toggle_errors()),
+            Command::ToggleStrobe => {
+                self.strobe = !self.strobe;
+                None
+            }
             Command::Quit => None,
         }
+    }
+
+    fn move_arrow(&mut self, tail: bool, dx: i8, dy: i8) -> Option<(String, Tone)> {
+        let body = body(&self.run.preset, &self.run.net);
+        let reacher = self.reach.as_mut()?;
+        let (mut head, mut tail_point) = reacher.settings.arrow(body.trunk);
+        let end = if tail { &mut tail_point } else { &mut head };
+        end.0 += f64::from(dx) * ARROW_STEP;
+        end.1 += f64::from(dy) * ARROW_STEP;
+        let was = reacher.settings.errors;
+        reacher.retarget(&body, Target::Arrow { head, tail: tail_point }, Errors::Arrow);
+        (was == Errors::AllJoints).then(|| ("a moved arrow has no pose: errors on the arrow only".into(), Tone::Info))
+    }
+
+    fn toggle_errors(&mut self) -> (String, Tone) {
+        let body = body(&self.run.preset, &self.run.net);
+        let Some(reacher) = self.reach.as_mut() else {
+            return ("errors are for reaching (m switches)".into(), Tone::Info);
+        };
+        if !matches!(reacher.settings.target, Target::Pose { .. }) {
+            return (
+                "errors on every joint need a target pose: r restores the preset's".into(),
+                Tone::Info,
+            );
+        }
+        let errors = match reacher.settings.errors {
+            Errors::Arrow => Errors::AllJoints,
+            Errors::AllJoints => Errors::Arrow,
+        };
+        reacher.retarget(&body, reacher.settings.target.clone(), errors);
+        (
+            format!(
+                "errors: {}",
+                if errors == Errors::Arrow {
+                    "the arrow (a and b)"
+                } else {
+                    "every joint of the pose"
+                }
+            ),
+            Tone::Info,
+        )
     }
 
     fn step_back(&mut self) -> (String, Tone) {

@@ -11,6 +11,7 @@ pub mod net_file;
 pub mod policy;
 pub mod preset;
 pub mod random_walk;
+pub mod reaching;
 pub mod rng;
 pub mod robot;
 pub mod run;

@@ -18,6 +18,7 @@ use super::fk_net::FkNet;
 use super::goals::Keypad;
 use super::net_file::NetworkFile;
 use super::policy::Policy;
+use super::reaching::{Errors, ReachSettings};
 use super::robot::Trunk;
 use super::validate::{count, in_range, positive};
 
@@ -29,6 +30,8 @@ pub const BUILTIN_PRESETS: &[(&str, &str)] = &[
     ("paper", include_str!("../../presets/paper.ron")),
     ("figure4-literal", include_str!("../../presets/figure4-literal.ron")),
     ("fast", include_str!("../../presets/fast.ron")),
+    ("figure2", include_str!("../../presets/figure2.ron")),
+    ("figure3", include_str!("../../presets/figure3.ron")),
 ];
 
 /// The networks shipped in `presets/`, by file name.
@@ -65,6 +68,22 @@ pub struct Preset {
     pub random_baseline: f64,
     /// File name of the trained network.
     pub network: String,
+    /// What the explorer and `--headless` start with.
+    #[serde(default)]
+    pub mode: RunMode,
+    /// The reaching demonstration of Figures 2 and 3.
+    #[serde(default)]
+    pub reach: ReachSettings,
+}
+
+/// ALVIS, or the network alone reaching for a target (Figures 2 and 3).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum RunMode {
+    /// The ALVIS loop (or the random baseline).
+    #[default]
+    Alvis,
+    /// Reaching through the network's error channel.
+    Reach,
 }
 
 /// Where a preset came from, to find its network and name it in errors.
@@ -155,7 +174,8 @@ impl Preset {
         validate_goals(&self.goals)?;
         validate_alvis(&self.alvis)?;
         count("max_iterations_per_goal", self.max_iterations_per_goal, 1, 100_000_000)?;
-        positive("random_baseline", self.random_baseline)
+        positive("random_baseline", self.random_baseline)?;
+        self.reach.validate(&self.robot)
     }
 
     /// Apply one `name=value` override, then revalidate.
@@ -279,6 +299,27 @@ const OVERRIDES: &[(&str, Setter)] = &[
     ("alvis.strength_cap", |p, v| put(&mut p.alvis.strength_cap, number(v)?)),
     ("alvis.init_weight_scale", |p, v| {
         put(&mut p.alvis.init_weight_scale, number(v)?)
+    }),
+    ("mode", |p, v| {
+        p.mode = match v {
+            "alvis" => RunMode::Alvis,
+            "reach" => RunMode::Reach,
+            _ => return Err(format!("'{v}' is not alvis or reach")),
+        };
+        Ok(())
+    }),
+    ("reach.k", |p, v| put(&mut p.reach.k, number(v)?)),
+    ("reach.tolerance", |p, v| put(&mut p.reach.tolerance, number(v)?)),
+    ("reach.max_iterations", |p, v| {
+        put(&mut p.reach.max_iterations, small(v)?)
+    }),
+    ("reach.errors", |p, v| {
+        p.reach.errors = match v {
+            "arrow" | "Arrow" => Errors::Arrow,
+            "all-joints" | "AllJoints" => Errors::AllJoints,
+            _ => return Err(format!("'{v}' is not arrow or all-joints")),
+        };
+        Ok(())
     }),
     ("alvis.variant", |p, v| {
         p.alvis.variant = match v {

@@ -6,27 +6,30 @@ use ratatui::text::Line;
 use ratatui::widgets::{Block, Clear, Paragraph, Wrap};
 
 use super::theme::Theme;
-use crate::app::keys::KEYS;
+use crate::app::keys::{KEYS, REACH_KEYS};
 
-/// Draw the overlay centred in `area`.
-pub fn render(frame: &mut Frame<'_>, area: Rect, theme: Theme) {
-    let mut lines: Vec<Line<'_>> = KEYS
+/// Draw the overlay centred in `area`, with reaching mode's keys when
+/// `reaching`.
+pub fn render(frame: &mut Frame<'_>, area: Rect, theme: Theme, reaching: bool) {
+    let keys = if reaching { REACH_KEYS } else { KEYS };
+    let notes: &[&str] = if reaching {
+        &[
+            " The network alone, in reverse: errors at its outputs become",
+            " joint changes through the error channel (Figures 2 and 3).",
+        ]
+    } else {
+        &[
+            " Arm: keys, current goal highlighted, trunk and tip trail.",
+            " Do-be: the goal's recorded success as a ghost arm.",
+            " Don't-be: the goal's m repellers, [winner] of step 2.",
+        ]
+    };
+    let mut lines: Vec<Line<'_>> = keys
         .iter()
-        .map(|(k, what)| Line::from(format!(" {k:<10} {what}")))
+        .map(|(k, what)| Line::from(format!(" {k:<12} {what}")))
         .collect();
     lines.push(Line::raw(""));
-    lines.push(Line::styled(
-        " Arm: keys, current goal highlighted, trunk and tip trail.",
-        theme.dim(),
-    ));
-    lines.push(Line::styled(
-        " Do-be: the goal's recorded success as a ghost arm.",
-        theme.dim(),
-    ));
-    lines.push(Line::styled(
-        " Don't-be: the goal's m repellers, [winner] of step 2.",
-        theme.dim(),
-    ));
+    lines.extend(notes.iter().map(|n| Line::styled(*n, theme.dim())));
     let width = 64.min(area.width);
     let height = (lines.len() as u16 + 2).min(area.height);
     let [row] = area.layout(&Layout::vertical([Constraint::Length(height)]).flex(Flex::Center));

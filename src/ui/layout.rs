@@ -20,7 +20,7 @@ use ratatui::text::Line;
 use ratatui::widgets::Paragraph;
 
 use super::theme::Theme;
-use super::{arm, do_be, dont_be, help, status, time_per_goal, too_small};
+use super::{arm, do_be, dont_be, help, reach, status, time_per_goal, too_small};
 use crate::app::state::App;
 
 /// The smallest usable terminal.
@@ -38,13 +38,29 @@ pub fn render(frame: &mut Frame<'_>, app: &App) {
         frame.render_widget(Paragraph::new(Line::from(" starting the simulation…")), area);
         return;
     };
+    let [screen, status_area, message, footer] = area.layout(&Layout::vertical([
+        Constraint::Min(8),
+        Constraint::Length(1),
+        Constraint::Length(1),
+        Constraint::Length(1),
+    ]));
+    if let Some(reach_view) = &view.reach {
+        reach::render(frame, screen, view, reach_view, theme);
+    } else {
+        alvis_panes(frame, screen, view, theme);
+    }
+    status::render(frame, [status_area, message, footer], app, view, theme);
+    if app.help {
+        help::render(frame, area, theme, view.reach.is_some());
+    }
+}
+
+/// The ALVIS screen: arm, do-be map, don't-be subnetwork, time per goal.
+fn alvis_panes(frame: &mut Frame<'_>, area: ratatui::layout::Rect, view: &crate::app::view::View, theme: Theme) {
     let chart_height = (area.height / 4).clamp(5, 12);
-    let [panes, chart, status_area, message, footer] = area.layout(&Layout::vertical([
+    let [panes, chart] = area.layout(&Layout::vertical([
         Constraint::Min(8),
         Constraint::Length(chart_height),
-        Constraint::Length(1),
-        Constraint::Length(1),
-        Constraint::Length(1),
     ]));
     let [arm_area, do_be_area, dont_be_area] = panes.layout(&Layout::horizontal([
         Constraint::Percentage(44),
@@ -55,8 +71,4 @@ pub fn render(frame: &mut Frame<'_>, app: &App) {
     do_be::render(frame, do_be_area, view, theme);
     dont_be::render(frame, dont_be_area, view, theme);
     time_per_goal::render(frame, chart, view, theme);
-    status::render(frame, [status_area, message, footer], app, view, theme);
-    if app.help {
-        help::render(frame, area, theme);
-    }
 }

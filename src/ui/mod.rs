@@ -6,6 +6,7 @@ pub mod do_be;
 pub mod dont_be;
 pub mod help;
 pub mod layout;
+pub mod reach;
 pub mod shapes;
 pub mod status;
 pub mod theme;

@@ -7,8 +7,9 @@ use ratatui::widgets::Paragraph;
 
 use super::theme::Theme;
 use crate::app::state::App;
-use crate::app::view::{Mode, View};
+use crate::app::view::{Mode, ReachView, View};
 use crate::app::worker::Tone;
+use crate::sim::reaching::Errors;
 
 /// The status line of a view, in a shorter form on narrow screens.
 pub fn status_line(view: &View, theme: Theme, width: u16) -> Line<'static> {
@@ -69,9 +70,71 @@ pub fn footer(theme: Theme, width: u16) -> Line<'static> {
     Line::styled(text, theme.dim())
 }
 
+/// The status line in reaching mode.
+fn reach_line(view: &View, reach: &ReachView, theme: Theme) -> Line<'static> {
+    let mode = match view.mode {
+        Mode::Running => "REACHING",
+        Mode::Paused => "PAUSED",
+        Mode::ToGoal => "TO TARGET",
+    };
+    let state = reach.state();
+    Line::from(vec![
+        Span::styled(
+            format!(" {mode} "),
+            theme.strong().add_modifier(ratatui::style::Modifier::REVERSED),
+        ),
+        Span::raw(format!(
+            " {} · iteration {} · error {:.4} · {state} · {}",
+            view.preset,
+            reach.iterations,
+            reach.worst_error,
+            view.speed.label()
+        )),
+    ])
+}
+
+/// The footer in reaching mode.
+fn reach_footer(theme: Theme, width: u16) -> Line<'static> {
+    let text = if width >= 110 {
+        " arrows: head · shift+arrows: tail · e errors · b strobe · space pause · . step · r restart · m ALVIS · ? help · q quit"
+    } else {
+        " ←↑↓→:head ⇧←↑↓→:tail e:errors b:strobe ␣:pause .:step m:ALVIS ?:help"
+    };
+    Line::styled(text, theme.dim())
+}
+
+/// The message line when there is no message: what is running.
+fn idle_line(view: &View, theme: Theme) -> Line<'static> {
+    let text = match &view.reach {
+        Some(reach) => format!(
+            " Figures 2 and 3 · errors on {} · strobe {} · k {}",
+            if reach.errors == Errors::Arrow {
+                "the arrow"
+            } else {
+                "every joint"
+            },
+            if reach.strobe.is_empty() {
+                "off (or not yet)"
+            } else {
+                "on"
+            },
+            reach.k
+        ),
+        None => format!(
+            " {:?} · {} iterations back available",
+            view.variant, view.back_available
+        ),
+    };
+    Line::styled(text, theme.dim())
+}
+
 /// Draw the three bottom lines.
 pub fn render(frame: &mut Frame<'_>, area: [Rect; 3], app: &App, view: &View, theme: Theme) {
-    frame.render_widget(Paragraph::new(status_line(view, theme, area[0].width)), area[0]);
+    let line = match &view.reach {
+        Some(reach) => reach_line(view, reach, theme),
+        None => status_line(view, theme, area[0].width),
+    };
+    frame.render_widget(Paragraph::new(line), area[0]);
     let message = match (&app.prompt, &app.message) {
         (Some(text), _) => Line::from(vec![
             Span::styled(
@@ -82,14 +145,13 @@ pub fn render(frame: &mut Frame<'_>, area: [Rect; 3], app: &App, view: &View, th
         ]),
         (None, Some((text, Tone::Error))) => Line::styled(format!(" {text}"), theme.error()),
         (None, Some((text, Tone::Info))) => Line::raw(format!(" {text}")),
-        (None, None) => Line::styled(
-            format!(
-                " {:?} · {} iterations back available",
-                view.variant, view.back_available
-            ),
-            theme.dim(),
-        ),
+        (None, None) => idle_line(view, theme),
     };
     frame.render_widget(Paragraph::new(message), area[1]);
-    frame.render_widget(Paragraph::new(footer(theme, area[2].width)), area[2]);
+    let keys = if view.reach.is_some() {
+        reach_footer(theme, area[2].width)
+    } else {
+        footer(theme, area[2].width)
+    };
+    frame.render_widget(Paragraph::new(keys), area[2]);
 }

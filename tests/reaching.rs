@@ -1,0 +1,148 @@
+//! Figures 2 and 3: the network used in reverse as a controller.
+
+mod common;
+
+use alvis_tui::app::state::App;
+use alvis_tui::app::view::{ReachView, View};
+use alvis_tui::app::worker::{Command, Options, Worker};
+use alvis_tui::sim::reaching::{Errors, Reacher, Target};
+use alvis_tui::sim::run::{Run, body};
+use alvis_tui::ui::render_to_string;
+
+fn reach(name: &str, errors: Option<Errors>) -> (alvis_tui::sim::preset::Preset, Reacher) {
+    let (mut preset, net) = common::preset(name);
+    if let Some(e) = errors {
+        preset.reach.errors = e;
+    }
+    let body = body(&preset, &net);
+    let mut reacher = Reacher::new(&body, preset.reach.clone());
+    reacher.run_to_end(&body);
+    (preset, reacher)
+}
+
+#[test]
+fn the_reaching_presets_share_the_paper_environment() {
+    let (paper, _) = common::preset("paper");
+    for name in ["figure2", "figure3"] {
+        let (p, _) = common::preset(name);
+        assert_eq!(
+            (&p.robot, &p.goals, &p.alvis, p.random_baseline),
+            (&paper.robot, &paper.goals, &paper.alvis, paper.random_baseline)
+        );
+    }
+}
+
+#[test]
+fn figure2_converges_on_its_arrow_within_the_strobe() {
+    let (preset, reacher) = reach("figure2", None);
+    let outcome = reacher.outcome(&preset.robot);
+    assert!(outcome.converged, "{outcome:?}");
+    assert!(outcome.iterations <= 256 && outcome.iterations > 100, "{outcome:?}");
+    assert!(outcome.head_error <= 0.01 && outcome.tail_error <= 0.01);
+    // The strobe holds the arm after 1, 2, 4, ..., 128 (it converged before 256).
+    assert_eq!(reacher.strobe.len(), 8);
+}
+
+#[test]
+fn figure3_kinks_with_tip_errors_and_reaches_with_all_joints() {
+    let (preset, kinked) = reach("figure3", Some(Errors::Arrow));
+    let stuck = kinked.outcome(&preset.robot);
+    assert!(!stuck.converged && stuck.worst_error > 0.1, "{stuck:?}");
+    assert_eq!(stuck.iterations, preset.reach.max_iterations);
+    // Kinked: theta_3 closed against its limit, as in the paper's figure.
+    assert!(
+        (stuck.final_deg[2] - preset.robot.min_angle_deg).abs() < 1e-9,
+        "{stuck:?}"
+    );
+    // Stuck, not slow: the last thousand iterations gained almost nothing.
+    let errors = &kinked.errors;
+    assert!(errors[errors.len() - 1000] - errors[errors.len() - 1] < 0.005);
+    let (_, whole) = reach("figure3", Some(Errors::AllJoints));
+    let reached = whole.outcome(&preset.robot);
+    assert!(reached.converged, "{reached:?}");
+    assert!(reached.head_error <= 0.01 && reached.tail_error <= 0.01);
+}
+
+fn strobe_screen(name: &str, w: u16, h: u16) -> String {
+    let (preset, net) = common::preset(name);
+    let body = body(&preset, &net);
+    let mut reacher = Reacher::new(&body, preset.reach.clone());
+    reacher.run_to_end(&body);
+    let mut view = View::still(&Run::new(preset.clone(), net.clone()), Vec::new());
+    view.reach = Some(ReachView::of(&reacher, &preset.robot, true));
+    let mut app = App::new(false);
+    app.view = Some(view);
+    render_to_string(&app, w, h)
+}
+
+#[test]
+fn strobe_screens() {
+    insta::assert_snapshot!("figure2_120x40", strobe_screen("figure2", 120, 40));
+    insta::assert_snapshot!("figure3_100x30", strobe_screen("figure3", 100, 30));
+    insta::assert_snapshot!("figure2_80x24", strobe_screen("figure2", 80, 24));
+}
+
+fn worker() -> Worker {
+    let (preset, net) = common::preset("figure3");
+    Worker::new(
+        Run::new(preset, net),
+        Options {
+            snapshot_dir: std::env::temp_dir(),
+            paused: true,
+            speed: alvis_tui::app::view::Speed::PerSecond(100),
+            allow_edited: false,
+        },
+    )
+}
+
+#[test]
+fn the_reaching_mode_follows_the_keys() {
+    let mut w = worker();
+    assert!(w.reaching(), "figure3 starts in reaching mode");
+    w.handle(Command::Step);
+    assert_eq!(w.reacher().unwrap().iterations, 1);
+    // e: all joints; moving the arrow makes it an arrow target again.
+    w.handle(Command::ToggleErrors);
+    assert_eq!(w.reacher().unwrap().settings.errors, Errors::AllJoints);
+    let before = w.view().reach.unwrap();
+    w.handle(Command::MoveArrow {
+        tail: false,
+        dx: 1,
+        dy: -1,
+    });
+    let after = w.view().reach.unwrap();
+    assert!((after.head.0 - before.head.0 - 0.02).abs() < 1e-12 && (after.head.1 - before.head.1 + 0.02).abs() < 1e-12);
+    assert_eq!(after.tail, before.tail);
+    assert_eq!(after.errors, Errors::Arrow);
+    assert_eq!(after.iterations, 0, "a new target restarts the count and the strobe");
+    assert!(matches!(w.reacher().unwrap().settings.target, Target::Arrow { .. }));
+    w.handle(Command::MoveArrow {
+        tail: true,
+        dx: 0,
+        dy: 2,
+    });
+    assert!((w.view().reach.unwrap().tail.1 - before.tail.1 - 0.04).abs() < 1e-12);
+    // The arm follows.
+    let error = w.view().reach.unwrap().worst_error;
+    for _ in 0..50 {
+        w.handle(Command::Step);
+    }
+    assert!(w.view().reach.unwrap().worst_error < error);
+    // b hides the strobe; r brings the preset's target back; m leaves.
+    w.handle(Command::ToggleStrobe);
+    assert!(w.view().reach.unwrap().strobe.is_empty());
+    w.handle(Command::Reset);
+    assert!(matches!(w.reacher().unwrap().settings.target, Target::Pose { .. }));
+    w.handle(Command::ToggleMode);
+    assert!(!w.reaching() && w.view().reach.is_none());
+}
+
+#[test]
+fn headless_json_for_figure2() {
+    let dir = common::temp_dir("reach-json");
+    let out = common::alvis(&["--headless", "--preset", "figure2", "--json"], &dir);
+    assert!(out.status.success(), "{}", common::stderr(&out));
+    let value: serde_json::Value = serde_json::from_str(&common::stdout(&out)).unwrap();
+    assert_eq!(value["converged"], true);
+    insta::assert_json_snapshot!(value);
+}

@@ -41,7 +41,7 @@ pub const KEYS: &[(&str, &str)] = &[
 pub const REACH_KEYS: &[(&str, &str)] = &[
     ("← ↑ ↓ →", "move the arrow's head (the tip's target)"),
     ("shift+arrows", "move the arrow's tail (b's target)"),
-    ("e", "errors on the arrow only / on every joint of the pose"),
+    ("e", "errors on the arrow / on every joint"),
     ("b", "logarithmic strobe on / off"),
     ("space", "pause / resume"),
     (".", "one iteration (pauses)"),

@@ -1,6 +1,8 @@
 //! The summary of a Figure 7 experiment, as text for people and JSON for
 //! scripts.
 
+use std::fmt::Write;
+
 use serde::Serialize;
 
 use crate::sim::experiment::Outcome;
@@ -90,34 +92,55 @@ impl Summary {
     /// The summary for people.
     pub fn to_text(&self) -> String {
         let total_goals = u64::from(self.reps) * u64::from(self.goals);
-        format!(
-            "{policy} on preset '{preset}' ({variant}): {reps} repetitions x {goals} goals, seed {seed}\n\
-             mean time per goal      {mean:8.1} ± {mci:.1} iterations (all goals)\n\
-             first {early_n:<4} goals        {early:8.1}\n\
-             steady state (goals {from}-{goals}) {steady:8.1} ± {sci:.1}   ({ratio:.2} x the random baseline of {rb})\n\
-             capped goals            {capped} of {total_goals} (cap {cap} iterations per goal)\n\
-             total iterations        {total} in {wall:.2} s on {threads} threads ({rate:.2} M iterations/s)\n",
-            policy = self.policy,
-            preset = self.preset,
-            variant = self.variant,
-            reps = self.reps,
-            goals = self.goals,
-            seed = self.seed,
-            mean = self.mean_iterations_per_goal,
-            mci = self.mean_ci95,
-            early_n = (self.goals / 10).max(1),
-            early = self.early_iterations_per_goal,
-            from = self.steady_from_goal,
-            steady = self.steady_iterations_per_goal,
-            sci = self.steady_ci95,
-            ratio = self.steady_over_random,
-            rb = self.random_baseline,
-            capped = self.capped_goals,
-            cap = self.cap,
-            total = self.total_iterations,
-            wall = self.wall_seconds,
-            threads = self.threads,
-            rate = self.iterations_per_second / 1e6,
-        )
+        let variant = if self.policy == "alvis" {
+            format!(" ({})", self.variant)
+        } else {
+            String::new()
+        };
+        let rows = [
+            (
+                "mean time per goal".to_string(),
+                format!(
+                    "{:.1} ± {:.1} iterations",
+                    self.mean_iterations_per_goal, self.mean_ci95
+                ),
+            ),
+            (
+                format!("first {} goals", (self.goals / 10).max(1)),
+                format!("{:.1}", self.early_iterations_per_goal),
+            ),
+            (
+                format!("steady state (goals {}-{})", self.steady_from_goal, self.goals),
+                format!(
+                    "{:.1} ± {:.1}, {:.2} x the random baseline of {}",
+                    self.steady_iterations_per_goal, self.steady_ci95, self.steady_over_random, self.random_baseline
+                ),
+            ),
+            (
+                "capped goals".to_string(),
+                format!(
+                    "{} of {total_goals} (cap {} iterations per goal)",
+                    self.capped_goals, self.cap
+                ),
+            ),
+            (
+                "total iterations".to_string(),
+                format!(
+                    "{} in {:.2} s on {} threads ({:.2} M iterations/s)",
+                    self.total_iterations,
+                    self.wall_seconds,
+                    self.threads,
+                    self.iterations_per_second / 1e6
+                ),
+            ),
+        ];
+        let mut text = format!(
+            "{} on preset '{}'{variant}: {} repetitions x {} goals, seed {}\n",
+            self.policy, self.preset, self.reps, self.goals, self.seed
+        );
+        for (label, value) in rows {
+            let _ = writeln!(text, "  {label:<30} {value}");
+        }
+        text
     }
 }

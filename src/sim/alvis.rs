@@ -52,6 +52,31 @@ pub struct AlvisParams {
     pub init_weight_scale: f64,
     /// Literal Figure 4, or the named deviation.
     pub variant: Variant,
+    /// Parts of ALVIS left out or replaced, to see which part does the work.
+    #[serde(default)]
+    pub ablation: Ablation,
+}
+
+/// Ablations: ALVIS with a part left out or replaced. All off is Figure 4.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Ablation {
+    /// No repeller term in the error: pure attractors.
+    #[serde(default)]
+    pub without_dont_bes: bool,
+    /// No attractor term in the error: pure inhibitory search.
+    #[serde(default)]
+    pub without_do_bes: bool,
+    /// The arm's exact Jacobian in place of the network's error channel.
+    #[serde(default)]
+    pub exact_jacobian: bool,
+}
+
+impl Ablation {
+    /// Whether anything is left out or replaced.
+    pub fn any(self) -> bool {
+        self.without_dont_bes || self.without_do_bes || self.exact_jacobian
+    }
 }
 
 /// What one ALVIS iteration did.
@@ -117,11 +142,29 @@ impl Alvis {
     }
 
     /// Step 3: e(xᵢ) = s⁺(w⁺ᵢ − xᵢ) + s⁻*(xᵢ − w⁻*ᵢ): pulled towards the do-be's
-    /// recorded success, pushed away from the winning don't-be.
-    pub fn error(&self, t: usize, winner: usize, x: &Config) -> Config {
+    /// recorded success, pushed away from the winning don't-be. An ablation
+    /// leaves out one term or both.
+    pub fn error(&self, t: usize, winner: usize, x: &Config, ablation: Ablation) -> Config {
         let attract = &self.do_be[t];
         let repel = &self.dont_bes(t)[winner];
-        (attract.w_out - x) * attract.strength + (x - repel.w_out) * repel.strength
+        let pull = || (attract.w_out - x) * attract.strength;
+        let push = || (x - repel.w_out) * repel.strength;
+        match (ablation.without_do_bes, ablation.without_dont_bes) {
+            (false, false) => pull() + push(),
+            (false, true) => pull(),
+            (true, false) => push(),
+            (true, true) => Config::zeros(),
+        }
+    }
+
+    /// Step 4's e(θ): the error run back through the network's error channel
+    /// or, as an ablation, through the arm's exact Jacobian.
+    pub fn joint_error(body: &Body<'_>, theta: &Angles, error: &Config, ablation: Ablation) -> Angles {
+        if ablation.exact_jacobian {
+            body.trunk.jacobian(theta).tr_mul(error)
+        } else {
+            body.net.input_gradient(&body.net.forward(theta), error)
+        }
     }
 
     /// Steps 2–6 once for goal `t`: compete, form the error, move the arm
@@ -136,8 +179,8 @@ impl Alvis {
         rng: &mut SimRng,
     ) -> Iteration {
         let winner = self.winner(t, &arm.x);
-        let error = self.error(t, winner, &arm.x);
-        let e_theta = body.net.input_gradient(&body.net.forward(&arm.theta), &error);
+        let error = self.error(t, winner, &arm.x, params.ablation);
+        let e_theta = Self::joint_error(body, &arm.theta, &error, params.ablation);
         let theta = body
             .trunk
             .clip(&(arm.theta + limited_step(&e_theta, params.k_r, params.q)));
@@ -197,6 +240,7 @@ mod tests {
             strength_cap: 5.0,
             init_weight_scale: 0.0,
             variant: Variant::Figure4Literal,
+            ablation: Ablation::default(),
         }
     }
 
@@ -244,9 +288,16 @@ mod tests {
         net.dont_be[1].w_out[0] = 1.0;
         let mut x = Config::zeros();
         x[0] = 2.0;
-        let e = net.error(0, 1, &x);
+        let e = net.error(0, 1, &x, Ablation::default());
         assert!((e[0] - 2.5).abs() < 1e-15);
         assert_eq!(e[1], 0.0);
+        // Ablations leave out a term: 2 (3 - 2) without don't-bes, 0.5 (2 - 1) without do-bes.
+        let pull_only = net.error(0, 1, &x, Ablation { without_dont_bes: true, ..Ablation::default() });
+        assert!((pull_only[0] - 2.0).abs() < 1e-15);
+        let push_only = net.error(0, 1, &x, Ablation { without_do_bes: true, ..Ablation::default() });
+        assert!((push_only[0] - 0.5).abs() < 1e-15);
+        let neither = Ablation { without_do_bes: true, without_dont_bes: true, exact_jacobian: false };
+        assert_eq!(net.error(0, 1, &x, neither), Config::zeros());
     }
 
     #[test]

@@ -240,6 +240,10 @@ fn whole(v: &str) -> Result<u64, String> {
     v.parse::<u64>().map_err(|_| format!("'{v}' is not a whole number"))
 }
 
+fn flag(v: &str) -> Result<bool, String> {
+    v.parse::<bool>().map_err(|_| format!("'{v}' is not true or false"))
+}
+
 fn small(v: &str) -> Result<u32, String> {
     v.parse::<u32>().map_err(|_| format!("'{v}' is not a whole number"))
 }
@@ -321,6 +325,9 @@ const OVERRIDES: &[(&str, Setter)] = &[
         };
         Ok(())
     }),
+    ("alvis.ablation.without_dont_bes", |p, v| put(&mut p.alvis.ablation.without_dont_bes, flag(v)?)),
+    ("alvis.ablation.without_do_bes", |p, v| put(&mut p.alvis.ablation.without_do_bes, flag(v)?)),
+    ("alvis.ablation.exact_jacobian", |p, v| put(&mut p.alvis.ablation.exact_jacobian, flag(v)?)),
     ("alvis.variant", |p, v| {
         p.alvis.variant = match v {
             "Figure4Literal" | "figure4-literal" => Variant::Figure4Literal,

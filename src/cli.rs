@@ -92,6 +92,8 @@ pub struct SetupArgs {
 
 /// The headless front end.
 #[derive(Debug, Args)]
+// Each bool is an independent command-line flag.
+#[allow(clippy::struct_excessive_bools)]
 pub struct HeadlessArgs {
     /// Run without a terminal: the Figure 7 experiment, or one run with --steps.
     #[arg(long)]
@@ -105,10 +107,14 @@ pub struct HeadlessArgs {
     /// Worker threads (default: all cores).
     #[arg(long, global = true, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
     pub threads: Option<u32>,
-    /// Print the summary as one JSON object.
+    /// Print the summary as one JSON object (with --compare: an array).
     #[arg(long)]
     pub json: bool,
-    /// Write the time-per-goal curve (goal, mean, 95% band) as CSV.
+    /// Run the random baseline, ALVIS and each ablation on the same seeds and
+    /// print a table (--out FILE.md or FILE.csv writes it; --plot draws all).
+    #[arg(long)]
+    pub compare: bool,
+    /// Write the time-per-goal curve (goal, mean, 95% band) as CSV; with --compare, the table (.md or .csv).
     #[arg(long, value_name = "FILE.csv")]
     pub out: Option<PathBuf>,
     /// Draw Figure 7 (with the random baseline run on the same seeds) as SVG.

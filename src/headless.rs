@@ -12,7 +12,7 @@ use crate::app::state::App;
 use crate::app::view::{ReachView, View, push_trail};
 use crate::cli::{HeadlessArgs, SnapshotArgs};
 use crate::error::Result;
-use crate::report::{csv, summary::Summary, svg, sweep};
+use crate::report::{compare as comparison, csv, summary::Summary, svg, sweep};
 use crate::setup::Setup;
 use crate::sim::experiment::{self, Outcome, Plan};
 use crate::sim::fk_train::{self, TrainConfig};
@@ -264,6 +264,56 @@ pub fn reach(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
             o.worst_error,
             summary.tolerance,
         );
+    }
+    Ok(())
+}
+
+/// `--headless --compare`: every contender on the same plan, as a table.
+pub fn compare(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
+    let plan = Plan {
+        reps: args.reps,
+        goals: args.goals,
+        seed: setup.preset.seed,
+        threads: threads(args.threads),
+    };
+    let progress = bar(comparison::CONTENDERS.len() as u64, "comparing");
+    let rows = comparison::run(&setup.preset, &setup.net, plan, &mut |name| {
+        progress.set_message(name.to_string());
+        progress.inc(1);
+    });
+    progress.finish_and_clear();
+    let table = comparison::markdown(&rows);
+    if let Some(path) = &args.out {
+        let is_markdown = path.extension().is_some_and(|e| e == "md");
+        let text = if is_markdown {
+            table.clone()
+        } else {
+            comparison::csv(&rows)
+        };
+        atomic::write(path, text.as_bytes())?;
+    }
+    if let Some(path) = &args.plot {
+        let binned: Vec<_> = rows.iter().map(|r| r.outcome.binned(10)).collect();
+        let series: Vec<svg::Series<'_>> = rows
+            .iter()
+            .zip(&binned)
+            .map(|(r, points)| svg::Series { label: r.name, points })
+            .collect();
+        let title = format!("Average time per goal over {} runs: ALVIS and its ablations", plan.reps);
+        atomic::write(path, svg::figure7(&title, plan.goals, &series, &[]).as_bytes())?;
+    }
+    if args.json {
+        let summaries: Vec<&Summary> = rows.iter().map(|r| &r.summary).collect();
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&summaries).expect("summaries always serialise")
+        );
+    } else {
+        println!(
+            "{} repetitions x {} goals, seed {}, preset '{}'\n",
+            plan.reps, plan.goals, plan.seed, setup.preset.name
+        );
+        print!("{table}");
     }
     Ok(())
 }

@@ -20,6 +20,7 @@ fn run(cli: &Cli) -> Result<()> {
             RunMode::Alvis if cli.headless.steps.is_some() || cli.headless.render => {
                 headless::steps(&setup, &cli.headless, &cli.snapshot)
             }
+            RunMode::Alvis if cli.headless.compare => headless::compare(&setup, &cli.headless),
             RunMode::Alvis => headless::experiment(&setup, &cli.headless),
         },
         None => explorer::run(setup, &cli.snapshot),

@@ -301,3 +301,28 @@ fn damaged_snapshots_stop_the_binary_cleanly() {
     );
     assert!(edited.status.success(), "{}", stderr(&edited));
 }
+
+#[test]
+fn compare_writes_its_table_and_plot() {
+    let dir = temp_dir("compare");
+    let args = [
+        "--headless",
+        "--compare",
+        "--reps",
+        "2",
+        "--goals",
+        "10",
+        "--set",
+        "max_iterations_per_goal=500",
+    ];
+    let out = alvis(&[&args[..], &["--out", "t.md", "--plot", "t.svg"]].concat(), &dir);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let table = fs::read_to_string(dir.join("t.md")).unwrap();
+    assert!(table.starts_with("| run |") && table.contains("ALVIS without do-bes"));
+    assert_eq!(stdout(&out).matches("| ALVIS").count(), 5);
+    let svg = fs::read_to_string(dir.join("t.svg")).unwrap();
+    assert_eq!(svg.matches("<polyline").count(), 6);
+    let csv = alvis(&[&args[..], &["--out", "t.csv"]].concat(), &dir);
+    assert!(csv.status.success());
+    assert!(fs::read_to_string(dir.join("t.csv")).unwrap().starts_with("run,mean,"));
+}

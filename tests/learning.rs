@@ -131,3 +131,109 @@ fn position_units_can_come_from_the_network() {
     run.run_goals(5);
     assert_eq!(run.arm.x, net.forward(&run.arm.theta).output);
 }
+
+/// Ablations, each by its defining behaviour.
+mod ablations {
+    use super::common;
+    use alvis_tui::sim::alvis::{Ablation, Alvis};
+    use alvis_tui::sim::robot::Config;
+    use alvis_tui::sim::run::{Run, body};
+
+    fn strong_units(run: &mut Run) {
+        let t = run.goal as usize;
+        run.alvis.do_be[t].strength = 2.0;
+        run.alvis.do_be[t].w_out = Config::repeat(0.3);
+        for i in 0..4 {
+            run.alvis.dont_be[t * 4 + i].strength = 3.0;
+        }
+    }
+
+    #[test]
+    fn without_dont_bes_no_repeller_enters_the_error() {
+        let mut run = common::run("paper");
+        strong_units(&mut run);
+        let t = run.goal as usize;
+        let winner = run.winner();
+        let ablation = Ablation {
+            without_dont_bes: true,
+            ..Ablation::default()
+        };
+        let e = run.alvis.error(t, winner, &run.arm.x, ablation);
+        let pull = (run.alvis.do_be[t].w_out - run.arm.x) * 2.0;
+        assert_eq!(e, pull);
+        // With every strength at zero nothing moves: pure attractors cannot search.
+        let mut frozen = common::run("paper");
+        frozen.preset.alvis.ablation = ablation;
+        let start = frozen.arm.clone();
+        for _ in 0..500 {
+            frozen.step();
+        }
+        assert!(frozen.history.is_empty() && frozen.arm == start);
+    }
+
+    #[test]
+    fn without_do_bes_no_attractor_enters_the_error() {
+        let mut run = common::run("paper");
+        strong_units(&mut run);
+        let t = run.goal as usize;
+        let winner = run.winner();
+        let e = run.alvis.error(
+            t,
+            winner,
+            &run.arm.x,
+            Ablation {
+                without_do_bes: true,
+                ..Ablation::default()
+            },
+        );
+        let push = (run.arm.x - run.alvis.dont_bes(t)[winner].w_out) * 3.0;
+        assert_eq!(e, push);
+    }
+
+    #[test]
+    fn the_exact_jacobian_replaces_the_error_channel() {
+        let run = common::run("paper");
+        let body = body(&run.preset, &run.net);
+        let e = Config::from_fn(|i, _| 0.1 * i as f64 - 0.5);
+        let exact = Alvis::joint_error(
+            &body,
+            &run.arm.theta,
+            &e,
+            Ablation {
+                exact_jacobian: true,
+                ..Ablation::default()
+            },
+        );
+        assert_eq!(exact, run.preset.robot.jacobian(&run.arm.theta).tr_mul(&e));
+        let learned = Alvis::joint_error(&body, &run.arm.theta, &e, Ablation::default());
+        assert_eq!(learned, run.net.input_gradient(&run.net.forward(&run.arm.theta), &e));
+        // The trained network's error channel points the same way as the arm's own.
+        assert!(exact.dot(&learned) > 0.9 * exact.norm() * learned.norm());
+    }
+
+    #[test]
+    fn the_comparison_finds_alvis_faster_than_random() {
+        use alvis_tui::report::compare;
+        use alvis_tui::sim::experiment::Plan;
+        let (mut preset, net) = common::preset("paper");
+        // A short bound keeps the frozen ablation from dominating the test's time.
+        preset.max_iterations_per_goal = 2_000;
+        let rows = compare::run(
+            &preset,
+            &net,
+            Plan {
+                reps: 12,
+                goals: 120,
+                seed: 1,
+                threads: 2,
+            },
+            &mut |_| {},
+        );
+        let get = |name: &str| &rows.iter().find(|r| r.name == name).unwrap().summary;
+        let (diff, _, differs) = compare::difference(get("random joint changes"), get("ALVIS"));
+        assert!(diff > 0.0 && differs, "random minus ALVIS: {diff}");
+        assert!(get("ALVIS without don't-bes").capped_goals > 1_000);
+        let table = compare::markdown(&rows);
+        assert_eq!(table.lines().count(), 2 + compare::CONTENDERS.len());
+    }
+}

@@ -292,11 +292,31 @@ mod tests {
         assert!((e[0] - 2.5).abs() < 1e-15);
         assert_eq!(e[1], 0.0);
         // Ablations leave out a term: 2 (3 - 2) without don't-bes, 0.5 (2 - 1) without do-bes.
-        let pull_only = net.error(0, 1, &x, Ablation { without_dont_bes: true, ..Ablation::default() });
+        let pull_only = net.error(
+            0,
+            1,
+            &x,
+            Ablation {
+                without_dont_bes: true,
+                ..Ablation::default()
+            },
+        );
         assert!((pull_only[0] - 2.0).abs() < 1e-15);
-        let push_only = net.error(0, 1, &x, Ablation { without_do_bes: true, ..Ablation::default() });
+        let push_only = net.error(
+            0,
+            1,
+            &x,
+            Ablation {
+                without_do_bes: true,
+                ..Ablation::default()
+            },
+        );
         assert!((push_only[0] - 0.5).abs() < 1e-15);
-        let neither = Ablation { without_do_bes: true, without_dont_bes: true, exact_jacobian: false };
+        let neither = Ablation {
+            without_do_bes: true,
+            without_dont_bes: true,
+            exact_jacobian: false,
+        };
         assert_eq!(net.error(0, 1, &x, neither), Config::zeros());
     }
 

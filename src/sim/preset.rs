@@ -325,9 +325,15 @@ const OVERRIDES: &[(&str, Setter)] = &[
         };
         Ok(())
     }),
-    ("alvis.ablation.without_dont_bes", |p, v| put(&mut p.alvis.ablation.without_dont_bes, flag(v)?)),
-    ("alvis.ablation.without_do_bes", |p, v| put(&mut p.alvis.ablation.without_do_bes, flag(v)?)),
-    ("alvis.ablation.exact_jacobian", |p, v| put(&mut p.alvis.ablation.exact_jacobian, flag(v)?)),
+    ("alvis.ablation.without_dont_bes", |p, v| {
+        put(&mut p.alvis.ablation.without_dont_bes, flag(v)?)
+    }),
+    ("alvis.ablation.without_do_bes", |p, v| {
+        put(&mut p.alvis.ablation.without_do_bes, flag(v)?)
+    }),
+    ("alvis.ablation.exact_jacobian", |p, v| {
+        put(&mut p.alvis.ablation.exact_jacobian, flag(v)?)
+    }),
     ("alvis.variant", |p, v| {
         p.alvis.variant = match v {
             "Figure4Literal" | "figure4-literal" => Variant::Figure4Literal,

@@ -1,0 +1,160 @@
+//! The comparison run: the random baseline, ALVIS and each ablation on the
+//! same seeds, so that "which part of ALVIS does the work?" has an answer
+//! with confidence intervals.
+
+use std::fmt::Write;
+
+use super::summary::Summary;
+use crate::sim::arm::PositionSource;
+use crate::sim::experiment::{self, Outcome, Plan};
+use crate::sim::fk_net::FkNet;
+use crate::sim::policy::Policy;
+use crate::sim::preset::Preset;
+
+type Change = fn(&mut Preset);
+
+/// What is compared, each a change to the base preset.
+pub const CONTENDERS: &[(&str, Change)] = &[
+    ("random joint changes", |p| p.policy = Policy::Random),
+    ("ALVIS", |p| p.policy = Policy::Alvis),
+    ("ALVIS without don't-bes", |p| {
+        p.policy = Policy::Alvis;
+        p.alvis.ablation.without_dont_bes = true;
+    }),
+    ("ALVIS without do-bes", |p| {
+        p.policy = Policy::Alvis;
+        p.alvis.ablation.without_do_bes = true;
+    }),
+    ("ALVIS with the exact Jacobian", |p| {
+        p.policy = Policy::Alvis;
+        p.alvis.ablation.exact_jacobian = true;
+    }),
+    ("ALVIS with X from the network", |p| {
+        p.policy = Policy::Alvis;
+        p.position_source = PositionSource::Network;
+    }),
+];
+
+/// One contender's result.
+pub struct Row {
+    /// Its name.
+    pub name: &'static str,
+    /// Its summary.
+    pub summary: Summary,
+    /// Its curve, for the plot.
+    pub outcome: Outcome,
+}
+
+/// Run every contender on the same plan. `on_start` hears each name first.
+pub fn run(base: &Preset, net: &FkNet, plan: Plan, on_start: &mut dyn FnMut(&str)) -> Vec<Row> {
+    CONTENDERS
+        .iter()
+        .map(|(name, change)| {
+            on_start(name);
+            let mut preset = base.clone();
+            change(&mut preset);
+            let outcome = experiment::run(&preset, net, plan, &mut |_, _| {});
+            Row {
+                name,
+                summary: Summary::new(&preset, &outcome),
+                outcome,
+            }
+        })
+        .collect()
+}
+
+/// A difference of steady-state means with its 95% half-width, and whether
+/// the interval excludes zero.
+pub fn difference(a: &Summary, b: &Summary) -> (f64, f64, bool) {
+    let diff = a.steady_iterations_per_goal - b.steady_iterations_per_goal;
+    let ci = a.steady_ci95.hypot(b.steady_ci95);
+    (diff, ci, diff.abs() > ci)
+}
+
+fn reference(rows: &[Row]) -> &Summary {
+    &rows
+        .iter()
+        .find(|r| r.name == "ALVIS")
+        .expect("ALVIS is always compared")
+        .summary
+}
+
+/// The table as Markdown.
+pub fn markdown(rows: &[Row]) -> String {
+    let alvis = reference(rows);
+    let mut out = String::from(
+        "| run | mean per goal | steady state | steady vs ALVIS | capped goals | iterations/s |\n|---|---|---|---|---|---|\n",
+    );
+    for row in rows {
+        let s = &row.summary;
+        let versus = if row.name == "ALVIS" {
+            "(reference)".to_string()
+        } else {
+            let (diff, ci, differs) = difference(s, alvis);
+            format!(
+                "{diff:+.1} ± {ci:.1} ({})",
+                if differs { "differs" } else { "no difference shown" }
+            )
+        };
+        let _ = writeln!(
+            out,
+            "| {} | {:.1} ± {:.1} | {:.1} ± {:.1} | {versus} | {} | {:.2} M |",
+            row.name,
+            s.mean_iterations_per_goal,
+            s.mean_ci95,
+            s.steady_iterations_per_goal,
+            s.steady_ci95,
+            s.capped_goals,
+            s.iterations_per_second / 1e6
+        );
+    }
+    out
+}
+
+/// The table as CSV.
+pub fn csv(rows: &[Row]) -> String {
+    let alvis = reference(rows);
+    let mut out = String::from(
+        "run,mean,mean_ci95,steady,steady_ci95,steady_minus_alvis,difference_ci95,differs,capped_goals,iterations_per_second\n",
+    );
+    for row in rows {
+        let s = &row.summary;
+        let (diff, ci, differs) = difference(s, alvis);
+        let _ = writeln!(
+            out,
+            "{},{:.3},{:.3},{:.3},{:.3},{diff:.3},{ci:.3},{differs},{},{:.0}",
+            row.name,
+            s.mean_iterations_per_goal,
+            s.mean_ci95,
+            s.steady_iterations_per_goal,
+            s.steady_ci95,
+            s.capped_goals,
+            s.iterations_per_second
+        );
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_contender_changes_the_preset_differently() {
+        let (base, _) = Preset::load("paper").unwrap();
+        let variants: Vec<Preset> = CONTENDERS
+            .iter()
+            .map(|(_, change)| {
+                let mut p = base.clone();
+                change(&mut p);
+                p
+            })
+            .collect();
+        for (i, a) in variants.iter().enumerate() {
+            for b in &variants[i + 1..] {
+                assert_ne!(a, b);
+            }
+        }
+        assert_eq!(variants[1], base, "plain ALVIS is the preset itself");
+    }
+}

@@ -5,10 +5,11 @@
 use std::sync::mpsc::{self, Receiver, Sender, TryRecvError};
 use std::time::{Duration, Instant};
 
-use crossterm::event::{self, Event, KeyEventKind};
+use crossterm::event::{self, DisableMouseCapture, EnableMouseCapture, Event, KeyEventKind, MouseButton, MouseEventKind};
+use ratatui::layout::Rect;
 use ratatui::DefaultTerminal;
 
-use crate::app::state::App;
+use crate::app::state::{App, Pointer};
 use crate::app::view::Speed;
 use crate::app::worker::{Command, Options, Update, Worker};
 use crate::cli::SnapshotArgs;
@@ -48,7 +49,10 @@ pub fn run(setup: Setup, snapshots: &SnapshotArgs) -> Result<()> {
         .spawn(move || worker.serve(&command_rx, &update_tx))?;
     let mut terminal = ratatui::try_init()?;
     exit_on_panic();
+    // Mouse reports let the target arrow be dragged in reaching mode.
+    let _ = crossterm::execute!(std::io::stdout(), EnableMouseCapture);
     let result = event_loop(&mut terminal, &commands, &updates);
+    let _ = crossterm::execute!(std::io::stdout(), DisableMouseCapture);
     ratatui::restore();
     let _ = commands.send(Command::Quit);
     drop(commands);
@@ -62,6 +66,7 @@ pub fn run(setup: Setup, snapshots: &SnapshotArgs) -> Result<()> {
 fn exit_on_panic() {
     let previous = std::panic::take_hook();
     std::panic::set_hook(Box::new(move |info| {
+        let _ = crossterm::execute!(std::io::stdout(), DisableMouseCapture);
         previous(info);
         std::process::exit(101);
     }));
@@ -92,6 +97,21 @@ fn event_loop(terminal: &mut DefaultTerminal, commands: &Sender<Command>, update
                 Event::Key(key) if key.kind != KeyEventKind::Release => {
                     if let Some(command) = app.on_key(key) {
                         // A worker that is gone shows up as a disconnected update channel.
+                        let _ = commands.send(command);
+                    }
+                    dirty = true;
+                }
+                Event::Mouse(mouse) => {
+                    let pointer = match mouse.kind {
+                        MouseEventKind::Down(MouseButton::Left) => Pointer::Press,
+                        MouseEventKind::Drag(MouseButton::Left) => Pointer::Drag,
+                        MouseEventKind::Up(MouseButton::Left) => Pointer::Release,
+                        _ => continue,
+                    };
+                    let size = terminal.size()?;
+                    let screen = Rect::new(0, 0, size.width, size.height);
+                    let at = app.view.as_ref().and_then(|v| ui::reach::world_at(screen, v, mouse.column, mouse.row));
+                    if let Some(command) = app.on_pointer(pointer, at) {
                         let _ = commands.send(command);
                     }
                     dirty = true;

@@ -146,3 +146,45 @@ fn headless_json_for_figure2() {
     assert_eq!(value["converged"], true);
     insta::assert_json_snapshot!(value);
 }
+
+#[test]
+fn the_mouse_picks_the_nearer_end_and_drags_it() {
+    use alvis_tui::app::state::Pointer;
+    let mut w = worker();
+    let mut app = App::new(false);
+    app.view = Some(w.view());
+    let reach = app.view.as_ref().unwrap().reach.clone().unwrap();
+    let near_tail = (reach.tail.0 + 0.01, reach.tail.1);
+    let press = app.on_pointer(Pointer::Press, Some(near_tail)).unwrap();
+    assert_eq!(press, Command::PlaceArrow { tail: true, at: near_tail });
+    w.handle(press);
+    let drag = app.on_pointer(Pointer::Drag, Some((0.1, 0.2))).unwrap();
+    w.handle(drag);
+    assert_eq!(w.view().reach.unwrap().tail, (0.1, 0.2));
+    assert_eq!(w.view().reach.unwrap().head, reach.head);
+    assert_eq!(app.on_pointer(Pointer::Release, None), None);
+    assert_eq!(app.on_pointer(Pointer::Drag, Some((0.3, 0.3))), None, "no drag after release");
+    assert_eq!(app.on_pointer(Pointer::Press, None), None, "outside the arm pane");
+    // In ALVIS mode the mouse does nothing.
+    w.handle(Command::ToggleMode);
+    app.view = Some(w.view());
+    assert_eq!(app.on_pointer(Pointer::Press, Some((0.0, 0.0))), None);
+}
+
+#[test]
+fn screen_cells_map_onto_the_arm_pane() {
+    use alvis_tui::ui::reach::world_at;
+    use ratatui::layout::Rect;
+    let w = worker();
+    let view = w.view();
+    let screen = Rect::new(0, 0, 100, 30);
+    // The borders and the info pane are not the arm pane.
+    assert_eq!(world_at(screen, &view, 0, 0), None);
+    assert_eq!(world_at(screen, &view, 90, 5), None);
+    let left = world_at(screen, &view, 1, 10).unwrap();
+    let right = world_at(screen, &view, 60, 10).unwrap();
+    let up = world_at(screen, &view, 30, 1).unwrap();
+    let down = world_at(screen, &view, 30, 18).unwrap();
+    assert!(left.0 < right.0 && (left.1 - right.1).abs() < 1e-12);
+    assert!(up.1 > down.1 && (up.0 - down.0).abs() < 1e-12);
+}

@@ -8,7 +8,7 @@ use super::worker::Command;
 
 /// What a key asks for: a command for the simulation worker, or something
 /// the explorer does itself.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Action {
     /// Forward to the worker.
     Worker(Command),

@@ -25,6 +25,19 @@ pub struct App {
     pub quit: bool,
     /// Colours on (off under `NO_COLOR`).
     pub color: bool,
+    /// While the mouse drags an end of the target arrow: the tail or not.
+    pub dragging: Option<bool>,
+}
+
+/// What the mouse did, in reaching mode.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Pointer {
+    /// The left button went down.
+    Press,
+    /// The mouse moved with the left button down.
+    Drag,
+    /// The left button came up.
+    Release,
 }
 
 impl App {
@@ -37,6 +50,28 @@ impl App {
             message: None,
             quit: false,
             color,
+            dragging: None,
+        }
+    }
+
+    /// A mouse event over the screen, with the point of the plane under it
+    /// when it is inside the arm pane. In reaching mode a press picks the
+    /// nearer end of the target arrow and puts it there; a drag moves it.
+    pub fn on_pointer(&mut self, pointer: Pointer, at: Option<(f64, f64)>) -> Option<Command> {
+        let reach = self.view.as_ref()?.reach.as_ref()?;
+        match (pointer, at) {
+            (Pointer::Press, Some(p)) => {
+                let dist = |q: (f64, f64)| (q.0 - p.0).hypot(q.1 - p.1);
+                let tail = dist(reach.tail) < dist(reach.head);
+                self.dragging = Some(tail);
+                Some(Command::PlaceArrow { tail, at: p })
+            }
+            (Pointer::Drag, Some(p)) => self.dragging.map(|tail| Command::PlaceArrow { tail, at: p }),
+            (Pointer::Release, _) => {
+                self.dragging = None;
+                None
+            }
+            (_, None) => None,
         }
     }
 

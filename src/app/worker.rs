@@ -17,7 +17,7 @@ use crate::sim::run::{Event, Run};
 use crate::sim::snapshot;
 
 /// What the UI asks of the worker.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Command {
     /// Pause if running, run if paused.
     TogglePause,
@@ -49,6 +49,14 @@ pub enum Command {
         dx: i8,
         /// Steps up (negative: down).
         dy: i8,
+    },
+    /// Reaching: put one end of the target arrow at a point (a mouse press
+    /// or drag).
+    PlaceArrow {
+        /// The tail rather than the head.
+        tail: bool,
+        /// Where.
+        at: (f64, f64),
     },
     /// Reaching: errors on the arrow only, or on every joint of the pose.
     ToggleErrors,
@@ -312,7 +320,17 @@ impl Worker {
                 };
                 Some((format!("mode: {mode}"), Tone::Info))
             }
-            Command::MoveArrow { tail, dx, dy } => self.move_arrow(tail, dx, dy),
+            Command::MoveArrow { tail, dx, dy } => {
+                let step = (f64::from(dx) * ARROW_STEP, f64::from(dy) * ARROW_STEP);
+                self.shift_arrow(tail, |p| (p.0 + step.0, p.1 + step.1))
+            }
+            Command::PlaceArrow { tail, at } => {
+                if at.0.is_finite() && at.1.is_finite() {
+                    self.shift_arrow(tail, |_| at)
+                } else {
+                    None
+                }
+            }
             Command::ToggleErrors => Some(self.toggle_errors()),
             Command::ToggleStrobe => {
                 self.strobe = !self.strobe;
@@ -322,13 +340,13 @@ impl Worker {
         }
     }
 
-    fn move_arrow(&mut self, tail: bool, dx: i8, dy: i8) -> Option<(String, Tone)> {
+    /// Move one end of the arrow to `to(end)`; the target becomes an arrow.
+    fn shift_arrow(&mut self, tail: bool, to: impl Fn((f64, f64)) -> (f64, f64)) -> Option<(String, Tone)> {
         let body = body(&self.run.preset, &self.run.net);
         let reacher = self.reach.as_mut()?;
         let (mut head, mut tail_point) = reacher.settings.arrow(body.trunk);
         let end = if tail { &mut tail_point } else { &mut head };
-        end.0 += f64::from(dx) * ARROW_STEP;
-        end.1 += f64::from(dy) * ARROW_STEP;
+        *end = to(*end);
         let was = reacher.settings.errors;
         reacher.retarget(&body, Target::Arrow { head, tail: tail_point }, Errors::Arrow);
         (was == Errors::AllJoints).then(|| ("a moved arrow has no pose: errors on the arrow only".into(), Tone::Info))

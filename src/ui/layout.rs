@@ -15,7 +15,7 @@
 //! Below [`MIN_SIZE`] the screen says it is too small instead.
 
 use ratatui::Frame;
-use ratatui::layout::{Constraint, Layout};
+use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::Line;
 use ratatui::widgets::Paragraph;
 
@@ -25,6 +25,16 @@ use crate::app::state::App;
 
 /// The smallest usable terminal.
 pub const MIN_SIZE: (u16, u16) = (60, 18);
+
+/// The panes' area and the three bottom lines (status, message, keys).
+pub fn split(area: Rect) -> [Rect; 4] {
+    area.layout(&Layout::vertical([
+        Constraint::Min(8),
+        Constraint::Length(1),
+        Constraint::Length(1),
+        Constraint::Length(1),
+    ]))
+}
 
 /// Draw the whole screen for `app`.
 pub fn render(frame: &mut Frame<'_>, app: &App) {
@@ -38,12 +48,7 @@ pub fn render(frame: &mut Frame<'_>, app: &App) {
         frame.render_widget(Paragraph::new(Line::from(" starting the simulation…")), area);
         return;
     };
-    let [screen, status_area, message, footer] = area.layout(&Layout::vertical([
-        Constraint::Min(8),
-        Constraint::Length(1),
-        Constraint::Length(1),
-        Constraint::Length(1),
-    ]));
+    let [screen, status_area, message, footer] = split(area);
     if let Some(reach_view) = &view.reach {
         reach::render(frame, screen, view, reach_view, theme);
     } else {

@@ -5,9 +5,11 @@
 use std::sync::mpsc::{self, Receiver, Sender, TryRecvError};
 use std::time::{Duration, Instant};
 
-use crossterm::event::{self, DisableMouseCapture, EnableMouseCapture, Event, KeyEventKind, MouseButton, MouseEventKind};
-use ratatui::layout::Rect;
+use crossterm::event::{
+    self, DisableMouseCapture, EnableMouseCapture, Event, KeyEventKind, MouseButton, MouseEventKind,
+};
 use ratatui::DefaultTerminal;
+use ratatui::layout::Rect;
 
 use crate::app::state::{App, Pointer};
 use crate::app::view::Speed;
@@ -110,7 +112,10 @@ fn event_loop(terminal: &mut DefaultTerminal, commands: &Sender<Command>, update
                     };
                     let size = terminal.size()?;
                     let screen = Rect::new(0, 0, size.width, size.height);
-                    let at = app.view.as_ref().and_then(|v| ui::reach::world_at(screen, v, mouse.column, mouse.row));
+                    let at = app
+                        .view
+                        .as_ref()
+                        .and_then(|v| ui::reach::world_at(screen, v, mouse.column, mouse.row));
                     if let Some(command) = app.on_pointer(pointer, at) {
                         let _ = commands.send(command);
                     }

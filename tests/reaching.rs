@@ -156,14 +156,24 @@ fn the_mouse_picks_the_nearer_end_and_drags_it() {
     let reach = app.view.as_ref().unwrap().reach.clone().unwrap();
     let near_tail = (reach.tail.0 + 0.01, reach.tail.1);
     let press = app.on_pointer(Pointer::Press, Some(near_tail)).unwrap();
-    assert_eq!(press, Command::PlaceArrow { tail: true, at: near_tail });
+    assert_eq!(
+        press,
+        Command::PlaceArrow {
+            tail: true,
+            at: near_tail
+        }
+    );
     w.handle(press);
     let drag = app.on_pointer(Pointer::Drag, Some((0.1, 0.2))).unwrap();
     w.handle(drag);
     assert_eq!(w.view().reach.unwrap().tail, (0.1, 0.2));
     assert_eq!(w.view().reach.unwrap().head, reach.head);
     assert_eq!(app.on_pointer(Pointer::Release, None), None);
-    assert_eq!(app.on_pointer(Pointer::Drag, Some((0.3, 0.3))), None, "no drag after release");
+    assert_eq!(
+        app.on_pointer(Pointer::Drag, Some((0.3, 0.3))),
+        None,
+        "no drag after release"
+    );
     assert_eq!(app.on_pointer(Pointer::Press, None), None, "outside the arm pane");
     // In ALVIS mode the mouse does nothing.
     w.handle(Command::ToggleMode);

@@ -19,8 +19,14 @@ use crate::sim::reaching::Errors;
 /// The arm, info and chart panes of the reaching screen in `area`.
 fn panes(area: Rect) -> [Rect; 3] {
     let chart_height = (area.height / 4).clamp(5, 12);
-    let [top, chart] = area.layout(&Layout::vertical([Constraint::Min(6), Constraint::Length(chart_height)]));
-    let [arm_area, info_area] = top.layout(&Layout::horizontal([Constraint::Percentage(66), Constraint::Percentage(34)]));
+    let [top, chart] = area.layout(&Layout::vertical([
+        Constraint::Min(6),
+        Constraint::Length(chart_height),
+    ]));
+    let [arm_area, info_area] = top.layout(&Layout::horizontal([
+        Constraint::Percentage(66),
+        Constraint::Percentage(34),
+    ]));
     [arm_area, info_area, chart]
 }
 

@@ -110,9 +110,11 @@ pub struct HeadlessArgs {
     /// Print the summary as one JSON object (with --compare: an array).
     #[arg(long)]
     pub json: bool,
-    /// Run the random baseline, ALVIS and each ablation on the same seeds and
-    /// print a table (--out FILE.md or FILE.csv writes it; --plot draws all).
-    #[arg(long)]
+    /// Headless: the random baseline, ALVIS and each ablation on the same
+    /// seeds as a table (--out FILE.md or FILE.csv writes it; --plot draws
+    /// all). Explorer: ALVIS and the random baseline side by side on the same
+    /// goals.
+    #[arg(long, conflicts_with = "load")]
     pub compare: bool,
     /// Write the time-per-goal curve (goal, mean, 95% band) as CSV; with --compare, the table (.md or .csv).
     #[arg(long, value_name = "FILE.csv")]

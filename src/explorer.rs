@@ -17,6 +17,8 @@ use crate::app::worker::{Command, Options, Update, Worker};
 use crate::cli::SnapshotArgs;
 use crate::error::{Error, Result};
 use crate::setup::Setup;
+use crate::sim::policy::Policy;
+use crate::sim::preset::RunMode;
 use crate::sim::run::Run;
 use crate::sim::snapshot;
 use crate::ui;
@@ -28,37 +30,78 @@ pub fn colors_wanted() -> bool {
     std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty())
 }
 
-/// Open the explorer on `setup` (or on `--load`'s snapshot) until the user quits.
-pub fn run(setup: Setup, snapshots: &SnapshotArgs) -> Result<()> {
-    // Load before touching the terminal, so a bad file is an ordinary error line.
-    let run = match &snapshots.load {
-        Some(path) => snapshot::load(path, snapshots.allow_edited)?,
-        None => Run::new(setup.preset, setup.net),
-    };
-    let worker = Worker::new(
-        run,
-        Options {
-            snapshot_dir: snapshots.snapshot_dir.clone(),
-            paused: snapshots.load.is_some(),
-            speed: Speed::PerSecond(100),
-            allow_edited: snapshots.allow_edited,
-        },
-    );
+/// A simulation thread and its two channels.
+struct Link {
+    commands: Sender<Command>,
+    updates: Receiver<Update>,
+    handle: std::thread::JoinHandle<()>,
+}
+
+fn spawn(run: Run, options: Options) -> Result<Link> {
+    let worker = Worker::new(run, options);
     let (commands, command_rx) = mpsc::channel();
     let (update_tx, updates) = mpsc::channel();
     let handle = std::thread::Builder::new()
         .name("alvis-sim".into())
         .spawn(move || worker.serve(&command_rx, &update_tx))?;
+    Ok(Link {
+        commands,
+        updates,
+        handle,
+    })
+}
+
+/// The runs to show: `--load`'s snapshot, a fresh run of the preset, or, side
+/// by side, ALVIS and the random baseline posed the same goals.
+fn runs(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) -> Result<Vec<Run>> {
+    if side_by_side {
+        return Ok([Policy::Alvis, Policy::Random]
+            .into_iter()
+            .map(|policy| {
+                let mut preset = setup.preset.clone();
+                preset.policy = policy;
+                preset.mode = RunMode::Alvis;
+                Run::paired(preset, setup.net.clone())
+            })
+            .collect());
+    }
+    Ok(vec![match &snapshots.load {
+        Some(path) => snapshot::load(path, snapshots.allow_edited)?,
+        None => Run::new(setup.preset, setup.net),
+    }])
+}
+
+/// Open the explorer on `setup` (or on `--load`'s snapshot; or, with
+/// `side_by_side`, ALVIS and the random baseline) until the user quits.
+pub fn run(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) -> Result<()> {
+    // Load before touching the terminal, so a bad file is an ordinary error line.
+    let runs = runs(setup, snapshots, side_by_side)?;
+    let options = Options {
+        snapshot_dir: snapshots.snapshot_dir.clone(),
+        paused: snapshots.load.is_some(),
+        speed: Speed::PerSecond(100),
+        allow_edited: snapshots.allow_edited,
+    };
+    let links = runs
+        .into_iter()
+        .map(|run| spawn(run, options.clone()))
+        .collect::<Result<Vec<_>>>()?;
     let mut terminal = ratatui::try_init()?;
     exit_on_panic();
     // Mouse reports let the target arrow be dragged in reaching mode.
     let _ = crossterm::execute!(std::io::stdout(), EnableMouseCapture);
-    let result = event_loop(&mut terminal, &commands, &updates);
+    let mut app = App::new(colors_wanted());
+    app.side_by_side = side_by_side;
+    let result = event_loop(&mut terminal, &mut app, &links);
     let _ = crossterm::execute!(std::io::stdout(), DisableMouseCapture);
     ratatui::restore();
-    let _ = commands.send(Command::Quit);
-    drop(commands);
-    handle.join().map_err(|_| Error::Worker("stopped by a panic".into()))?;
+    for link in links {
+        let _ = link.commands.send(Command::Quit);
+        drop(link.commands);
+        link.handle
+            .join()
+            .map_err(|_| Error::Worker("stopped by a panic".into()))?;
+    }
     result
 }
 
@@ -74,56 +117,69 @@ fn exit_on_panic() {
     }));
 }
 
-fn event_loop(terminal: &mut DefaultTerminal, commands: &Sender<Command>, updates: &Receiver<Update>) -> Result<()> {
-    let mut app = App::new(colors_wanted());
-    let mut last_draw = Instant::now().checked_sub(FRAME).unwrap_or_else(Instant::now);
-    let mut dirty = true;
-    while !app.quit {
+/// Take in every update waiting from the workers: the first run's into the
+/// app's view, the second's (side by side) into its partner.
+fn drain(app: &mut App, links: &[Link]) -> Result<bool> {
+    let mut changed = false;
+    for (i, link) in links.iter().enumerate() {
         loop {
-            match updates.try_recv() {
-                Ok(update) => {
-                    app.apply(update);
-                    dirty = true;
-                }
+            match link.updates.try_recv() {
+                Ok(update) if i == 0 => app.apply(update),
+                Ok(update) => app.apply_partner(update),
                 Err(TryRecvError::Empty) => break,
                 Err(TryRecvError::Disconnected) => return Err(Error::Worker("stopped unexpectedly".into())),
             }
+            changed = true;
         }
+    }
+    Ok(changed)
+}
+
+/// Send a command to every worker. A worker that is gone shows up as a
+/// disconnected update channel in [`drain`].
+fn broadcast(links: &[Link], command: &Command) {
+    for link in links {
+        let _ = link.commands.send(command.clone());
+    }
+}
+
+fn pointer(terminal: &DefaultTerminal, app: &mut App, mouse: crossterm::event::MouseEvent) -> Result<Option<Command>> {
+    let pointer = match mouse.kind {
+        MouseEventKind::Down(MouseButton::Left) => Pointer::Press,
+        MouseEventKind::Drag(MouseButton::Left) => Pointer::Drag,
+        MouseEventKind::Up(MouseButton::Left) => Pointer::Release,
+        _ => return Ok(None),
+    };
+    let size = terminal.size()?;
+    let screen = Rect::new(0, 0, size.width, size.height);
+    let at = app
+        .view
+        .as_ref()
+        .and_then(|v| ui::reach::world_at(screen, v, mouse.column, mouse.row));
+    Ok(app.on_pointer(pointer, at))
+}
+
+fn event_loop(terminal: &mut DefaultTerminal, app: &mut App, links: &[Link]) -> Result<()> {
+    let mut last_draw = Instant::now().checked_sub(FRAME).unwrap_or_else(Instant::now);
+    let mut dirty = true;
+    while !app.quit {
+        dirty |= drain(app, links)?;
         if dirty && last_draw.elapsed() >= FRAME {
-            terminal.draw(|frame| ui::render(frame, &app))?;
+            terminal.draw(|frame| ui::render(frame, app))?;
             last_draw = Instant::now();
             dirty = false;
         }
         if event::poll(FRAME.saturating_sub(last_draw.elapsed()).max(Duration::from_millis(1)))? {
-            match event::read()? {
-                Event::Key(key) if key.kind != KeyEventKind::Release => {
-                    if let Some(command) = app.on_key(key) {
-                        // A worker that is gone shows up as a disconnected update channel.
-                        let _ = commands.send(command);
-                    }
-                    dirty = true;
-                }
-                Event::Mouse(mouse) => {
-                    let pointer = match mouse.kind {
-                        MouseEventKind::Down(MouseButton::Left) => Pointer::Press,
-                        MouseEventKind::Drag(MouseButton::Left) => Pointer::Drag,
-                        MouseEventKind::Up(MouseButton::Left) => Pointer::Release,
-                        _ => continue,
-                    };
-                    let size = terminal.size()?;
-                    let screen = Rect::new(0, 0, size.width, size.height);
-                    let at = app
-                        .view
-                        .as_ref()
-                        .and_then(|v| ui::reach::world_at(screen, v, mouse.column, mouse.row));
-                    if let Some(command) = app.on_pointer(pointer, at) {
-                        let _ = commands.send(command);
-                    }
-                    dirty = true;
-                }
-                Event::Resize(..) => dirty = true,
-                _ => {}
+            let command = match event::read()? {
+                Event::Key(key) if key.kind != KeyEventKind::Release => app.on_key(key),
+                Event::Mouse(mouse) => pointer(terminal, app, mouse)?,
+                _ => None,
+            };
+            if let Some(command) = command {
+                broadcast(links, &command);
             }
+            // A key, a click or a resize: draw again.
+            dirty = true;
         }
     }
     Ok(())

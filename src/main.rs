@@ -23,7 +23,7 @@ fn run(cli: &Cli) -> Result<()> {
             RunMode::Alvis if cli.headless.compare => headless::compare(&setup, &cli.headless),
             RunMode::Alvis => headless::experiment(&setup, &cli.headless),
         },
-        None => explorer::run(setup, &cli.snapshot),
+        None => explorer::run(setup, &cli.snapshot, cli.headless.compare),
     }
 }
 

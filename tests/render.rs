@@ -99,3 +99,33 @@ fn a_run_with_nan_weights_still_renders() {
     let screen = render_to_string(&app_of(&run, trail), 80, 24);
     assert!(screen.contains("Do-be"));
 }
+
+#[test]
+fn side_by_side_on_the_same_goals() {
+    use alvis_tui::app::worker::{Command, Update};
+    use alvis_tui::sim::policy::Policy;
+    use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+    let paired = |policy| {
+        let (mut preset, net) = common::preset("paper");
+        preset.policy = policy;
+        let mut run = Run::paired(preset, net);
+        for _ in 0..3_000 {
+            run.step();
+        }
+        run
+    };
+    let (alvis, random) = (paired(Policy::Alvis), paired(Policy::Random));
+    let mut app = App::new(false);
+    app.side_by_side = true;
+    app.apply(Update::View(Box::new(View::still(&alvis, Vec::new()))));
+    app.apply_partner(Update::View(Box::new(View::still(&random, Vec::new()))));
+    insta::assert_snapshot!(render_to_string(&app, 120, 40));
+    // What would make the two runs differ in more than their policy is refused.
+    let key = |c| KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE);
+    assert_eq!(app.on_key(key('p')), None);
+    assert_eq!(app.on_key(key('l')), None);
+    assert!(app.message.as_ref().unwrap().0.contains("side by side"));
+    assert_eq!(app.on_key(key(' ')), Some(Command::TogglePause));
+    app.apply_partner(Update::Message("saved x".into(), alvis_tui::app::worker::Tone::Info));
+    assert_eq!(app.message.as_ref().unwrap().0, "random: saved x");
+}

@@ -12,9 +12,16 @@ use super::worker::{Command, Tone, Update};
 
 /// The explorer's state.
 #[derive(Clone, Debug, PartialEq)]
+// Each flag is an independent piece of what the screen shows.
+#[allow(clippy::struct_excessive_bools)]
 pub struct App {
     /// The newest view of the run.
     pub view: Option<View>,
+    /// Side by side: the newest view of the second run (the random baseline
+    /// on the same goals).
+    pub partner: Option<View>,
+    /// Whether two runs are shown side by side.
+    pub side_by_side: bool,
     /// Help overlay open.
     pub help: bool,
     /// The load prompt's text, while it is open.
@@ -45,6 +52,8 @@ impl App {
     pub fn new(color: bool) -> Self {
         Self {
             view: None,
+            partner: None,
+            side_by_side: false,
             help: false,
             prompt: None,
             message: None,
@@ -72,6 +81,14 @@ impl App {
                 None
             }
             (_, None) => None,
+        }
+    }
+
+    /// Take in what the second worker sent (side by side).
+    pub fn apply_partner(&mut self, update: Update) {
+        match update {
+            Update::View(view) => self.partner = Some(*view),
+            Update::Message(text, tone) => self.message = Some((format!("random: {text}"), tone)),
         }
     }
 
@@ -105,6 +122,13 @@ impl App {
             }
             // The overlay covers the screen: other keys wait until it closes.
             _ if self.help => None,
+            // Side by side the two runs must differ in their policy alone.
+            Action::Load | Action::Worker(Command::Load(_) | Command::TogglePolicy | Command::ToggleMode)
+                if self.side_by_side =>
+            {
+                self.message = Some(("not while two runs are side by side".into(), Tone::Info));
+                None
+            }
             Action::Load => {
                 self.prompt = Some(String::new());
                 None

@@ -405,9 +405,10 @@ impl Worker {
         if let Err(e) = std::fs::create_dir_all(dir) {
             return (format!("save failed: {}: {e}", dir.display()), Tone::Error);
         }
+        let run = &self.run;
         let name = format!(
-            "{}-seed{}-iter{}.ron",
-            self.run.preset.name, self.run.preset.seed, self.run.total_iterations
+            "{}-{}-seed{}-iter{}.ron",
+            run.preset.name, run.policy, run.preset.seed, run.total_iterations
         );
         let path = dir.join(name);
         match snapshot::save(&self.run, &path) {

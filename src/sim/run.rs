@@ -72,6 +72,11 @@ pub struct Run {
     pub history: Vec<GoalRecord>,
     /// The run's random generator.
     pub rng: SimRng,
+    /// When set, goals come from this generator instead of `rng`, so that
+    /// two runs with the same seed see the same goal sequence whatever else
+    /// they draw (the explorer's side-by-side comparison).
+    #[serde(default)]
+    pub goal_stream: Option<SimRng>,
 }
 
 /// The parts of a preset and network an iteration reads.
@@ -103,6 +108,26 @@ impl Run {
             total_iterations: 0,
             history: Vec::new(),
             rng,
+            goal_stream: None,
+        }
+    }
+
+    /// A run whose goals come from a stream of their own, seeded from the
+    /// preset's seed: two paired runs of one preset and seed (ALVIS and the
+    /// random baseline, say) are posed the same goals in the same order.
+    pub fn paired(preset: Preset, net: FkNet) -> Self {
+        let mut run = Self::new(preset, net);
+        run.goal_stream = Some(SimRng::seed_from(super::rng::derive_seed(run.preset.seed, u64::MAX)));
+        run.goal = run.next_goal();
+        run
+    }
+
+    /// Step 1: choose the next goal at random.
+    fn next_goal(&mut self) -> u32 {
+        let n = self.preset.goals.len() as u32;
+        match &mut self.goal_stream {
+            Some(stream) => stream.below(n),
+            None => self.rng.below(n),
         }
     }
 
@@ -142,7 +167,7 @@ impl Run {
         };
         self.history.push(record);
         self.iterations_this_goal = 0;
-        self.goal = self.rng.below(self.preset.goals.len() as u32);
+        self.goal = self.next_goal();
         if capped {
             Event::Capped(record)
         } else {
@@ -165,6 +190,7 @@ impl Run {
             total_iterations: self.total_iterations,
             history: Vec::new(),
             rng: self.rng.clone(),
+            goal_stream: self.goal_stream.clone(),
         }
     }
 
@@ -239,6 +265,20 @@ mod tests {
                 break;
             }
         }
+    }
+
+    #[test]
+    fn paired_runs_are_posed_the_same_goals() {
+        let mut alvis = Run::paired(run(Policy::Alvis, 5).preset, run(Policy::Alvis, 5).net);
+        let mut random = run(Policy::Random, 5);
+        random = Run::paired(random.preset, random.net);
+        alvis.run_goals(30);
+        random.run_goals(30);
+        let goals = |r: &Run| r.history.iter().map(|g| g.goal).collect::<Vec<_>>();
+        assert_eq!(goals(&alvis), goals(&random));
+        assert_ne!(alvis.history, random.history, "but they take different times");
+        // Unpaired runs draw goals from their one generator, as before.
+        assert!(run(Policy::Alvis, 5).goal_stream.is_none());
     }
 
     #[test]

@@ -177,6 +177,12 @@ pub fn validate(run: &Run) -> Result<(), FieldError> {
             "does not equal the iterations in the history plus the current goal's",
         ));
     }
+    if run.goal_stream.as_ref().is_some_and(|g| !g.is_valid()) {
+        return Err(FieldError::new(
+            "run.goal_stream",
+            "is the all-zero state, which xoshiro256++ cannot leave",
+        ));
+    }
     if !run.rng.is_valid() {
         return Err(FieldError::new(
             "run.rng",

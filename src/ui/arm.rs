@@ -13,10 +13,13 @@ use super::shapes;
 use super::theme::Theme;
 use crate::app::view::View;
 
-/// Draw the arm pane.
-pub fn render(frame: &mut Frame<'_>, area: Rect, view: &View, theme: Theme) {
+/// Draw the arm pane; `who` names the run when two are side by side.
+pub fn render(frame: &mut Frame<'_>, area: Rect, view: &View, theme: Theme, who: Option<&str>) {
     let (x, y) = shapes::workspace(&view.trunk, &view.goals, area);
-    let title = Line::from(format!(" Arm · goal \"touch {}\" ", view.goal_label()));
+    let title = match who {
+        Some(name) => Line::from(format!(" {name} · goal \"touch {}\" ", view.goal_label())),
+        None => Line::from(format!(" Arm · goal \"touch {}\" ", view.goal_label())),
+    };
     let subtitle = Line::from(format!(" {} iterations on this goal ", view.iterations_this_goal)).right_aligned();
     let canvas = Canvas::default()
         .block(Block::bordered().title(title).title_bottom(subtitle))

@@ -20,7 +20,7 @@ use ratatui::text::Line;
 use ratatui::widgets::Paragraph;
 
 use super::theme::Theme;
-use super::{arm, do_be, dont_be, help, reach, status, time_per_goal, too_small};
+use super::{arm, do_be, dont_be, help, reach, side_by_side, status, time_per_goal, too_small};
 use crate::app::state::App;
 
 /// The smallest usable terminal.
@@ -49,7 +49,9 @@ pub fn render(frame: &mut Frame<'_>, app: &App) {
         return;
     };
     let [screen, status_area, message, footer] = split(area);
-    if let Some(reach_view) = &view.reach {
+    if let Some(partner) = &app.partner {
+        side_by_side::render(frame, screen, view, partner, theme);
+    } else if let Some(reach_view) = &view.reach {
         reach::render(frame, screen, view, reach_view, theme);
     } else {
         alvis_panes(frame, screen, view, theme);
@@ -72,7 +74,7 @@ fn alvis_panes(frame: &mut Frame<'_>, area: ratatui::layout::Rect, view: &crate:
         Constraint::Percentage(28),
         Constraint::Percentage(28),
     ]));
-    arm::render(frame, arm_area, view, theme);
+    arm::render(frame, arm_area, view, theme, None);
     do_be::render(frame, do_be_area, view, theme);
     dont_be::render(frame, dont_be_area, view, theme);
     time_per_goal::render(frame, chart, view, theme);

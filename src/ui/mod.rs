@@ -8,6 +8,7 @@ pub mod help;
 pub mod layout;
 pub mod reach;
 pub mod shapes;
+pub mod side_by_side;
 pub mod status;
 pub mod theme;
 pub mod time_per_goal;

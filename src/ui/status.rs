@@ -103,6 +103,21 @@ fn reach_footer(theme: Theme, width: u16) -> Line<'static> {
     Line::styled(text, theme.dim())
 }
 
+/// Side by side, the second run's numbers on the message line.
+fn partner_line(partner: &View, theme: Theme) -> Line<'static> {
+    let mean = partner.mean_time.map_or("-".into(), |m| format!("{m:.0}"));
+    Line::styled(
+        format!(
+            " same goals, side by side · {}: goal {} · {} achieved · iteration {} · mean {mean}",
+            partner.policy.name().to_uppercase(),
+            partner.goal_label(),
+            partner.achieved,
+            partner.total_iterations
+        ),
+        theme.dim(),
+    )
+}
+
 /// The message line when there is no message: what is running.
 fn idle_line(view: &View, theme: Theme) -> Line<'static> {
     let text = match &view.reach {
@@ -145,7 +160,10 @@ pub fn render(frame: &mut Frame<'_>, area: [Rect; 3], app: &App, view: &View, th
         ]),
         (None, Some((text, Tone::Error))) => Line::styled(format!(" {text}"), theme.error()),
         (None, Some((text, Tone::Info))) => Line::raw(format!(" {text}")),
-        (None, None) => idle_line(view, theme),
+        (None, None) => match &app.partner {
+            Some(partner) => partner_line(partner, theme),
+            None => idle_line(view, theme),
+        },
     };
     frame.render_widget(Paragraph::new(message), area[1]);
     let keys = if view.reach.is_some() {

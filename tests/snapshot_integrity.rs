@@ -287,3 +287,14 @@ fn soak_ten_million_iterations() {
     assert!(restored == run);
     assert_eq!(snapshot::to_ron(&restored), text);
 }
+
+/// The trunk's runs and snapshots are pinned: any change to the simulation,
+/// its serialisation or its presets that alters a trunk run shows here.
+#[test]
+fn a_trunk_snapshot_is_pinned() {
+    let mut run = fresh(1, Policy::Alvis);
+    steps(&mut run, 5_000);
+    let text = snapshot::to_ron(&run);
+    let digest = format!("{:016x} {} bytes", snapshot::fnv1a(text.as_bytes()), text.len());
+    insta::assert_snapshot!(digest);
+}

@@ -18,6 +18,7 @@ use crate::sim::experiment::{self, Outcome, Plan};
 use crate::sim::fk_train::{self, TrainConfig};
 use crate::sim::net_file::{NETWORK_FORMAT, NetworkFile};
 use crate::sim::policy::Policy;
+use crate::sim::preset::Preset;
 use crate::sim::reaching::{self, Reacher};
 use crate::sim::run::{Run, body};
 use crate::sim::{atomic, snapshot};
@@ -115,24 +116,19 @@ fn plot(setup: &Setup, outcome: &Outcome, path: &Path) -> Result<()> {
 }
 
 /// `train`: fit a network to the preset's trunk and write it.
-pub fn train(setup: &Setup, out: &Path, steps: u64) -> Result<()> {
+pub fn train(preset: &Preset, out: &Path, steps: u64) -> Result<()> {
     let config = TrainConfig {
         steps,
         ..TrainConfig::default()
     };
     let progress = bar(steps, "training");
     let start = std::time::Instant::now();
-    let net = fk_train::train(&setup.preset.robot, &config, &mut |s| progress.set_position(s));
+    let net = fk_train::train(&preset.robot, &config, &mut |s| progress.set_position(s));
     progress.finish_and_clear();
-    let holdout = fk_train::evaluate(
-        &net,
-        &setup.preset.robot,
-        fk_train::holdout_seed(&config),
-        config.holdout,
-    );
+    let holdout = fk_train::evaluate(&net, &preset.robot, fk_train::holdout_seed(&config), config.holdout);
     let file = NetworkFile {
         format_version: NETWORK_FORMAT,
-        robot: setup.preset.robot.clone(),
+        robot: preset.robot.clone(),
         training: config,
         holdout,
         net,

@@ -9,21 +9,23 @@ use alvis_tui::sim::preset::RunMode;
 use alvis_tui::{explorer, headless};
 
 fn run(cli: &Cli) -> Result<()> {
-    let setup = Setup::from_args(&cli.setup)?;
+    let h = &cli.headless;
     match &cli.command {
-        Some(Command::Train { out, steps }) => headless::train(&setup, out, *steps),
+        // Training makes the network, so it must not need one.
+        Some(Command::Train { out, steps }) => headless::train(&Setup::preset_from_args(&cli.setup)?.0, out, *steps),
         Some(Command::Sweep { grid, reps, goals }) => {
-            headless::sweep(&setup, grid, *reps, *goals, cli.headless.threads)
+            headless::sweep(&Setup::from_args(&cli.setup)?, grid, *reps, *goals, h.threads)
         }
-        None if cli.headless.headless => match setup.preset.mode {
-            RunMode::Reach => headless::reach(&setup, &cli.headless),
-            RunMode::Alvis if cli.headless.steps.is_some() || cli.headless.render => {
-                headless::steps(&setup, &cli.headless, &cli.snapshot)
+        None => {
+            let setup = Setup::from_args(&cli.setup)?;
+            match setup.preset.mode {
+                _ if !h.headless => explorer::run(setup, &cli.snapshot, h.compare),
+                RunMode::Reach => headless::reach(&setup, h),
+                RunMode::Alvis if h.steps.is_some() || h.render => headless::steps(&setup, h, &cli.snapshot),
+                RunMode::Alvis if h.compare => headless::compare(&setup, h),
+                RunMode::Alvis => headless::experiment(&setup, h),
             }
-            RunMode::Alvis if cli.headless.compare => headless::compare(&setup, &cli.headless),
-            RunMode::Alvis => headless::experiment(&setup, &cli.headless),
-        },
-        None => explorer::run(setup, &cli.snapshot, cli.headless.compare),
+        }
     }
 }
 

@@ -19,6 +19,14 @@ pub struct Setup {
 impl Setup {
     /// Load `--preset`, apply the overrides in order, load the network.
     pub fn from_args(args: &SetupArgs) -> Result<Self> {
+        let (preset, origin) = Self::preset_from_args(args)?;
+        let net = preset.load_network(&origin)?;
+        Ok(Self { preset, origin, net })
+    }
+
+    /// Load `--preset` and apply the overrides, without the network (which
+    /// `train` is about to make).
+    pub fn preset_from_args(args: &SetupArgs) -> Result<(Preset, Origin)> {
         let (mut preset, origin) = Preset::load(&args.preset)?;
         if let Some(seed) = args.seed {
             preset.seed = seed;
@@ -32,7 +40,6 @@ impl Setup {
         for assignment in &args.set {
             preset.set(assignment).map_err(Error::Set)?;
         }
-        let net = preset.load_network(&origin)?;
-        Ok(Self { preset, origin, net })
+        Ok((preset, origin))
     }
 }

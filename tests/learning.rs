@@ -237,3 +237,48 @@ mod ablations {
         assert_eq!(table.lines().count(), 2 + compare::CONTENDERS.len());
     }
 }
+
+/// The two-handed pincer runs on the same ALVIS, with its own network.
+mod pincer {
+    use super::common;
+    use alvis_tui::sim::fk_train::{evaluate, holdout_seed};
+    use alvis_tui::sim::net_file::NetworkFile;
+    use alvis_tui::sim::preset::BUILTIN_NETWORKS;
+    use alvis_tui::sim::robot::{Kind, Robot};
+    use alvis_tui::sim::run::Run;
+
+    #[test]
+    fn its_network_is_accurate_and_refused_for_the_trunk() {
+        let (_, text) = BUILTIN_NETWORKS.iter().find(|(n, _)| *n == "pincer-net.ron").unwrap();
+        let file = NetworkFile::parse(text, "presets/pincer-net.ron".as_ref()).unwrap();
+        assert_eq!(file.robot.kind, Kind::Pincer);
+        let accuracy = evaluate(&file.net, &file.robot, holdout_seed(&file.training), 5_000);
+        assert!(accuracy.mean_tip_error_fraction < 0.01, "{accuracy:?}");
+        let (trunk, _) = common::preset("paper");
+        assert!(file.check_robot(&trunk.robot, "x".as_ref()).is_err());
+    }
+
+    #[test]
+    fn both_hands_move_and_goals_need_both() {
+        let mut run = common::run("pincer");
+        let start = run.arm.x;
+        run.run_goals(3);
+        let (a0, f0) = (Robot::point(&start, 0), Robot::point(&start, 5));
+        let (a1, f1) = (Robot::point(&run.arm.x, 0), Robot::point(&run.arm.x, 5));
+        assert!(a0 != a1 && f0 != f1, "both hands move");
+        // Every achieved goal had a in its key and f in the opposite one:
+        // replay and check at each achievement.
+        let mut replay = common::run("pincer");
+        while replay.history.len() < 3 {
+            let goal = replay.goal as usize;
+            if let alvis_tui::sim::run::Event::Achieved(_) = replay.step() {
+                let keys = &replay.preset.goals;
+                let x = replay.arm.x;
+                assert!(keys.region(goal).contains(Robot::point(&x, 0)));
+                assert!(keys.region(keys.len() - 1 - goal).contains(Robot::point(&x, 5)));
+            }
+        }
+        assert_eq!(replay.history, run.history);
+        let _: &Run = &run;
+    }
+}

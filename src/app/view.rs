@@ -7,7 +7,7 @@ use crate::sim::alvis::Variant;
 use crate::sim::goals::Keypad;
 use crate::sim::policy::Policy;
 use crate::sim::reaching::{Errors, Reacher};
-use crate::sim::robot::{Config, Trunk};
+use crate::sim::robot::{Config, Robot};
 use crate::sim::run::{GoalRecord, Run};
 use crate::sim::units::SphericalUnit;
 
@@ -106,7 +106,7 @@ pub struct View {
     /// Figure 4 reading.
     pub variant: Variant,
     /// The robot, for the workspace bounds.
-    pub trunk: Trunk,
+    pub trunk: Robot,
     /// The goals and their regions.
     pub goals: Keypad,
     /// Current goal index.
@@ -197,7 +197,7 @@ impl ReachView {
     }
 
     /// The view of a reach, with or without its strobe.
-    pub fn of(reacher: &Reacher, trunk: &Trunk, strobe: bool) -> Self {
+    pub fn of(reacher: &Reacher, trunk: &Robot, strobe: bool) -> Self {
         let (head, tail) = reacher.settings.arrow(trunk);
         let outcome = reacher.outcome(trunk);
         Self {
@@ -342,7 +342,7 @@ impl View {
 
     /// The real tip.
     pub fn tip(&self) -> (f64, f64) {
-        Trunk::tip(&self.arm)
+        Robot::tip(&self.arm)
     }
 }
 

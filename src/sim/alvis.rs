@@ -185,7 +185,7 @@ impl Alvis {
             .trunk
             .clip(&(arm.theta + limited_step(&e_theta, params.k_r, params.q)));
         arm.move_to(body, theta);
-        let satisfied = goals.satisfied(t, arm.real_tip(body));
+        let satisfied = goals.satisfied(t, &arm.real(body));
         if satisfied {
             self.reinforce_positive(params, t, &arm.x);
         } else {

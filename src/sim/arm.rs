@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::fk_net::FkNet;
-use super::robot::{Angles, Config, Trunk};
+use super::robot::{Angles, Config, Robot};
 
 /// Where the current position units X come from.
 ///
@@ -26,7 +26,7 @@ pub enum PositionSource {
 #[derive(Clone, Copy, Debug)]
 pub struct Body<'a> {
     /// The robot.
-    pub trunk: &'a Trunk,
+    pub trunk: &'a Robot,
     /// The trained θ → X network.
     pub net: &'a FkNet,
     /// Where X comes from.
@@ -67,11 +67,16 @@ impl Arm {
         *self = Self::at(body, theta);
     }
 
-    /// The real tip, which decides whether a goal is satisfied.
-    pub fn real_tip(&self, body: &Body<'_>) -> (f64, f64) {
+    /// The real configuration, which decides whether a goal is satisfied.
+    pub fn real(&self, body: &Body<'_>) -> Config {
         match body.source {
-            PositionSource::Arm => Trunk::tip(&self.x),
-            PositionSource::Network => Trunk::tip(&body.trunk.forward(&self.theta)),
+            PositionSource::Arm => self.x,
+            PositionSource::Network => body.trunk.forward(&self.theta),
         }
+    }
+
+    /// The real tip.
+    pub fn real_tip(&self, body: &Body<'_>) -> (f64, f64) {
+        Robot::tip(&self.real(body))
     }
 }

@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use super::fk_net::{FkNet, Hidden, W1, W2};
 use super::rng::SimRng;
-use super::robot::{Angles, Config, Trunk};
+use super::robot::{Angles, Config, Robot};
 
 /// How a network is trained.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -53,13 +53,13 @@ pub struct Accuracy {
 }
 
 /// Legal angles drawn uniformly from the joint ranges.
-pub fn random_angles(trunk: &Trunk, rng: &mut SimRng) -> Angles {
+pub fn random_angles(trunk: &Robot, rng: &mut SimRng) -> Angles {
     let (lo, hi) = (trunk.min_angle(), trunk.max_angle());
     Angles::from_fn(|_, _| rng.uniform(lo, hi))
 }
 
 /// Measure `net` against the true arm on `count` random angles from `seed`.
-pub fn evaluate(net: &FkNet, trunk: &Trunk, seed: u64, count: u32) -> Accuracy {
+pub fn evaluate(net: &FkNet, trunk: &Robot, seed: u64, count: u32) -> Accuracy {
     let mut rng = SimRng::seed_from(seed);
     let (mut tip, mut points) = (0.0, 0.0);
     for _ in 0..count {
@@ -164,7 +164,7 @@ impl Grads {
 
 /// Train a fresh network for `trunk`. `progress` is told the steps done so
 /// far, every thousand steps and at the end.
-pub fn train(trunk: &Trunk, config: &TrainConfig, progress: &mut dyn FnMut(u64)) -> FkNet {
+pub fn train(trunk: &Robot, config: &TrainConfig, progress: &mut dyn FnMut(u64)) -> FkNet {
     let mut rng = SimRng::seed_from(config.seed);
     let mut net = FkNet::random(&mut rng);
     let zero = Grads::zeros();

@@ -6,6 +6,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::robot::{Config, POINTS};
+
 /// The keypad's labels in reading order.
 pub const KEYPAD_LABELS: [&str; 12] = ["1", "2", "3", "4", "5", "6", "7", "8", "9", "*", "0", "#"];
 
@@ -23,6 +25,10 @@ pub struct Keypad {
     pub columns: u32,
     /// One label per key, in reading order (left to right, top to bottom).
     pub labels: Vec<String>,
+    /// For the two-handed pincer: goal g asks for the hand `a` in key g and
+    /// the hand `f` in the key opposite, n − 1 − g (left out of trunk files).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub both_hands: bool,
 }
 
 /// One target region: an axis-aligned square.
@@ -77,9 +83,18 @@ impl Keypad {
         (0..self.len()).map(|g| self.region(g))
     }
 
-    /// Whether the tip satisfies goal `goal` (Figure 4, step 5).
-    pub fn satisfied(&self, goal: usize, tip: (f64, f64)) -> bool {
-        self.region(goal).contains(tip)
+    /// The keys goal `goal` asks for: its own, and with both hands the
+    /// opposite one too.
+    pub fn keys(&self, goal: usize) -> impl Iterator<Item = usize> {
+        let opposite = self.both_hands.then(|| self.len() - 1 - goal);
+        std::iter::once(goal).chain(opposite)
+    }
+
+    /// Whether a configuration satisfies goal `goal` (Figure 4, step 5): the
+    /// tip `a` in its key, and with both hands `f` in the opposite key.
+    pub fn satisfied(&self, goal: usize, x: &Config) -> bool {
+        let in_key = |key: usize, point: usize| self.region(key).contains((x[2 * point], x[2 * point + 1]));
+        in_key(goal, 0) && (!self.both_hands || in_key(self.len() - 1 - goal, POINTS - 1))
     }
 
     /// The goal whose key contains `p`, if any.
@@ -99,7 +114,15 @@ mod tests {
             key_size: 0.1,
             columns: 3,
             labels: KEYPAD_LABELS.iter().map(|s| (*s).to_string()).collect(),
+            both_hands: false,
         }
+    }
+
+    fn tip_at(p: (f64, f64)) -> Config {
+        let mut x = Config::zeros();
+        x[0] = p.0;
+        x[1] = p.1;
+        x
     }
 
     #[test]
@@ -117,11 +140,29 @@ mod tests {
     #[test]
     fn satisfied_only_inside_the_key() {
         let pad = keypad();
-        assert!(pad.satisfied(4, (0.0, 1.1)));
-        assert!(pad.satisfied(4, (0.049, 1.149)));
-        assert!(!pad.satisfied(4, (0.051, 1.1)));
-        assert!(!pad.satisfied(3, (0.0, 1.1)));
+        assert!(pad.satisfied(4, &tip_at((0.0, 1.1))));
+        assert!(pad.satisfied(4, &tip_at((0.049, 1.149))));
+        assert!(!pad.satisfied(4, &tip_at((0.051, 1.1))));
+        assert!(!pad.satisfied(3, &tip_at((0.0, 1.1))));
         assert_eq!(pad.goal_at((0.2, 0.7)), Some(11));
         assert_eq!(pad.goal_at((0.1, 0.7)), None);
+    }
+
+    #[test]
+    fn both_hands_need_the_opposite_key_too() {
+        let pad = Keypad {
+            both_hands: true,
+            ..keypad()
+        };
+        // Goal "1" (key 0): a in key 1, f in key # (11).
+        assert_eq!(pad.keys(0).collect::<Vec<_>>(), [0, 11]);
+        let mut x = tip_at(pad.region(0).center);
+        assert!(!pad.satisfied(0, &x));
+        let hash = pad.region(11).center;
+        x[10] = hash.0;
+        x[11] = hash.1;
+        assert!(pad.satisfied(0, &x));
+        assert!(!pad.satisfied(1, &x));
+        assert_eq!(keypad().keys(0).collect::<Vec<_>>(), [0]);
     }
 }

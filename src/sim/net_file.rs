@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use super::error::{FieldError, LoadError};
 use super::fk_net::FkNet;
 use super::fk_train::{Accuracy, TrainConfig};
-use super::robot::Trunk;
+use super::robot::Robot;
 
 /// The network file format this build writes and reads.
 pub const NETWORK_FORMAT: u32 = 1;
@@ -21,7 +21,7 @@ pub struct NetworkFile {
     /// Always [`NETWORK_FORMAT`].
     pub format_version: u32,
     /// The trunk the network was trained on.
-    pub robot: Trunk,
+    pub robot: Robot,
     /// How it was trained.
     pub training: TrainConfig,
     /// Its error on held-out angles.
@@ -62,7 +62,7 @@ impl NetworkFile {
     }
 
     /// Refuse a network trained for another trunk.
-    pub fn check_robot(&self, robot: &Trunk, path: &Path) -> Result<(), LoadError> {
+    pub fn check_robot(&self, robot: &Robot, path: &Path) -> Result<(), LoadError> {
         if &self.robot == robot {
             Ok(())
         } else {

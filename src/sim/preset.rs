@@ -19,7 +19,7 @@ use super::goals::Keypad;
 use super::net_file::NetworkFile;
 use super::policy::Policy;
 use super::reaching::{Errors, ReachSettings};
-use super::robot::Trunk;
+use super::robot::Robot;
 use super::validate::{count, in_range, positive};
 
 /// The preset format this build reads.
@@ -32,10 +32,14 @@ pub const BUILTIN_PRESETS: &[(&str, &str)] = &[
     ("fast", include_str!("../../presets/fast.ron")),
     ("figure2", include_str!("../../presets/figure2.ron")),
     ("figure3", include_str!("../../presets/figure3.ron")),
+    ("pincer", include_str!("../../presets/pincer.ron")),
 ];
 
 /// The networks shipped in `presets/`, by file name.
-pub const BUILTIN_NETWORKS: &[(&str, &str)] = &[("trunk-net.ron", include_str!("../../presets/trunk-net.ron"))];
+pub const BUILTIN_NETWORKS: &[(&str, &str)] = &[
+    ("trunk-net.ron", include_str!("../../presets/trunk-net.ron")),
+    ("pincer-net.ron", include_str!("../../presets/pincer-net.ron")),
+];
 
 /// The default preset.
 pub const DEFAULT_PRESET: &str = "paper";
@@ -53,7 +57,7 @@ pub struct Preset {
     /// The controller.
     pub policy: Policy,
     /// The trunk robot.
-    pub robot: Trunk,
+    pub robot: Robot,
     /// The goals and their target regions.
     pub goals: Keypad,
     /// Figure 4's parameters.
@@ -193,7 +197,7 @@ impl Preset {
     }
 }
 
-fn validate_robot(robot: &Trunk) -> Result<(), FieldError> {
+fn validate_robot(robot: &Robot) -> Result<(), FieldError> {
     for (i, l) in robot.segment_lengths.iter().enumerate() {
         positive(&format!("robot.segment_lengths[{i}]"), *l)?;
     }

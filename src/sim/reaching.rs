@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use super::arm::Body;
 use super::error::FieldError;
-use super::robot::{Angles, Config, JOINTS, POINTS, Trunk};
+use super::robot::{Angles, Config, JOINTS, POINTS, Robot};
 use super::validate::{all_finite, count, in_range, positive};
 
 /// Where the arm should go.
@@ -90,12 +90,12 @@ fn degrees(angles: &[f64; JOINTS]) -> Angles {
 
 impl ReachSettings {
     /// The starting angles, clipped to the limits.
-    pub fn start(&self, trunk: &Trunk) -> Angles {
+    pub fn start(&self, trunk: &Robot) -> Angles {
         trunk.clip(&degrees(&self.start_deg))
     }
 
     /// The target configuration, when the target is a pose.
-    pub fn pose(&self, trunk: &Trunk) -> Option<Config> {
+    pub fn pose(&self, trunk: &Robot) -> Option<Config> {
         match &self.target {
             Target::Pose { angles_deg } => Some(trunk.forward(&degrees(angles_deg))),
             Target::Arrow { .. } => None,
@@ -103,22 +103,22 @@ impl ReachSettings {
     }
 
     /// The target arrow's head and tail.
-    pub fn arrow(&self, trunk: &Trunk) -> ((f64, f64), (f64, f64)) {
+    pub fn arrow(&self, trunk: &Robot) -> ((f64, f64), (f64, f64)) {
         match &self.target {
             Target::Arrow { head, tail } => (*head, *tail),
             Target::Pose { angles_deg } => {
                 let x = trunk.forward(&degrees(angles_deg));
-                (Trunk::point(&x, 0), Trunk::point(&x, 1))
+                (Robot::point(&x, 0), Robot::point(&x, 1))
             }
         }
     }
 
     /// The points that carry errors, and where they should be.
-    pub fn desired(&self, trunk: &Trunk) -> Desired {
+    pub fn desired(&self, trunk: &Robot) -> Desired {
         let mut points = [None; POINTS];
         if let (Some(x), Errors::AllJoints) = (self.pose(trunk), self.errors) {
             for (i, p) in points.iter_mut().enumerate() {
-                *p = Some(Trunk::point(&x, i));
+                *p = Some(Robot::point(&x, i));
             }
         } else {
             let (head, tail) = self.arrow(trunk);
@@ -129,7 +129,7 @@ impl ReachSettings {
     }
 
     /// Check every field.
-    pub fn validate(&self, trunk: &Trunk) -> Result<(), FieldError> {
+    pub fn validate(&self, trunk: &Robot) -> Result<(), FieldError> {
         all_finite("reach.start_deg", self.start_deg.iter())?;
         match &self.target {
             Target::Arrow { head, tail } => all_finite("reach.target", [&head.0, &head.1, &tail.0, &tail.1])?,
@@ -299,15 +299,15 @@ impl Reacher {
     }
 
     /// The result so far.
-    pub fn outcome(&self, trunk: &Trunk) -> Outcome {
+    pub fn outcome(&self, trunk: &Robot) -> Outcome {
         let worst_error = self.worst_error();
         let (head, tail) = self.settings.arrow(trunk);
         let dist = |p: (f64, f64), q: (f64, f64)| (p.0 - q.0).hypot(p.1 - q.1);
         Outcome {
             iterations: self.iterations,
             converged: worst_error <= self.settings.tolerance,
-            head_error: dist(Trunk::point(&self.x, 0), head),
-            tail_error: dist(Trunk::point(&self.x, 1), tail),
+            head_error: dist(Robot::point(&self.x, 0), head),
+            tail_error: dist(Robot::point(&self.x, 1), tail),
             worst_error,
             final_deg: std::array::from_fn(|i| self.theta[i].to_degrees()),
         }
@@ -321,7 +321,8 @@ mod tests {
     #[test]
     fn arrow_errors_touch_only_a_and_b() {
         let settings = ReachSettings::default();
-        let trunk = Trunk {
+        let trunk = Robot {
+            kind: crate::sim::robot::Kind::Trunk,
             segment_lengths: [1.0; JOINTS],
             anchor: (0.0, 0.0),
             min_angle_deg: 4.0,
@@ -338,7 +339,8 @@ mod tests {
 
     #[test]
     fn a_pose_target_puts_errors_on_every_point_and_its_arrow_on_a_and_b() {
-        let trunk = Trunk {
+        let trunk = Robot {
+            kind: crate::sim::robot::Kind::Trunk,
             segment_lengths: [1.0; JOINTS],
             anchor: (0.0, 0.0),
             min_angle_deg: 4.0,

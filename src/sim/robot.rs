@@ -1,4 +1,5 @@
-//! The planar five-joint "trunk" robot of the paper's Figure 1.
+//! The planar five-joint "trunk" robot of the paper's Figure 1, and the
+//! two-handed "pincer" of Ackley's expanded version (see [`Kind::Pincer`]).
 //!
 //! # Angle convention
 //! Each joint angle θᵢ is the interior angle between the two limbs the joint
@@ -17,6 +18,19 @@
 //! b_y, …, f_x, f_y]`. The first arm section is `a`–`b`.
 //! Segment lengths are listed from the anchor outwards: `f–e, e–d, d–c, c–b,
 //! b–a`.
+//!
+//! # The pincer
+//! The same six points and five angles, anchored in the middle: the limb
+//! `c`–`d` is a palm pivoting about its midpoint at the anchor, and two
+//! two-limb fingers end in the hands `a` and `f`, so no point is fixed (the
+//! paper: "with the trunk robot (though not with the 'pincer') f_x and f_y have
+//! constant values"). θ₁ orients the palm as the trunk's first joint orients
+//! its first limb (c→d heads π − θ₁); θ₂ and θ₃ are the interior angles at `d`
+//! and `e`, turning counter-clockwise; θ₄ and θ₅ those at `c` and `b`,
+//! turning clockwise, so that both fingers curl to the same side and close
+//! like a claw. Its segment lengths are listed palm first: `c–d, d–e, e–f,
+//! c–b, b–a`. The network keeps its 5 inputs and 12 outputs: the body changes
+//! the kinematics, not the sizes.
 
 use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
@@ -38,11 +52,33 @@ pub type Jacobian = SMatrix<f64, COORDS, JOINTS>;
 /// Names of the joint points in configuration order.
 pub const POINT_NAMES: [char; POINTS] = ['a', 'b', 'c', 'd', 'e', 'f'];
 
-/// The trunk's geometry and joint limits.
+/// Which body the five joints make.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Kind {
+    /// Figure 1's trunk, anchored at `f`.
+    #[default]
+    Trunk,
+    /// Two hands, `a` and `f`, on a palm anchored at its middle.
+    Pincer,
+}
+
+impl Kind {
+    /// Serde's test for leaving the field out: trunk files stay as they were.
+    #[allow(clippy::trivially_copy_pass_by_ref)]
+    fn is_trunk(&self) -> bool {
+        *self == Kind::Trunk
+    }
+}
+
+/// The robot's body, geometry and joint limits.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Trunk {
-    /// Limb lengths from the anchor outwards: f–e, e–d, d–c, c–b, b–a.
+pub struct Robot {
+    /// The trunk (left out of files) or the pincer.
+    #[serde(default, skip_serializing_if = "Kind::is_trunk")]
+    pub kind: Kind,
+    /// Limb lengths: for the trunk from the anchor outwards, f–e, e–d, d–c,
+    /// c–b, b–a; for the pincer palm first, c–d, d–e, e–f, c–b, b–a.
     pub segment_lengths: [f64; JOINTS],
     /// Position of the anchor `f`.
     pub anchor: (f64, f64),
@@ -52,7 +88,7 @@ pub struct Trunk {
     pub max_angle_deg: f64,
 }
 
-impl Trunk {
+impl Robot {
     /// Smallest legal angle v⁻ in radians.
     pub fn min_angle(&self) -> f64 {
         self.min_angle_deg.to_radians()
@@ -96,6 +132,33 @@ impl Trunk {
     /// Trigonometry goes through the `libm` crate, a software implementation,
     /// so the same angles give the same bits on every platform.
     pub fn forward(&self, theta: &Angles) -> Config {
+        match self.kind {
+            Kind::Trunk => self.trunk_forward(theta),
+            Kind::Pincer => self.pincer_forward(theta),
+        }
+    }
+
+    /// The pincer's kinematics (module docs).
+    fn pincer_forward(&self, theta: &Angles) -> Config {
+        use std::f64::consts::PI;
+        let [palm, de, ef, cb, ba] = self.segment_lengths;
+        let step = |p: (f64, f64), length: f64, heading: f64| {
+            (p.0 + length * libm::cos(heading), p.1 + length * libm::sin(heading))
+        };
+        let palm_heading = PI - theta[0];
+        let d = step(self.anchor, palm / 2.0, palm_heading);
+        let c = step(self.anchor, -palm / 2.0, palm_heading);
+        let de_heading = palm_heading + (PI - theta[1]);
+        let e = step(d, de, de_heading);
+        let f = step(e, ef, de_heading + (PI - theta[2]));
+        let cb_heading = palm_heading + theta[3];
+        let b = step(c, cb, cb_heading);
+        let a = step(b, ba, cb_heading - (PI - theta[4]));
+        Config::from_iterator([a, b, c, d, e, f].into_iter().flat_map(|(x, y)| [x, y]))
+    }
+
+    /// The trunk's kinematics (module docs).
+    fn trunk_forward(&self, theta: &Angles) -> Config {
         let mut x = Config::zeros();
         let (mut px, mut py) = self.anchor;
         x[2 * (POINTS - 1)] = px;
@@ -110,12 +173,32 @@ impl Trunk {
         x
     }
 
-    /// The analytic Jacobian ∂X/∂θ of [`Trunk::forward`].
-    ///
-    /// Raising θⱼ turns every limb from j outwards clockwise, so a point
-    /// beyond joint j moves by Σ Lₖ (sin hₖ, −cos hₖ) over the limbs k ≥ j
-    /// that lead to it.
+    /// The Jacobian ∂X/∂θ of [`Robot::forward`]: analytic for the trunk,
+    /// central differences for the pincer.
     pub fn jacobian(&self, theta: &Angles) -> Jacobian {
+        match self.kind {
+            Kind::Trunk => self.trunk_jacobian(theta),
+            Kind::Pincer => self.numeric_jacobian(theta),
+        }
+    }
+
+    /// Central differences with a step of 1e-6 radians.
+    fn numeric_jacobian(&self, theta: &Angles) -> Jacobian {
+        const H: f64 = 1e-6;
+        let mut jac = Jacobian::zeros();
+        for j in 0..JOINTS {
+            let (mut up, mut down) = (*theta, *theta);
+            up[j] += H;
+            down[j] -= H;
+            jac.set_column(j, &((self.forward(&up) - self.forward(&down)) / (2.0 * H)));
+        }
+        jac
+    }
+
+    /// The trunk's analytic Jacobian. Raising θⱼ turns every limb from j
+    /// outwards clockwise, so a point beyond joint j moves by
+    /// Σ Lₖ (sin hₖ, −cos hₖ) over the limbs k ≥ j that lead to it.
+    fn trunk_jacobian(&self, theta: &Angles) -> Jacobian {
         let headings = Self::headings(theta);
         let mut jac = Jacobian::zeros();
         for point in 0..POINTS - 1 {
@@ -145,8 +228,9 @@ impl Trunk {
 mod tests {
     use super::*;
 
-    fn unit_trunk() -> Trunk {
-        Trunk {
+    fn unit_trunk() -> Robot {
+        Robot {
+            kind: Kind::Trunk,
             segment_lengths: [1.0; JOINTS],
             anchor: (0.0, 0.0),
             min_angle_deg: 4.0,
@@ -159,7 +243,7 @@ mod tests {
     }
 
     fn assert_point(x: &Config, i: usize, expected: (f64, f64)) {
-        let (px, py) = Trunk::point(x, i);
+        let (px, py) = Robot::point(x, i);
         assert!(
             (px - expected.0).abs() < 1e-12 && (py - expected.1).abs() < 1e-12,
             "point {}: ({px}, {py}) != {expected:?}",
@@ -182,7 +266,7 @@ mod tests {
     #[test]
     fn obtuse_first_joint_leans_right_and_the_rest_curl_left() {
         // θ1 = 150° turns 30°: heading 30°. θ2 = 120° turns 60° more: 90°.
-        let trunk = Trunk {
+        let trunk = Robot {
             segment_lengths: [2.0, 1.0, 1.0, 1.0, 0.5],
             anchor: (1.0, -1.0),
             ..unit_trunk()
@@ -198,14 +282,14 @@ mod tests {
 
     #[test]
     fn limb_lengths_are_preserved() {
-        let trunk = Trunk {
+        let trunk = Robot {
             segment_lengths: [0.3, 0.25, 0.2, 0.15, 0.1],
             ..unit_trunk()
         };
         let x = trunk.forward(&deg([17.0, 44.0, 91.0, 133.0, 170.0]));
         for k in 0..JOINTS {
-            let (ox, oy) = Trunk::point(&x, POINTS - 1 - k);
-            let (nx, ny) = Trunk::point(&x, POINTS - 2 - k);
+            let (ox, oy) = Robot::point(&x, POINTS - 1 - k);
+            let (nx, ny) = Robot::point(&x, POINTS - 2 - k);
             let length = (nx - ox).hypot(ny - oy);
             assert!((length - trunk.segment_lengths[k]).abs() < 1e-12);
         }
@@ -224,8 +308,47 @@ mod tests {
     }
 
     #[test]
+    fn the_pincer_is_a_claw_on_a_palm() {
+        // Palm vertical (θ1 = 90°): c below d around the anchor. Every other
+        // joint at 90°: the d finger goes left then down, the c finger left
+        // then up.
+        let pincer = Robot {
+            kind: Kind::Pincer,
+            segment_lengths: [2.0, 1.0, 1.0, 1.0, 1.0],
+            ..unit_trunk()
+        };
+        let x = pincer.forward(&deg([90.0; JOINTS]));
+        assert_point(&x, 3, (0.0, 1.0));
+        assert_point(&x, 2, (0.0, -1.0));
+        assert_point(&x, 4, (-1.0, 1.0));
+        assert_point(&x, 5, (-1.0, 0.0));
+        assert_point(&x, 1, (-1.0, -1.0));
+        assert_point(&x, 0, (-1.0, 0.0));
+        // Both hands move: nothing is fixed.
+        let other = pincer.forward(&deg([60.0, 120.0, 100.0, 80.0, 140.0]));
+        for i in 0..POINTS {
+            assert_ne!(Robot::point(&x, i), Robot::point(&other, i));
+        }
+    }
+
+    #[test]
+    fn the_pincer_jacobian_matches_its_kinematics() {
+        let pincer = Robot {
+            kind: Kind::Pincer,
+            segment_lengths: [0.2, 0.25, 0.2, 0.25, 0.2],
+            ..unit_trunk()
+        };
+        let theta = deg([37.0, 101.0, 66.0, 150.0, 12.0]);
+        let jac = pincer.jacobian(&theta);
+        // A small move agrees with the first-order prediction.
+        let dtheta = Angles::repeat(1e-4);
+        let predicted = pincer.forward(&theta) + jac * dtheta;
+        assert!((pincer.forward(&(theta + dtheta)) - predicted).norm() < 1e-7);
+    }
+
+    #[test]
     fn jacobian_matches_central_differences() {
-        let trunk = Trunk {
+        let trunk = Robot {
             segment_lengths: [0.3, 0.25, 0.2, 0.15, 0.1],
             ..unit_trunk()
         };

@@ -151,7 +151,7 @@ impl Run {
             }
             Policy::Random => {
                 random_walk::iterate(&body, self.preset.alvis.q, &mut self.arm, &mut self.rng);
-                self.preset.goals.satisfied(t, self.arm.real_tip(&body))
+                self.preset.goals.satisfied(t, &self.arm.real(&body))
             }
         };
         self.iterations_this_goal += 1;

@@ -11,7 +11,7 @@ use ratatui::widgets::Paragraph;
 use super::theme::Theme;
 use super::{shapes, unit_pane};
 use crate::app::view::View;
-use crate::sim::robot::Trunk;
+use crate::sim::robot::Robot;
 
 /// Draw the don't-be pane.
 pub fn render(frame: &mut Frame<'_>, area: Rect, view: &View, theme: Theme) {
@@ -63,7 +63,7 @@ fn label(
     text: String,
     style: Style,
 ) {
-    let tip = Trunk::tip(ghost);
+    let tip = Robot::tip(ghost);
     if tip.0.is_finite() && tip.1.is_finite() {
         ctx.print(tip.0, tip.1, Span::styled(text, style));
     }

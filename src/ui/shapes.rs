@@ -7,7 +7,7 @@ use ratatui::style::Color;
 use ratatui::widgets::canvas::{Context, Line, Points, Rectangle};
 
 use crate::sim::goals::Region;
-use crate::sim::robot::{Config, POINTS, Trunk};
+use crate::sim::robot::{Config, POINTS, Robot};
 
 /// x and y bounds that show a square of half-side `half` around `center`
 /// inside `area` (borders included) without stretching it: braille dots are
@@ -27,7 +27,7 @@ pub fn bounds(center: (f64, f64), half: f64, area: Rect) -> ([f64; 2], [f64; 2])
 /// The part of the plane every pane shows: centred between the anchor and
 /// the keypad, wide enough for most of the trunk's reach (a fully stretched
 /// trunk leaves the picture rather than shrinking the keys to a few dots).
-pub fn workspace(trunk: &Trunk, goals: &crate::sim::goals::Keypad, area: Rect) -> ([f64; 2], [f64; 2]) {
+pub fn workspace(trunk: &Robot, goals: &crate::sim::goals::Keypad, area: Rect) -> ([f64; 2], [f64; 2]) {
     let center = (
         f64::midpoint(trunk.anchor.0, goals.center.0),
         f64::midpoint(trunk.anchor.1, goals.center.1),
@@ -42,7 +42,7 @@ fn finite(p: (f64, f64)) -> bool {
 /// A chain of limbs through the six points of `x`, anchor to tip.
 pub fn arm(ctx: &mut Context<'_>, x: &Config, color: Color) {
     for i in 0..POINTS - 1 {
-        let (a, b) = (Trunk::point(x, i), Trunk::point(x, i + 1));
+        let (a, b) = (Robot::point(x, i), Robot::point(x, i + 1));
         if finite(a) && finite(b) {
             ctx.draw(&Line::new(a.0, a.1, b.0, b.1, color));
         }
@@ -51,7 +51,7 @@ pub fn arm(ctx: &mut Context<'_>, x: &Config, color: Color) {
 
 /// The joint points of `x`.
 pub fn joints(ctx: &mut Context<'_>, x: &Config, color: Color) {
-    let coords: Vec<(f64, f64)> = (0..POINTS).map(|i| Trunk::point(x, i)).filter(|p| finite(*p)).collect();
+    let coords: Vec<(f64, f64)> = (0..POINTS).map(|i| Robot::point(x, i)).filter(|p| finite(*p)).collect();
     ctx.draw(&Points::new(&coords, color));
 }
 
@@ -66,7 +66,8 @@ pub fn key(ctx: &mut Context<'_>, region: &Region, color: Color) {
     ));
 }
 
-/// Every key of the pad, the current goal's in `goal_color`; with `labels`,
+/// Every key of the pad, the current goal's (both of them, for two hands) in
+/// the second colour; with `labels`,
 /// each key's label at its centre.
 pub fn keypad(
     ctx: &mut Context<'_>,
@@ -75,16 +76,19 @@ pub fn keypad(
     colors: (Color, Color),
     labels: bool,
 ) {
+    let wanted: Vec<usize> = goals.keys(current).collect();
     for (g, region) in goals.regions().enumerate() {
-        if g != current {
+        if !wanted.contains(&g) {
             key(ctx, &region, colors.0);
         }
     }
     ctx.layer();
-    key(ctx, &goals.region(current), colors.1);
+    for &g in &wanted {
+        key(ctx, &goals.region(g), colors.1);
+    }
     if labels {
         for (g, region) in goals.regions().enumerate() {
-            let style = if g == current {
+            let style = if wanted.contains(&g) {
                 ratatui::style::Style::new().fg(colors.1)
             } else {
                 ratatui::style::Style::new().fg(colors.0)

@@ -1,6 +1,8 @@
 //! The arm as the agent knows it: joint angles θ and the current position
 //! units X (Figure 4's x₁..x_h).
 
+use std::borrow::Cow;
+
 use serde::{Deserialize, Serialize};
 
 use super::fk_net::FkNet;
@@ -67,11 +69,12 @@ impl Arm {
         *self = Self::at(body, theta);
     }
 
-    /// The real configuration, which decides whether a goal is satisfied.
-    pub fn real(&self, body: &Body<'_>) -> Config {
+    /// The real configuration, which decides whether a goal is satisfied
+    /// (borrowed when X already is the real arm).
+    pub fn real(&self, body: &Body<'_>) -> Cow<'_, Config> {
         match body.source {
-            PositionSource::Arm => self.x,
-            PositionSource::Network => body.trunk.forward(&self.theta),
+            PositionSource::Arm => Cow::Borrowed(&self.x),
+            PositionSource::Network => Cow::Owned(body.trunk.forward(&self.theta)),
         }
     }
 

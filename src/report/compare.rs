@@ -79,18 +79,22 @@ fn reference(rows: &[Row]) -> &Summary {
         .summary
 }
 
+/// Each row with its steady-state difference from ALVIS.
+fn against_alvis(rows: &[Row]) -> impl Iterator<Item = (&Row, (f64, f64, bool))> {
+    let alvis = reference(rows);
+    rows.iter().map(move |row| (row, difference(&row.summary, alvis)))
+}
+
 /// The table as Markdown.
 pub fn markdown(rows: &[Row]) -> String {
-    let alvis = reference(rows);
     let mut out = String::from(
         "| run | mean per goal | steady state | steady vs ALVIS | capped goals | iterations/s |\n|---|---|---|---|---|---|\n",
     );
-    for row in rows {
+    for (row, (diff, ci, differs)) in against_alvis(rows) {
         let s = &row.summary;
         let versus = if row.name == "ALVIS" {
             "(reference)".to_string()
         } else {
-            let (diff, ci, differs) = difference(s, alvis);
             format!(
                 "{diff:+.1} ± {ci:.1} ({})",
                 if differs { "differs" } else { "no difference shown" }
@@ -113,13 +117,11 @@ pub fn markdown(rows: &[Row]) -> String {
 
 /// The table as CSV.
 pub fn csv(rows: &[Row]) -> String {
-    let alvis = reference(rows);
     let mut out = String::from(
         "run,mean,mean_ci95,steady,steady_ci95,steady_minus_alvis,difference_ci95,differs,capped_goals,iterations_per_second\n",
     );
-    for row in rows {
+    for (row, (diff, ci, differs)) in against_alvis(rows) {
         let s = &row.summary;
-        let (diff, ci, differs) = difference(s, alvis);
         let _ = writeln!(
             out,
             "{},{:.3},{:.3},{:.3},{:.3},{diff:.3},{ci:.3},{differs},{},{:.0}",

@@ -321,13 +321,7 @@ mod tests {
     #[test]
     fn arrow_errors_touch_only_a_and_b() {
         let settings = ReachSettings::default();
-        let trunk = Robot {
-            kind: crate::sim::robot::Kind::Trunk,
-            segment_lengths: [1.0; JOINTS],
-            anchor: (0.0, 0.0),
-            min_angle_deg: 4.0,
-            max_angle_deg: 176.0,
-        };
+        let trunk = Robot::unit_trunk();
         let desired = settings.desired(&trunk);
         let x = Config::from_fn(|i, _| i as f64);
         let e = desired.output_error(&x);
@@ -339,13 +333,7 @@ mod tests {
 
     #[test]
     fn a_pose_target_puts_errors_on_every_point_and_its_arrow_on_a_and_b() {
-        let trunk = Robot {
-            kind: crate::sim::robot::Kind::Trunk,
-            segment_lengths: [1.0; JOINTS],
-            anchor: (0.0, 0.0),
-            min_angle_deg: 4.0,
-            max_angle_deg: 176.0,
-        };
+        let trunk = Robot::unit_trunk();
         let settings = ReachSettings {
             target: Target::Pose {
                 angles_deg: [90.0; JOINTS],

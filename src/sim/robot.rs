@@ -225,10 +225,9 @@ impl Robot {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn unit_trunk() -> Robot {
+impl Robot {
+    /// A trunk of five unit limbs at the origin, for worked examples.
+    pub(crate) fn unit_trunk() -> Robot {
         Robot {
             kind: Kind::Trunk,
             segment_lengths: [1.0; JOINTS],
@@ -236,6 +235,15 @@ mod tests {
             min_angle_deg: 4.0,
             max_angle_deg: 176.0,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn unit_trunk() -> Robot {
+        Robot::unit_trunk()
     }
 
     fn deg(values: [f64; JOINTS]) -> Angles {

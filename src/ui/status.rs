@@ -166,7 +166,12 @@ pub fn render(frame: &mut Frame<'_>, area: [Rect; 3], app: &App, view: &View, th
         },
     };
     frame.render_widget(Paragraph::new(message), area[1]);
-    let keys = if view.reach.is_some() {
+    let keys = if app.side_by_side {
+        Line::styled(
+            " space pause · → step · ← back · g to goal · +/- speed · s save both · r reset · ? help · q quit",
+            theme.dim(),
+        )
+    } else if view.reach.is_some() {
         reach_footer(theme, area[2].width)
     } else {
         footer(theme, area[2].width)

@@ -117,6 +117,20 @@ fn plot(setup: &Setup, outcome: &Outcome, path: &Path) -> Result<()> {
 
 /// `train`: fit a network to the preset's trunk and write it.
 pub fn train(preset: &Preset, out: &Path, steps: u64) -> Result<()> {
+    // Fail before the training, not after it, when the output cannot be written.
+    let dir = out
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    if !dir.is_dir() {
+        let source = std::io::Error::new(std::io::ErrorKind::NotFound, "its directory does not exist");
+        return Err(crate::sim::error::LoadError::Io {
+            path: out.to_path_buf(),
+            action: "cannot write",
+            source,
+        }
+        .into());
+    }
     let config = TrainConfig {
         steps,
         ..TrainConfig::default()

@@ -72,13 +72,6 @@ pub struct Ablation {
     pub exact_jacobian: bool,
 }
 
-impl Ablation {
-    /// Whether anything is left out or replaced.
-    pub fn any(self) -> bool {
-        self.without_dont_bes || self.without_do_bes || self.exact_jacobian
-    }
-}
-
 /// What one ALVIS iteration did.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Iteration {

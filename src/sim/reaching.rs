@@ -247,11 +247,6 @@ impl Reacher {
         }
     }
 
-    /// Where the targeted points should be.
-    pub fn desired(&self) -> &Desired {
-        &self.desired
-    }
-
     /// The largest distance of a targeted point from where it should be.
     pub fn worst_error(&self) -> f64 {
         self.desired.worst_distance(&self.x)
@@ -291,11 +286,6 @@ impl Reacher {
         self.iterations = 0;
         self.strobe.clear();
         self.errors.clear();
-    }
-
-    /// Back to the settings' start with the current target.
-    pub fn restart(&mut self, body: &Body<'_>) {
-        *self = Self::new(body, self.settings.clone());
     }
 
     /// The result so far.

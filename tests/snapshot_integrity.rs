@@ -173,7 +173,7 @@ proptest! {
         for allow_edited in [false, true] {
             match snapshot::load(&path, allow_edited) {
                 Ok(run) => {
-                    prop_assert!(snapshot::validate(&run).is_ok());
+                    prop_assert!(run.validate().is_ok());
                     check_loaded(&run);
                 }
                 Err(e) => {
@@ -279,7 +279,7 @@ fn soak_ten_million_iterations() {
             "don't-bes at {i}"
         );
         if i % 100_000 == 0 {
-            snapshot::validate(&run).unwrap();
+            run.validate().unwrap();
         }
     }
     let text = snapshot::to_ron(&run);

@@ -6,71 +6,12 @@
 use serde::{Deserialize, Serialize};
 
 use super::arm::{Arm, Body};
+use super::error::FieldError;
 use super::goals::Keypad;
+pub use super::params::{Ablation, AlvisParams, Variant};
 use super::rng::SimRng;
 use super::robot::{Angles, Config};
 use super::units::SphericalUnit;
-
-/// Which reading of Figure 4 runs.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Variant {
-    /// Figure 4 exactly as printed (with the evident w⁺ → w⁻ reading of step
-    /// 6.1). The noise ξ reaches only the winner's input weights, so its push
-    /// s⁻(x − w⁻) fades as it catches up with the arm, and once the arm rests
-    /// against its joint limits the search stalls.
-    Figure4Literal,
-    /// Deviation: step 6.1 adds the same ξ to the winning don't-be's output
-    /// weights as well, so the repeller never sits exactly on the arm and the
-    /// search keeps moving, as the paper's prose describes.
-    DontBeOutputNoise,
-}
-
-/// The parameters of Figure 4.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct AlvisParams {
-    /// Don't-be units per goal (the paper: 4).
-    pub m: u32,
-    /// Gain from e(θ) to the joint change (step 4).
-    pub k_r: f64,
-    /// Largest joint change per iteration, radians (step 4; also the random
-    /// baseline's step).
-    pub q: f64,
-    /// Radius scale: r = k_s / max(.1, s).
-    pub k_s: f64,
-    /// Rate at which the winning don't-be moves to the arm (step 6.1).
-    pub eta: f64,
-    /// Positive reinforcement p⁺ (step 5).
-    pub p_plus: f64,
-    /// Negative reinforcement p⁻ (step 6).
-    pub p_minus: f64,
-    /// Half-width of the uniform noise ξ of step 6.1 (the paper: 0.01).
-    pub xi: f64,
-    /// Strength cap (the paper: 5).
-    pub strength_cap: f64,
-    /// Half-width of step 0's "small random values" for all weights.
-    pub init_weight_scale: f64,
-    /// Literal Figure 4, or the named deviation.
-    pub variant: Variant,
-    /// Parts of ALVIS left out or replaced, to see which part does the work.
-    #[serde(default)]
-    pub ablation: Ablation,
-}
-
-/// Ablations: ALVIS with a part left out or replaced. All off is Figure 4.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Ablation {
-    /// No repeller term in the error: pure attractors.
-    #[serde(default)]
-    pub without_dont_bes: bool,
-    /// No attractor term in the error: pure inhibitory search.
-    #[serde(default)]
-    pub without_do_bes: bool,
-    /// The arm's exact Jacobian in place of the network's error channel.
-    #[serde(default)]
-    pub exact_jacobian: bool,
-}
 
 /// What one ALVIS iteration did.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -212,6 +153,35 @@ impl Alvis {
     /// True when every unit is valid for the given strength cap.
     pub fn is_valid(&self, cap: f64) -> bool {
         self.do_be.iter().chain(&self.dont_be).all(|u| u.is_valid(cap))
+    }
+
+    /// The network's invariants for `goals` goals and `params`: one do-be
+    /// and m don't-bes per goal, each with finite weights, a strength in
+    /// [0, cap] and a positive radius.
+    pub fn validate(&self, goals: usize, params: &AlvisParams) -> Result<(), FieldError> {
+        let m = params.m as usize;
+        if self.do_be.len() != goals {
+            return Err(FieldError::new(
+                "do_be",
+                format!("has {} units, the preset has {goals} goals", self.do_be.len()),
+            ));
+        }
+        if self.dont_be.len() != goals * m {
+            return Err(FieldError::new(
+                "dont_be",
+                format!("has {} units, the preset needs {goals} goals x {m}", self.dont_be.len()),
+            ));
+        }
+        let cap = params.strength_cap;
+        for (name, units) in [("do_be", &self.do_be), ("dont_be", &self.dont_be)] {
+            if let Some(i) = units.iter().position(|u| !u.is_valid(cap)) {
+                return Err(FieldError::new(
+                    format!("{name}[{i}]"),
+                    format!("needs finite weights, a strength in [0, {cap}] and a positive radius"),
+                ));
+            }
+        }
+        Ok(())
     }
 }
 

@@ -5,8 +5,11 @@ use std::borrow::Cow;
 
 use serde::{Deserialize, Serialize};
 
+use super::choice::Choice;
+use super::error::FieldError;
 use super::fk_net::FkNet;
 use super::robot::{Angles, Config, Robot};
+use super::validate::all_finite;
 
 /// Where the current position units X come from.
 ///
@@ -19,9 +22,18 @@ use super::robot::{Angles, Config, Robot};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum PositionSource {
     /// X from the exact forward kinematics of the trunk.
+    #[serde(alias = "arm")]
     Arm,
     /// X from the network's forward pass.
+    #[serde(alias = "network")]
     Network,
+}
+
+impl Choice for PositionSource {
+    const NAMES: &'static [(Self, &'static str, &'static str)] = &[
+        (PositionSource::Arm, "arm", "X from the exact forward kinematics"),
+        (PositionSource::Network, "network", "X from the network's forward pass"),
+    ];
 }
 
 /// The fixed parts of the world an agent acts in.
@@ -62,6 +74,21 @@ impl Arm {
             x: body.sense(&theta),
             theta,
         }
+    }
+
+    /// The arm's invariants: legal angles, and X what the body senses there.
+    pub fn validate(&self, body: &Body<'_>) -> Result<(), FieldError> {
+        if !body.trunk.is_legal(&self.theta) {
+            return Err(FieldError::new(
+                "theta",
+                "angles must be finite and within the joint limits",
+            ));
+        }
+        all_finite("x", self.x.iter())?;
+        if self.x != body.sense(&self.theta) {
+            return Err(FieldError::new("x", "is not the configuration of run.arm.theta"));
+        }
+        Ok(())
     }
 
     /// Move to θ' (already clipped) and sense the new X'.

@@ -21,6 +21,28 @@ impl FieldError {
             problem: problem.into(),
         }
     }
+
+    /// A problem with the value as a whole, before its owner names it.
+    pub fn whole(problem: impl Into<String>) -> Self {
+        Self::new("", problem)
+    }
+
+    /// The same problem, named from the enclosing value: `k_r` under
+    /// `alvis` is `alvis.k_r` (and the whole value is `alvis`).
+    #[must_use]
+    pub fn under(self, owner: &str) -> Self {
+        let field = if self.field.is_empty() {
+            owner.to_string()
+        } else if self.field.starts_with('[') {
+            format!("{owner}{}", self.field)
+        } else {
+            format!("{owner}.{}", self.field)
+        };
+        Self {
+            field,
+            problem: self.problem,
+        }
+    }
 }
 
 /// Why a preset, network or snapshot could not be loaded or saved.

@@ -19,6 +19,7 @@
 use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
+use super::error::FieldError;
 use super::rng::SimRng;
 use super::robot::{Angles, COORDS, Config, JOINTS};
 
@@ -109,6 +110,15 @@ impl FkNet {
             && self.b1.iter().all(|v| v.is_finite())
             && self.w2.iter().all(|v| v.is_finite())
             && self.b2.iter().all(|v| v.is_finite())
+    }
+
+    /// The network's invariant: every weight finite.
+    pub fn validate(&self) -> Result<(), FieldError> {
+        if self.is_finite() {
+            Ok(())
+        } else {
+            Err(FieldError::whole("contains a NaN or infinite weight"))
+        }
     }
 }
 

@@ -2,12 +2,15 @@
 pub mod alvis;
 pub mod arm;
 pub mod atomic;
+pub mod choice;
 pub mod error;
 pub mod experiment;
 pub mod fk_net;
 pub mod fk_train;
 pub mod goals;
 pub mod net_file;
+pub mod overrides;
+pub mod params;
 pub mod policy;
 pub mod preset;
 pub mod random_walk;

@@ -10,6 +10,7 @@ use super::error::{FieldError, LoadError};
 use super::fk_net::FkNet;
 use super::fk_train::{Accuracy, TrainConfig};
 use super::robot::Robot;
+use super::validate::format_version;
 
 /// The network file format this build writes and reads.
 pub const NETWORK_FORMAT: u32 = 1;
@@ -34,24 +35,8 @@ impl NetworkFile {
     /// Parse and validate network text; `path` names it in errors.
     pub fn parse(text: &str, path: &Path) -> Result<Self, LoadError> {
         let file: Self = ron::from_str(text).map_err(|e| LoadError::parse(path, &e))?;
-        if file.format_version != NETWORK_FORMAT {
-            return Err(LoadError::invalid(
-                path,
-                FieldError::new(
-                    "format_version",
-                    format!(
-                        "version {} is not supported (this build reads {NETWORK_FORMAT})",
-                        file.format_version
-                    ),
-                ),
-            ));
-        }
-        if !file.net.is_finite() {
-            return Err(LoadError::invalid(
-                path,
-                FieldError::new("net", "contains a NaN or infinite weight"),
-            ));
-        }
+        format_version(file.format_version, NETWORK_FORMAT).map_err(|e| LoadError::invalid(path, e))?;
+        file.net.validate().map_err(|e| LoadError::invalid(path, e.under("net")))?;
         Ok(file)
     }
 

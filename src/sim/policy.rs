@@ -2,22 +2,30 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::choice::Choice;
+
 /// Which controller moves the arm.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Policy {
     /// ALVIS, Figure 4.
+    #[serde(alias = "alvis")]
     Alvis,
     /// Uniform random joint changes in ±q.
+    #[serde(alias = "random")]
     Random,
 }
 
+impl Choice for Policy {
+    const NAMES: &'static [(Self, &'static str, &'static str)] = &[
+        (Policy::Alvis, "alvis", "ALVIS, Figure 4"),
+        (Policy::Random, "random", "Uniform random joint changes in ±q"),
+    ];
+}
+
 impl Policy {
-    /// The lower-case name used on the command line and in reports.
+    /// The name used on the command line and in reports.
     pub fn name(self) -> &'static str {
-        match self {
-            Policy::Alvis => "alvis",
-            Policy::Random => "random",
-        }
+        Choice::name(self)
     }
 
     /// The other policy.

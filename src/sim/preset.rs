@@ -10,17 +10,19 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use super::alvis::{AlvisParams, Variant};
+use super::alvis::AlvisParams;
 use super::arm::PositionSource;
 use super::atomic;
+use super::choice::Choice;
 use super::error::{FieldError, LoadError};
 use super::fk_net::FkNet;
 use super::goals::Keypad;
 use super::net_file::NetworkFile;
+use super::overrides;
 use super::policy::Policy;
-use super::reaching::{Errors, ReachSettings};
+use super::reaching::ReachSettings;
 use super::robot::Robot;
-use super::validate::{count, in_range, positive};
+use super::validate::{count, format_version, positive};
 
 /// The preset format this build reads.
 pub const PRESET_FORMAT: u32 = 1;
@@ -85,9 +87,22 @@ pub struct Preset {
 pub enum RunMode {
     /// The ALVIS loop (or the random baseline).
     #[default]
+    #[serde(alias = "alvis")]
     Alvis,
     /// Reaching through the network's error channel.
+    #[serde(alias = "reach")]
     Reach,
+}
+
+impl Choice for RunMode {
+    const NAMES: &'static [(Self, &'static str, &'static str)] = &[
+        (RunMode::Alvis, "alvis", "The ALVIS loop"),
+        (
+            RunMode::Reach,
+            "reach",
+            "The network alone reaching for a target arrow (Figures 2 and 3)",
+        ),
+    ];
 }
 
 /// Where a preset came from, to find its network and name it in errors.
@@ -165,190 +180,19 @@ impl Preset {
 
     /// Check every field; the error names the first bad one.
     pub fn validate(&self) -> Result<(), FieldError> {
-        if self.format_version != PRESET_FORMAT {
-            return Err(FieldError::new(
-                "format_version",
-                format!(
-                    "version {} is not supported (this build reads {PRESET_FORMAT})",
-                    self.format_version
-                ),
-            ));
-        }
-        validate_robot(&self.robot)?;
-        validate_goals(&self.goals)?;
-        validate_alvis(&self.alvis)?;
+        format_version(self.format_version, PRESET_FORMAT)?;
+        self.robot.validate().map_err(|e| e.under("robot"))?;
+        self.goals.validate().map_err(|e| e.under("goals"))?;
+        self.alvis.validate().map_err(|e| e.under("alvis"))?;
         count("max_iterations_per_goal", self.max_iterations_per_goal, 1, 100_000_000)?;
         positive("random_baseline", self.random_baseline)?;
         self.reach.validate(&self.robot)
     }
 
-    /// Apply one `name=value` override, then revalidate.
+    /// Apply one `name=value` override (any field, by its path in the preset
+    /// file), then revalidate; on an error the preset is unchanged.
     pub fn set(&mut self, assignment: &str) -> Result<(), FieldError> {
-        let (name, value) = assignment
-            .split_once('=')
-            .ok_or_else(|| FieldError::new(assignment, "expected name=value, for example alvis.k_r=2.0"))?;
-        let (name, value) = (name.trim(), value.trim());
-        let (_, setter) = OVERRIDES
-            .iter()
-            .find(|(n, _)| *n == name)
-            .ok_or_else(|| FieldError::new(name, format!("unknown parameter; known: {}", override_names())))?;
-        setter(self, value).map_err(|problem| FieldError::new(name, problem))?;
-        self.validate()
+        *self = overrides::apply(self, assignment)?;
+        Ok(())
     }
-}
-
-fn validate_robot(robot: &Robot) -> Result<(), FieldError> {
-    for (i, l) in robot.segment_lengths.iter().enumerate() {
-        positive(&format!("robot.segment_lengths[{i}]"), *l)?;
-    }
-    super::validate::all_finite("robot.anchor", [&robot.anchor.0, &robot.anchor.1])?;
-    in_range("robot.min_angle_deg", robot.min_angle_deg, 0.0, 180.0)?;
-    in_range("robot.max_angle_deg", robot.max_angle_deg, robot.min_angle_deg, 180.0)
-}
-
-fn validate_goals(goals: &Keypad) -> Result<(), FieldError> {
-    count("goals.labels", goals.labels.len() as u64, 1, 64)?;
-    count("goals.columns", u64::from(goals.columns), 1, 64)?;
-    super::validate::all_finite("goals.center", [&goals.center.0, &goals.center.1])?;
-    positive("goals.pitch", goals.pitch)?;
-    in_range("goals.key_size", goals.key_size, f64::MIN_POSITIVE, goals.pitch)
-}
-
-fn validate_alvis(a: &AlvisParams) -> Result<(), FieldError> {
-    count("alvis.m", u64::from(a.m), 1, 64)?;
-    positive("alvis.k_r", a.k_r)?;
-    in_range("alvis.q", a.q, f64::MIN_POSITIVE, std::f64::consts::PI)?;
-    positive("alvis.k_s", a.k_s)?;
-    in_range("alvis.eta", a.eta, 0.0, 1.0)?;
-    positive("alvis.p_plus", a.p_plus)?;
-    positive("alvis.p_minus", a.p_minus)?;
-    in_range("alvis.xi", a.xi, 0.0, 1.0)?;
-    positive("alvis.strength_cap", a.strength_cap)?;
-    in_range("alvis.init_weight_scale", a.init_weight_scale, 0.0, 100.0)
-}
-
-type Setter = fn(&mut Preset, &str) -> Result<(), String>;
-
-// Every setter has the same signature, so this one returns a Result too.
-#[allow(clippy::unnecessary_wraps)]
-fn put<T>(slot: &mut T, value: T) -> Result<(), String> {
-    *slot = value;
-    Ok(())
-}
-
-fn number(v: &str) -> Result<f64, String> {
-    v.parse::<f64>().map_err(|_| format!("'{v}' is not a number"))
-}
-
-fn whole(v: &str) -> Result<u64, String> {
-    v.parse::<u64>().map_err(|_| format!("'{v}' is not a whole number"))
-}
-
-fn flag(v: &str) -> Result<bool, String> {
-    v.parse::<bool>().map_err(|_| format!("'{v}' is not true or false"))
-}
-
-fn small(v: &str) -> Result<u32, String> {
-    v.parse::<u32>().map_err(|_| format!("'{v}' is not a whole number"))
-}
-
-/// Every overridable parameter. Dotted names mirror the preset file.
-const OVERRIDES: &[(&str, Setter)] = &[
-    ("seed", |p, v| put(&mut p.seed, whole(v)?)),
-    ("policy", |p, v| {
-        p.policy = match v {
-            "alvis" => Policy::Alvis,
-            "random" => Policy::Random,
-            _ => return Err(format!("'{v}' is not alvis or random")),
-        };
-        Ok(())
-    }),
-    ("max_iterations_per_goal", |p, v| {
-        put(&mut p.max_iterations_per_goal, whole(v)?)
-    }),
-    ("random_baseline", |p, v| put(&mut p.random_baseline, number(v)?)),
-    ("position_source", |p, v| {
-        p.position_source = match v {
-            "arm" | "Arm" => PositionSource::Arm,
-            "network" | "Network" => PositionSource::Network,
-            _ => return Err(format!("'{v}' is not arm or network")),
-        };
-        Ok(())
-    }),
-    ("robot.segment_lengths", |p, v| {
-        let parts: Vec<f64> = v
-            .trim_matches(['(', ')', '[', ']'])
-            .split(',')
-            .map(number)
-            .collect::<Result<_, _>>()?;
-        p.robot.segment_lengths = parts
-            .try_into()
-            .map_err(|_| "expected five lengths, comma-separated".to_string())?;
-        Ok(())
-    }),
-    ("robot.min_angle_deg", |p, v| {
-        put(&mut p.robot.min_angle_deg, number(v)?)
-    }),
-    ("robot.max_angle_deg", |p, v| {
-        put(&mut p.robot.max_angle_deg, number(v)?)
-    }),
-    ("goals.center.x", |p, v| put(&mut p.goals.center.0, number(v)?)),
-    ("goals.center.y", |p, v| put(&mut p.goals.center.1, number(v)?)),
-    ("goals.pitch", |p, v| put(&mut p.goals.pitch, number(v)?)),
-    ("goals.key_size", |p, v| put(&mut p.goals.key_size, number(v)?)),
-    ("alvis.m", |p, v| put(&mut p.alvis.m, small(v)?)),
-    ("alvis.k_r", |p, v| put(&mut p.alvis.k_r, number(v)?)),
-    ("alvis.q", |p, v| put(&mut p.alvis.q, number(v)?)),
-    ("alvis.k_s", |p, v| put(&mut p.alvis.k_s, number(v)?)),
-    ("alvis.eta", |p, v| put(&mut p.alvis.eta, number(v)?)),
-    ("alvis.p_plus", |p, v| put(&mut p.alvis.p_plus, number(v)?)),
-    ("alvis.p_minus", |p, v| put(&mut p.alvis.p_minus, number(v)?)),
-    ("alvis.xi", |p, v| put(&mut p.alvis.xi, number(v)?)),
-    ("alvis.strength_cap", |p, v| put(&mut p.alvis.strength_cap, number(v)?)),
-    ("alvis.init_weight_scale", |p, v| {
-        put(&mut p.alvis.init_weight_scale, number(v)?)
-    }),
-    ("mode", |p, v| {
-        p.mode = match v {
-            "alvis" => RunMode::Alvis,
-            "reach" => RunMode::Reach,
-            _ => return Err(format!("'{v}' is not alvis or reach")),
-        };
-        Ok(())
-    }),
-    ("reach.k", |p, v| put(&mut p.reach.k, number(v)?)),
-    ("reach.tolerance", |p, v| put(&mut p.reach.tolerance, number(v)?)),
-    ("reach.max_iterations", |p, v| {
-        put(&mut p.reach.max_iterations, small(v)?)
-    }),
-    ("reach.errors", |p, v| {
-        p.reach.errors = match v {
-            "arrow" | "Arrow" => Errors::Arrow,
-            "all-joints" | "AllJoints" => Errors::AllJoints,
-            _ => return Err(format!("'{v}' is not arrow or all-joints")),
-        };
-        Ok(())
-    }),
-    ("alvis.ablation.without_dont_bes", |p, v| {
-        put(&mut p.alvis.ablation.without_dont_bes, flag(v)?)
-    }),
-    ("alvis.ablation.without_do_bes", |p, v| {
-        put(&mut p.alvis.ablation.without_do_bes, flag(v)?)
-    }),
-    ("alvis.ablation.exact_jacobian", |p, v| {
-        put(&mut p.alvis.ablation.exact_jacobian, flag(v)?)
-    }),
-    ("alvis.variant", |p, v| {
-        p.alvis.variant = match v {
-            "Figure4Literal" | "figure4-literal" => Variant::Figure4Literal,
-            "DontBeOutputNoise" | "dont-be-output-noise" => Variant::DontBeOutputNoise,
-            _ => return Err(format!("'{v}' is not Figure4Literal or DontBeOutputNoise")),
-        };
-        Ok(())
-    }),
-];
-
-/// The names `--set` accepts.
-pub fn override_names() -> String {
-    OVERRIDES.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ")
 }

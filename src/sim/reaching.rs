@@ -12,6 +12,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::arm::Body;
+use super::choice::Choice;
 use super::error::FieldError;
 use super::robot::{Angles, Config, JOINTS, POINTS, Robot};
 use super::validate::{all_finite, count, in_range, positive};
@@ -38,9 +39,18 @@ pub enum Target {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Errors {
     /// Figure 2: the tip `a` and `b` only, towards the arrow.
+    #[serde(alias = "arrow")]
     Arrow,
     /// Every joint point towards the target pose (needs a `Pose` target).
+    #[serde(alias = "all-joints")]
     AllJoints,
+}
+
+impl Choice for Errors {
+    const NAMES: &'static [(Self, &'static str, &'static str)] = &[
+        (Errors::Arrow, "arrow", "errors on a and b towards the arrow (Figure 2)"),
+        (Errors::AllJoints, "all-joints", "errors on every joint point of the target pose"),
+    ];
 }
 
 /// A reaching demonstration, as written in a preset.

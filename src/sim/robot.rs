@@ -35,6 +35,10 @@
 use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
+use super::choice::Choice;
+use super::error::FieldError;
+use super::validate::{all_finite, in_range, positive};
+
 /// Number of joints (and network inputs).
 pub const JOINTS: usize = 5;
 /// Number of joint points `a..f`.
@@ -57,9 +61,18 @@ pub const POINT_NAMES: [char; POINTS] = ['a', 'b', 'c', 'd', 'e', 'f'];
 pub enum Kind {
     /// Figure 1's trunk, anchored at `f`.
     #[default]
+    #[serde(alias = "trunk")]
     Trunk,
     /// Two hands, `a` and `f`, on a palm anchored at its middle.
+    #[serde(alias = "pincer")]
     Pincer,
+}
+
+impl Choice for Kind {
+    const NAMES: &'static [(Self, &'static str, &'static str)] = &[
+        (Kind::Trunk, "trunk", "Figure 1's trunk, anchored at f"),
+        (Kind::Pincer, "pincer", "two hands on a palm anchored at its middle"),
+    ];
 }
 
 impl Kind {
@@ -89,6 +102,16 @@ pub struct Robot {
 }
 
 impl Robot {
+    /// Check the geometry and the joint limits.
+    pub fn validate(&self) -> Result<(), FieldError> {
+        for (i, l) in self.segment_lengths.iter().enumerate() {
+            positive(&format!("segment_lengths[{i}]"), *l)?;
+        }
+        all_finite("anchor", [&self.anchor.0, &self.anchor.1])?;
+        in_range("min_angle_deg", self.min_angle_deg, 0.0, 180.0)?;
+        in_range("max_angle_deg", self.max_angle_deg, self.min_angle_deg, 180.0)
+    }
+
     /// Smallest legal angle v⁻ in radians.
     pub fn min_angle(&self) -> f64 {
         self.min_angle_deg.to_radians()

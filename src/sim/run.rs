@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use super::alvis::Alvis;
 use super::arm::{Arm, Body};
+use super::error::FieldError;
 use super::fk_net::FkNet;
 use super::fk_train::random_angles;
 use super::policy::Policy;
@@ -122,6 +123,19 @@ impl Run {
         run
     }
 
+    /// A fresh run of the same preset, seed and goal pairing, under the
+    /// policy now in force: what the explorer's reset starts again from.
+    #[must_use]
+    pub fn restarted(&self) -> Run {
+        let mut preset = self.preset.clone();
+        preset.policy = self.policy;
+        if self.goal_stream.is_some() {
+            Run::paired(preset, self.net.clone())
+        } else {
+            Run::new(preset, self.net.clone())
+        }
+    }
+
     /// Step 1: choose the next goal at random.
     fn next_goal(&mut self) -> u32 {
         let n = self.preset.goals.len() as u32;
@@ -205,6 +219,59 @@ impl Run {
     /// from the arm).
     pub fn tip(&self) -> (f64, f64) {
         self.arm.real_tip(&body(&self.preset, &self.net))
+    }
+
+    /// Every invariant a run keeps, checked on a loaded one: its parts, then
+    /// the counters against the goal history.
+    pub fn validate(&self) -> Result<(), FieldError> {
+        let preset = &self.preset;
+        preset.validate().map_err(|e| e.under("preset"))?;
+        self.net.validate().map_err(|e| e.under("net"))?;
+        let goals = preset.goals.len();
+        self.alvis.validate(goals, &preset.alvis).map_err(|e| e.under("alvis"))?;
+        self.arm.validate(&body(preset, &self.net)).map_err(|e| e.under("arm"))?;
+        if self.goal as usize >= goals {
+            return Err(FieldError::new(
+                "goal",
+                format!("{} is not one of the {goals} goals", self.goal),
+            ));
+        }
+        if let Some(i) = self.history.iter().position(|g| g.goal as usize >= goals) {
+            return Err(FieldError::new(
+                format!("history[{i}].goal"),
+                format!("is not one of the {goals} goals"),
+            ));
+        }
+        self.validate_counters()?;
+        for (name, rng) in [("goal_stream", self.goal_stream.as_ref()), ("rng", Some(&self.rng))] {
+            if rng.is_some_and(|r| !r.is_valid()) {
+                return Err(FieldError::new(
+                    name,
+                    "is the all-zero state, which xoshiro256++ cannot leave",
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    fn validate_counters(&self) -> Result<(), FieldError> {
+        if self.iterations_this_goal >= self.preset.max_iterations_per_goal {
+            return Err(FieldError::new(
+                "iterations_this_goal",
+                "is past the preset's iteration cap",
+            ));
+        }
+        let recorded = self
+            .history
+            .iter()
+            .try_fold(self.iterations_this_goal, |acc, g| acc.checked_add(g.iterations));
+        if recorded != Some(self.total_iterations) {
+            return Err(FieldError::new(
+                "total_iterations",
+                "does not equal the iterations in the history plus the current goal's",
+            ));
+        }
+        Ok(())
     }
 
     /// The winning don't-be of the current goal at the current position

@@ -12,8 +12,8 @@ use serde::{Deserialize, Serialize};
 
 use super::atomic;
 use super::error::{FieldError, LoadError};
-use super::run::{Run, body};
-use super::validate::all_finite;
+use super::run::Run;
+use super::validate::format_version;
 
 /// The snapshot format this build writes and reads.
 pub const SNAPSHOT_FORMAT: u32 = 1;
@@ -75,20 +75,9 @@ pub fn load(path: &Path, allow_edited: bool) -> Result<Run, LoadError> {
 /// Parse and validate snapshot text; `path` names it in errors.
 pub fn parse(text: &str, path: &Path, allow_edited: bool) -> Result<Run, LoadError> {
     let probe: VersionProbe = ron::from_str(text).map_err(|e| LoadError::parse(path, &e))?;
-    if probe.format_version != SNAPSHOT_FORMAT {
-        return Err(LoadError::invalid(
-            path,
-            FieldError::new(
-                "format_version",
-                format!(
-                    "version {} is not supported (this build reads {SNAPSHOT_FORMAT})",
-                    probe.format_version
-                ),
-            ),
-        ));
-    }
+    format_version(probe.format_version, SNAPSHOT_FORMAT).map_err(|e| LoadError::invalid(path, e))?;
     let snapshot: Snapshot = ron::from_str(text).map_err(|e| LoadError::parse(path, &e))?;
-    validate(&snapshot.run).map_err(|e| LoadError::invalid(path, e))?;
+    snapshot.run.validate().map_err(|e| LoadError::invalid(path, e.under("run")))?;
     if !allow_edited && checksum(&snapshot.run) != snapshot.checksum {
         return Err(LoadError::invalid(
             path,
@@ -99,97 +88,6 @@ pub fn parse(text: &str, path: &Path, allow_edited: bool) -> Result<Run, LoadErr
         ));
     }
     Ok(snapshot.run)
-}
-
-/// Every invariant a run keeps, checked on a loaded one.
-pub fn validate(run: &Run) -> Result<(), FieldError> {
-    let preset = &run.preset;
-    preset
-        .validate()
-        .map_err(|e| FieldError::new(format!("run.preset.{}", e.field), e.problem))?;
-    if !run.net.is_finite() {
-        return Err(FieldError::new("run.net", "contains a NaN or infinite weight"));
-    }
-    let goals = preset.goals.len();
-    let m = preset.alvis.m as usize;
-    if run.alvis.do_be.len() != goals {
-        return Err(FieldError::new(
-            "run.alvis.do_be",
-            format!("has {} units, the preset has {goals} goals", run.alvis.do_be.len()),
-        ));
-    }
-    if run.alvis.dont_be.len() != goals * m {
-        return Err(FieldError::new(
-            "run.alvis.dont_be",
-            format!(
-                "has {} units, the preset needs {goals} goals x {m}",
-                run.alvis.dont_be.len()
-            ),
-        ));
-    }
-    let cap = preset.alvis.strength_cap;
-    for (name, units) in [("do_be", &run.alvis.do_be), ("dont_be", &run.alvis.dont_be)] {
-        if let Some(i) = units.iter().position(|u| !u.is_valid(cap)) {
-            return Err(FieldError::new(
-                format!("run.alvis.{name}[{i}]"),
-                format!("needs finite weights, a strength in [0, {cap}] and a positive radius"),
-            ));
-        }
-    }
-    if !preset.robot.is_legal(&run.arm.theta) {
-        return Err(FieldError::new(
-            "run.arm.theta",
-            "angles must be finite and within the joint limits",
-        ));
-    }
-    all_finite("run.arm.x", run.arm.x.iter())?;
-    if run.arm.x != body(preset, &run.net).sense(&run.arm.theta) {
-        return Err(FieldError::new(
-            "run.arm.x",
-            "is not the configuration of run.arm.theta",
-        ));
-    }
-    if run.goal as usize >= goals {
-        return Err(FieldError::new(
-            "run.goal",
-            format!("{} is not one of the {goals} goals", run.goal),
-        ));
-    }
-    if let Some(i) = run.history.iter().position(|g| g.goal as usize >= goals) {
-        return Err(FieldError::new(
-            format!("run.history[{i}].goal"),
-            format!("is not one of the {goals} goals"),
-        ));
-    }
-    if run.iterations_this_goal >= preset.max_iterations_per_goal {
-        return Err(FieldError::new(
-            "run.iterations_this_goal",
-            "is past the preset's iteration cap",
-        ));
-    }
-    let recorded = run
-        .history
-        .iter()
-        .try_fold(run.iterations_this_goal, |acc, g| acc.checked_add(g.iterations));
-    if recorded != Some(run.total_iterations) {
-        return Err(FieldError::new(
-            "run.total_iterations",
-            "does not equal the iterations in the history plus the current goal's",
-        ));
-    }
-    if run.goal_stream.as_ref().is_some_and(|g| !g.is_valid()) {
-        return Err(FieldError::new(
-            "run.goal_stream",
-            "is the all-zero state, which xoshiro256++ cannot leave",
-        ));
-    }
-    if !run.rng.is_valid() {
-        return Err(FieldError::new(
-            "run.rng",
-            "is the all-zero state, which xoshiro256++ cannot leave",
-        ));
-    }
-    Ok(())
 }
 
 #[cfg(test)]
@@ -240,12 +138,12 @@ mod tests {
         assert!(err.contains("format_version: version 9 is not supported"), "{err}");
         let mut bad = original.clone();
         bad.goal = 99;
-        assert_eq!(validate(&bad).unwrap_err().field, "run.goal");
+        assert_eq!(bad.validate().unwrap_err().field, "goal");
         let mut bad = original.clone();
         bad.alvis.dont_be.pop();
-        assert_eq!(validate(&bad).unwrap_err().field, "run.alvis.dont_be");
+        assert_eq!(bad.validate().unwrap_err().field, "alvis.dont_be");
         let mut bad = original;
         bad.arm.theta[2] = 0.0;
-        assert_eq!(validate(&bad).unwrap_err().field, "run.arm.theta");
+        assert_eq!(bad.validate().unwrap_err().field, "arm.theta");
     }
 }

@@ -59,3 +59,16 @@ pub fn count(field: &str, v: u64, lo: u64, hi: u64) -> Result<(), FieldError> {
         ))
     }
 }
+
+/// A file's `format_version` is the one this build reads: the one check every
+/// versioned file (preset, network, snapshot) makes first.
+pub fn format_version(found: u32, supported: u32) -> Result<(), FieldError> {
+    if found == supported {
+        Ok(())
+    } else {
+        Err(FieldError::new(
+            "format_version",
+            format!("version {found} is not supported (this build reads {supported})"),
+        ))
+    }
+}

@@ -1,0 +1,300 @@
+//! `--set name=value`: any field of a preset, named by its dotted path in the
+//! preset file, with the value read by the type that deserialises that field.
+//!
+//! The preset becomes a `serde_json` tree (exact for every `f64` and `u64`),
+//! the node at the path is replaced by the value's text read as RON, and the
+//! tree is deserialised back into a [`Preset`]: each field's own type, serde's
+//! own messages and the preset's validation decide what is accepted, so no
+//! table of names and parsers can drift from the schema.
+//!
+//! Paths: `alvis.k_r`; an element of a list or pair by its index
+//! (`robot.segment_lengths.2`) or, in a point, by `x` and `y`
+//! (`goals.center.x`). A whole list, point or target is set in RON:
+//! `robot.segment_lengths=[0.2,0.2,0.2,0.2,0.2]`, `robot.anchor=(0.1,0)`,
+//! `reach.target=Arrow(head:(0.1,0.5),tail:(0,0.4))`. Named values take their
+//! command-line spelling (`alvis.variant=figure4-literal`).
+
+use serde_json::Value;
+
+use super::choice::kebab;
+use super::error::FieldError;
+use super::preset::{BUILTIN_PRESETS, Preset};
+
+/// The preset with `assignment` (`name=value`) applied and validated.
+pub fn apply(preset: &Preset, assignment: &str) -> Result<Preset, FieldError> {
+    let (name, text) = assignment
+        .split_once('=')
+        .ok_or_else(|| FieldError::new(assignment, "expected name=value, for example alvis.k_r=2.0"))?;
+    let (name, text) = (name.trim(), text.trim());
+    let mut tree = serde_json::to_value(preset).expect("a preset always serialises");
+    let slot = node(&mut tree, name).ok_or_else(|| unknown(name))?;
+    *slot = value_of(text, slot).map_err(|problem| FieldError::new(name, problem))?;
+    let changed: Preset = serde_json::from_value(tree).map_err(|e| {
+        let message = e.to_string();
+        if message.starts_with("unknown field") {
+            unknown(name)
+        } else {
+            FieldError::new(name, spelled_as_on_the_command_line(&message))
+        }
+    })?;
+    changed.validate()?;
+    Ok(changed)
+}
+
+/// Every name `--set` takes, in the order of the preset file: the fields of
+/// `preset` and those the shipped presets write out (a field left at its
+/// default, such as `robot.kind`, is not written).
+pub fn names(preset: &Preset) -> Vec<String> {
+    let mut out = Vec::new();
+    leaves(&serde_json::to_value(preset).expect("a preset always serialises"), "", &mut out);
+    for (_, text) in BUILTIN_PRESETS {
+        if let Ok(other) = ron::from_str::<Preset>(text) {
+            let mut theirs = Vec::new();
+            leaves(&serde_json::to_value(&other).expect("a preset always serialises"), "", &mut theirs);
+            out.extend(theirs.into_iter().filter(|n| !out.contains(n)).collect::<Vec<_>>());
+        }
+    }
+    out
+}
+
+fn unknown(name: &str) -> FieldError {
+    let (preset, _) = Preset::load(super::preset::DEFAULT_PRESET).expect("the default preset loads");
+    FieldError::new(name, format!("unknown parameter; known: {}", names(&preset).join(", ")))
+}
+
+/// The node a dotted path names; a missing last field of a struct is added
+/// (as null), for serde to accept as a field left at its default or refuse.
+fn node<'a>(tree: &'a mut Value, path: &str) -> Option<&'a mut Value> {
+    let mut parts = path.split('.').peekable();
+    let mut at = tree;
+    while let Some(part) = parts.next() {
+        let last = parts.peek().is_none();
+        at = match at {
+            Value::Object(fields) if is_struct(fields) => {
+                if last && !fields.contains_key(part) {
+                    fields.insert(part.to_string(), Value::Null);
+                }
+                fields.get_mut(part)?
+            }
+            Value::Array(items) => {
+                let i = match (part, items.len()) {
+                    ("x", 2) => 0,
+                    ("y", 2) => 1,
+                    _ => part.parse::<usize>().ok()?,
+                };
+                items.get_mut(i)?
+            }
+            _ => return None,
+        };
+    }
+    Some(at)
+}
+
+/// A struct's fields, as opposed to an enum variant with data (`{"Pose":
+/// {...}}`), which is set whole.
+fn is_struct(fields: &serde_json::Map<String, Value>) -> bool {
+    !(fields.len() == 1 && fields.keys().all(|k| k.starts_with(|c: char| c.is_ascii_uppercase())))
+}
+
+fn leaves(tree: &Value, prefix: &str, out: &mut Vec<String>) {
+    match tree {
+        Value::Object(fields) if is_struct(fields) => {
+            for (key, value) in fields {
+                let name = if prefix.is_empty() {
+                    key.clone()
+                } else {
+                    format!("{prefix}.{key}")
+                };
+                leaves(value, &name, out);
+            }
+        }
+        _ => out.push(prefix.to_string()),
+    }
+}
+
+/// The value's text as the tree node it replaces: RON for numbers, lists,
+/// points and variants with data; a name for a named value or a string.
+fn value_of(text: &str, old: &Value) -> Result<Value, String> {
+    if let Ok(number) = ron::from_str::<f64>(text) {
+        if !number.is_finite() {
+            return Err(format!("must be a finite number, got {text}"));
+        }
+    }
+    if let Some((variant, data)) = variant_with_data(text) {
+        let data = ron::from_str::<Value>(data).map_err(|e| format!("'{text}' is not valid: {}", e.code))?;
+        return Ok(Value::Object([(variant.to_string(), data)].into_iter().collect()));
+    }
+    if is_bare_name(text) {
+        return Ok(Value::String(text.to_string()));
+    }
+    let ron_text = if old.is_array() && !text.starts_with(['[', '(']) {
+        format!("[{text}]")
+    } else {
+        text.to_string()
+    };
+    match ron::from_str::<Value>(&ron_text) {
+        Ok(value) => Ok(value),
+        // A string field takes any text as it stands.
+        Err(_) if old.is_string() => Ok(Value::String(text.to_string())),
+        Err(e) => Err(format!("'{text}' is not a value of this field: {}", e.code)),
+    }
+}
+
+/// A named value (`figure4-literal`, `random`) rather than a number or a
+/// structure; `true` and `false` are booleans.
+fn is_bare_name(text: &str) -> bool {
+    text.starts_with(|c: char| c.is_ascii_alphabetic())
+        && text.chars().all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
+        && !matches!(text, "true" | "false" | "inf" | "NaN")
+}
+
+/// `Arrow(head: ..)` -> (`Arrow`, `(head: ..)`).
+fn variant_with_data(text: &str) -> Option<(&str, &str)> {
+    let open = text.find('(')?;
+    let (name, data) = text.split_at(open);
+    let is_name = name.starts_with(|c: char| c.is_ascii_uppercase()) && name.chars().all(|c| c.is_ascii_alphanumeric());
+    is_name.then_some((name, data))
+}
+
+/// Serde names variants as files spell them (`Figure4Literal`); the user
+/// typed the command line's spelling, so the message uses that.
+/// Serde lists each variant under its name and its alias; say each once.
+fn spelled_as_on_the_command_line(message: &str) -> String {
+    if !message.starts_with("unknown variant") {
+        return message.to_string();
+    }
+    let quoted: Vec<&str> = message.split('`').skip(1).step_by(2).collect();
+    let Some((given, expected)) = quoted.split_first() else {
+        return message.to_string();
+    };
+    let mut names: Vec<String> = Vec::new();
+    for name in expected.iter().map(|n| kebab(n)) {
+        if !names.contains(&name) {
+            names.push(name);
+        }
+    }
+    let names: Vec<String> = names.iter().map(|n| format!("`{n}`")).collect();
+    let list = match names.as_slice() {
+        [one] => one.clone(),
+        [a, b] => format!("{a} or {b}"),
+        _ => format!("one of {}", names.join(", ")),
+    };
+    format!("unknown variant `{given}`, expected {list}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::alvis::Variant;
+    use crate::sim::policy::Policy;
+    use crate::sim::reaching::{Errors, Target};
+    use crate::sim::robot::Kind;
+
+    fn paper() -> Preset {
+        Preset::load("paper").unwrap().0
+    }
+
+    fn set(preset: &Preset, assignment: &str) -> Result<Preset, String> {
+        apply(preset, assignment).map_err(|e| e.to_string())
+    }
+
+    #[test]
+    fn numbers_names_lists_points_and_targets() {
+        let p = paper();
+        assert_eq!(set(&p, "alvis.k_r=2").unwrap().alvis.k_r, 2.0);
+        assert_eq!(set(&p, "alvis.q = 0.1").unwrap().alvis.q, 0.1);
+        assert_eq!(set(&p, "policy=random").unwrap().policy, Policy::Random);
+        assert_eq!(
+            set(&p, "alvis.variant=figure4-literal").unwrap().alvis.variant,
+            Variant::Figure4Literal
+        );
+        let figure3 = Preset::load("figure3").unwrap().0;
+        assert_eq!(set(&figure3, "reach.errors=arrow").unwrap().reach.errors, Errors::Arrow);
+        assert_eq!(
+            set(&figure3, "reach.errors=all-joints").unwrap().reach.errors,
+            Errors::AllJoints
+        );
+        let lengths = set(&p, "robot.segment_lengths=0.1,0.2,0.3,0.4,0.5").unwrap();
+        assert_eq!(lengths.robot.segment_lengths, [0.1, 0.2, 0.3, 0.4, 0.5]);
+        assert_eq!(set(&p, "robot.segment_lengths.2=0.25").unwrap().robot.segment_lengths[2], 0.25);
+        assert_eq!(set(&p, "robot.anchor=(0.5, -0.25)").unwrap().robot.anchor, (0.5, -0.25));
+        assert_eq!(set(&p, "goals.center.y=0.625").unwrap().goals.center.1, 0.625);
+        assert_eq!(set(&p, "robot.kind=pincer").unwrap().robot.kind, Kind::Pincer);
+        assert!(set(&p, "goals.both_hands=true").unwrap().goals.both_hands);
+        let target = set(&p, "reach.target=Arrow(head: (0.1, 0.5), tail: (0, 0.4))").unwrap();
+        assert_eq!(
+            target.reach.target,
+            Target::Arrow {
+                head: (0.1, 0.5),
+                tail: (0.0, 0.4)
+            }
+        );
+        assert_eq!(set(&p, "name=my own").unwrap().name, "my own");
+        assert_eq!(set(&p, "seed=18446744073709551615").unwrap().seed, u64::MAX);
+    }
+
+    #[test]
+    fn refusals_name_the_field_and_the_problem() {
+        let p = paper();
+        let err = set(&p, "alvis.kr=2").unwrap_err();
+        assert!(err.starts_with("alvis.kr: unknown parameter; known: ") && err.contains("alvis.k_r"), "{err}");
+        assert!(err.contains("robot.kind") && err.contains("goals.both_hands"), "{err}");
+        assert_eq!(
+            set(&p, "alvis.m=4294967296").unwrap_err(),
+            "alvis.m: invalid value: integer `4294967296`, expected u32"
+        );
+        assert_eq!(
+            set(&p, "policy=greedy").unwrap_err(),
+            "policy: unknown variant `greedy`, expected `alvis` or `random`"
+        );
+        assert_eq!(set(&p, "alvis.q=inf").unwrap_err(), "alvis.q: must be a finite number, got inf");
+        assert!(set(&p, "alvis.k_r=-1").unwrap_err().starts_with("alvis.k_r: must be greater than 0"));
+        assert!(set(&p, "alvis.k_r").unwrap_err().contains("expected name=value"));
+        assert!(set(&p, "robot.segment_lengths=1,2").unwrap_err().starts_with("robot.segment_lengths: "));
+    }
+
+    #[test]
+    fn every_field_of_every_shipped_preset_can_be_set() {
+        for (name, _) in BUILTIN_PRESETS {
+            let preset = Preset::load(name).unwrap().0;
+            let tree = serde_json::to_value(&preset).unwrap();
+            for field in names(&preset) {
+                // Fields another preset writes and this one leaves at their default.
+                let Some(current) = node(&mut tree.clone(), &field).map(|v| v.clone()).filter(|v| !v.is_null())
+                else {
+                    continue;
+                };
+                // Setting a field to its own value (written as RON) changes nothing.
+                let text = ron_text(&current);
+                let same = set(&preset, &format!("{field}={text}"));
+                assert_eq!(same.as_ref(), Ok(&preset), "{name}: {field}={text}");
+            }
+        }
+    }
+
+    /// A tree node written back as the RON a user would type.
+    fn ron_text(value: &Value) -> String {
+        match value {
+            Value::Array(items) => format!("[{}]", items.iter().map(ron_text).collect::<Vec<_>>().join(",")),
+            Value::Object(fields) if !is_struct(fields) => {
+                let (variant, data) = fields.iter().next().unwrap();
+                format!("{variant}{}", ron_text(data))
+            }
+            Value::Object(fields) => format!(
+                "({})",
+                fields
+                    .iter()
+                    .map(|(k, v)| format!("{k}:{}", ron_text(v)))
+                    .collect::<Vec<_>>()
+                    .join(",")
+            ),
+            Value::String(s)
+                if s.starts_with(|c: char| c.is_ascii_alphabetic()) && s.chars().all(|c| c.is_ascii_alphanumeric()) =>
+            {
+                s.clone()
+            }
+            Value::String(s) => format!("{s:?}"),
+            other => other.to_string(),
+        }
+    }
+}

@@ -5,8 +5,7 @@
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
-use alvis_tui::app::view::Speed;
-use alvis_tui::app::worker::{Command, Options, Update, Worker};
+use alvis_tui::app::{Command, Options, Speed, Update, Worker};
 use alvis_tui::sim::preset::Preset;
 use alvis_tui::sim::run::Run;
 
@@ -49,7 +48,7 @@ fn worker_rate() -> f64 {
         std::thread::sleep(Duration::from_millis(33));
         for update in updates.try_iter() {
             if let Update::View(view) = update {
-                last = view.total_iterations;
+                last = view.alvis().map_or(last, |a| a.total_iterations);
             }
         }
     }

@@ -4,8 +4,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 
-use alvis_tui::app::state::App;
-use alvis_tui::app::view::View;
+use alvis_tui::app::{AlvisView, App};
 use alvis_tui::sim::preset::Preset;
 use alvis_tui::sim::run::Run;
 use alvis_tui::ui;
@@ -16,7 +15,7 @@ fn frame(c: &mut Criterion) {
     let mut run = Run::new(preset, net);
     run.run_goals(200);
     let mut app = App::new(true);
-    app.view = Some(View::still(&run, Vec::new()));
+    app.view = Some(AlvisView::still(&run, Vec::new()));
     let mut terminal = Terminal::new(TestBackend::new(200, 60)).unwrap();
     c.bench_function("render_frame_200x60", |b| {
         b.iter(|| terminal.draw(|f| ui::render(f, &app)).unwrap().area);

@@ -3,11 +3,12 @@
 use std::fmt::Write;
 use std::path::PathBuf;
 
-use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand, ValueEnum};
+use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
+use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand};
 
-use crate::app::keys::KEYS;
-
+use crate::app::{Screen, bindings};
 use crate::report::sweep::Axis;
+use crate::sim::choice::Choice;
 use crate::sim::policy::Policy;
 use crate::sim::preset::RunMode;
 
@@ -22,52 +23,25 @@ use crate::sim::preset::RunMode;
 pub struct Cli {
     /// What to do instead of opening the explorer.
     #[command(subcommand)]
-    pub command: Option<Command>,
+    pub(crate) command: Option<Command>,
     /// Which run.
     #[command(flatten)]
-    pub setup: SetupArgs,
+    pub(crate) setup: SetupArgs,
     /// Headless mode.
     #[command(flatten)]
-    pub headless: HeadlessArgs,
+    pub(crate) headless: HeadlessArgs,
     /// Snapshots.
     #[command(flatten)]
-    pub snapshot: SnapshotArgs,
+    pub(crate) snapshot: SnapshotArgs,
 }
 
-/// The policy names on the command line.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum PolicyArg {
-    /// ALVIS, Figure 4.
-    Alvis,
-    /// Uniform random joint changes in ±q.
-    Random,
-}
-
-impl From<PolicyArg> for Policy {
-    fn from(p: PolicyArg) -> Self {
-        match p {
-            PolicyArg::Alvis => Policy::Alvis,
-            PolicyArg::Random => Policy::Random,
-        }
-    }
-}
-
-/// The modes on the command line.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum ModeArg {
-    /// The ALVIS loop.
-    Alvis,
-    /// The network alone reaching for a target arrow (Figures 2 and 3).
-    Reach,
-}
-
-impl From<ModeArg> for RunMode {
-    fn from(m: ModeArg) -> Self {
-        match m {
-            ModeArg::Alvis => RunMode::Alvis,
-            ModeArg::Reach => RunMode::Reach,
-        }
-    }
+/// The values of a named enum, with their descriptions, as clap offers
+/// them: the same spelling as `--set` and preset files take.
+fn choice<T: Choice + Send + Sync + Clone>() -> impl TypedValueParser<Value = T> {
+    let values = T::NAMES
+        .iter()
+        .map(|(_, name, about)| PossibleValue::new(*name).help(*about));
+    PossibleValuesParser::new(values).map(|name| T::from_name(&name).expect("clap checked the name"))
 }
 
 /// Choosing the preset and changing it for one run.
@@ -80,11 +54,11 @@ pub struct SetupArgs {
     #[arg(long, global = true, value_name = "N")]
     pub seed: Option<u64>,
     /// The controller (overrides the preset's).
-    #[arg(long, global = true, value_enum)]
-    pub policy: Option<PolicyArg>,
+    #[arg(long, global = true, value_parser = choice::<Policy>())]
+    pub policy: Option<Policy>,
     /// Start in ALVIS or in reaching mode (overrides the preset's).
-    #[arg(long, global = true, value_enum)]
-    pub mode: Option<ModeArg>,
+    #[arg(long, global = true, value_parser = choice::<RunMode>())]
+    pub mode: Option<RunMode>,
     /// Override one preset parameter, e.g. `--set alvis.k_r=2 --set alvis.q=0.1`.
     #[arg(long = "set", global = true, value_name = "NAME=VALUE")]
     pub set: Vec<String>,
@@ -155,9 +129,9 @@ pub struct SnapshotArgs {
 pub enum Command {
     /// Train the forward-kinematics network for the preset's trunk.
     Train {
-        /// Where to write the network (RON).
-        #[arg(long, value_name = "FILE", default_value = "presets/trunk-net.ron")]
-        out: PathBuf,
+        /// Where to write the network (RON) [default: the preset's own network file]
+        #[arg(long, value_name = "FILE")]
+        out: Option<PathBuf>,
         /// Adam steps (16 random configurations each).
         #[arg(long, default_value_t = 300_000, value_name = "N")]
         steps: u64,
@@ -198,8 +172,8 @@ const EXAMPLES: &[(&str, &str)] = &[
 /// The text after `--help`: the explorer's keys and a few examples.
 fn epilogue() -> String {
     let mut text = String::from("Explorer keys:\n");
-    for (key, what) in KEYS {
-        let _ = writeln!(text, "  {key:<10} {what}");
+    for b in bindings::rows(Screen::Alvis) {
+        let _ = writeln!(text, "  {:<10} {}", b.keys, b.help);
     }
     text.push_str("\nExamples:\n");
     for (command, what) in EXAMPLES {

@@ -2,7 +2,7 @@
 //! crossterm. The simulation runs on its own thread ([`Worker`]); this thread
 //! reads keys, takes in the newest view and draws at most ~30 frames a second.
 
-use std::sync::mpsc::{self, Receiver, Sender, TryRecvError};
+use std::sync::mpsc::TryRecvError;
 use std::time::{Duration, Instant};
 
 use crossterm::event::{
@@ -11,9 +11,7 @@ use crossterm::event::{
 use ratatui::DefaultTerminal;
 use ratatui::layout::Rect;
 
-use crate::app::state::{App, Pointer};
-use crate::app::view::Speed;
-use crate::app::worker::{Command, Options, Update, Worker};
+use crate::app::{App, Command, Link, Options, Pointer, Speed};
 use crate::cli::SnapshotArgs;
 use crate::error::{Error, Result};
 use crate::setup::Setup;
@@ -26,29 +24,8 @@ use crate::ui;
 const FRAME: Duration = Duration::from_millis(33);
 
 /// True unless `NO_COLOR` is set to something (<https://no-color.org>).
-pub fn colors_wanted() -> bool {
+fn colors_wanted() -> bool {
     std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty())
-}
-
-/// A simulation thread and its two channels.
-struct Link {
-    commands: Sender<Command>,
-    updates: Receiver<Update>,
-    handle: std::thread::JoinHandle<()>,
-}
-
-fn spawn(run: Run, options: Options) -> Result<Link> {
-    let worker = Worker::new(run, options);
-    let (commands, command_rx) = mpsc::channel();
-    let (update_tx, updates) = mpsc::channel();
-    let handle = std::thread::Builder::new()
-        .name("alvis-sim".into())
-        .spawn(move || worker.serve(&command_rx, &update_tx))?;
-    Ok(Link {
-        commands,
-        updates,
-        handle,
-    })
 }
 
 /// The runs to show: `--load`'s snapshot, a fresh run of the preset, or, side
@@ -73,7 +50,7 @@ fn runs(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) -> Result<Ve
 
 /// Open the explorer on `setup` (or on `--load`'s snapshot; or, with
 /// `side_by_side`, ALVIS and the random baseline) until the user quits.
-pub fn run(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) -> Result<()> {
+pub(crate) fn run(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) -> Result<()> {
     // Load before touching the terminal, so a bad file is an ordinary error line.
     let runs = runs(setup, snapshots, side_by_side)?;
     let options = Options {
@@ -84,8 +61,8 @@ pub fn run(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) -> Result
     };
     let links = runs
         .into_iter()
-        .map(|run| spawn(run, options.clone()))
-        .collect::<Result<Vec<_>>>()?;
+        .map(|run| Link::spawn(run, options.clone()))
+        .collect::<std::io::Result<Vec<_>>>()?;
     let mut terminal = ratatui::try_init()?;
     exit_on_panic();
     // Mouse reports let the target arrow be dragged in reaching mode.
@@ -96,11 +73,9 @@ pub fn run(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) -> Result
     let _ = crossterm::execute!(std::io::stdout(), DisableMouseCapture);
     ratatui::restore();
     for link in links {
-        let _ = link.commands.send(Command::Quit);
-        drop(link.commands);
-        link.handle
-            .join()
-            .map_err(|_| Error::Worker("stopped by a panic".into()))?;
+        if !link.stop() {
+            return Err(Error::Worker("stopped by a panic".into()));
+        }
     }
     result
 }
@@ -124,8 +99,7 @@ fn drain(app: &mut App, links: &[Link]) -> Result<bool> {
     for (i, link) in links.iter().enumerate() {
         loop {
             match link.updates.try_recv() {
-                Ok(update) if i == 0 => app.apply(update),
-                Ok(update) => app.apply_partner(update),
+                Ok(update) => app.apply(update, i > 0),
                 Err(TryRecvError::Empty) => break,
                 Err(TryRecvError::Disconnected) => return Err(Error::Worker("stopped unexpectedly".into())),
             }
@@ -135,11 +109,10 @@ fn drain(app: &mut App, links: &[Link]) -> Result<bool> {
     Ok(changed)
 }
 
-/// Send a command to every worker. A worker that is gone shows up as a
-/// disconnected update channel in [`drain`].
+/// Send a command to every worker.
 fn broadcast(links: &[Link], command: &Command) {
     for link in links {
-        let _ = link.commands.send(command.clone());
+        link.send(command.clone());
     }
 }
 
@@ -155,7 +128,7 @@ fn pointer(terminal: &DefaultTerminal, app: &mut App, mouse: crossterm::event::M
     let at = app
         .view
         .as_ref()
-        .and_then(|v| ui::reach::world_at(screen, v, mouse.column, mouse.row));
+        .and_then(|v| ui::world_at(screen, v, app.screen(), mouse.column, mouse.row));
     Ok(app.on_pointer(pointer, at))
 }
 

@@ -10,8 +10,6 @@ use crate::sim::preset::{Origin, Preset};
 pub struct Setup {
     /// The preset after --seed, --policy and --set.
     pub preset: Preset,
-    /// Where it came from.
-    pub origin: Origin,
     /// Its trained network.
     pub net: FkNet,
 }
@@ -21,7 +19,7 @@ impl Setup {
     pub fn from_args(args: &SetupArgs) -> Result<Self> {
         let (preset, origin) = Self::preset_from_args(args)?;
         let net = preset.load_network(&origin)?;
-        Ok(Self { preset, origin, net })
+        Ok(Self { preset, net })
     }
 
     /// Load `--preset` and apply the overrides, without the network (which
@@ -32,10 +30,10 @@ impl Setup {
             preset.seed = seed;
         }
         if let Some(policy) = args.policy {
-            preset.policy = policy.into();
+            preset.policy = policy;
         }
         if let Some(mode) = args.mode {
-            preset.mode = mode.into();
+            preset.mode = mode;
         }
         for assignment in &args.set {
             preset.set(assignment).map_err(Error::Set)?;

@@ -326,3 +326,21 @@ fn compare_writes_its_table_and_plot() {
     assert!(csv.status.success());
     assert!(fs::read_to_string(dir.join("t.csv")).unwrap().starts_with("run,mean,"));
 }
+
+#[test]
+fn train_writes_the_presets_own_network_by_default() {
+    let dir = common::temp_dir("train-default");
+    fs::create_dir_all(dir.join("presets")).unwrap();
+    let out = common::alvis(&["train", "--preset", "pincer", "--steps", "20"], &dir);
+    assert!(out.status.success(), "{}", common::stderr(&out));
+    assert!(dir.join("presets/pincer-net.ron").is_file(), "{}", common::stdout(&out));
+    assert!(
+        !dir.join("presets/trunk-net.ron").exists(),
+        "the trunk's network is left alone"
+    );
+    // A preset file's network goes beside it.
+    fs::write(dir.join("mine.ron"), alvis_tui::sim::preset::BUILTIN_PRESETS[0].1).unwrap();
+    let out = common::alvis(&["train", "--preset", "mine.ron", "--steps", "20"], &dir);
+    assert!(out.status.success(), "{}", common::stderr(&out));
+    assert!(dir.join("trunk-net.ron").is_file());
+}

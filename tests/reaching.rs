@@ -2,10 +2,8 @@
 
 mod common;
 
-use alvis_tui::app::state::App;
-use alvis_tui::app::view::{ReachView, View};
-use alvis_tui::app::worker::{Command, Options, Worker};
-use alvis_tui::sim::reaching::{Errors, Reacher, Target};
+use alvis_tui::app::{App, Command, Options, ReachScene, ReachView, Screen, Speed, Worker};
+use alvis_tui::sim::reaching::{Errors, Reacher};
 use alvis_tui::sim::run::{Run, body};
 use alvis_tui::ui::render_to_string;
 
@@ -65,13 +63,10 @@ fn figure3_kinks_with_tip_errors_and_reaches_with_all_joints() {
 
 fn strobe_screen(name: &str, w: u16, h: u16) -> String {
     let (preset, net) = common::preset(name);
-    let body = body(&preset, &net);
-    let mut reacher = Reacher::new(&body, preset.reach.clone());
-    reacher.run_to_end(&body);
-    let mut view = View::still(&Run::new(preset.clone(), net.clone()), Vec::new());
-    view.reach = Some(ReachView::of(&reacher, &preset.robot, true));
+    let mut scene = ReachScene::new(&preset, &net);
+    scene.run_to_end();
     let mut app = App::new(false);
-    app.view = Some(view);
+    app.view = Some(scene.still());
     render_to_string(&app, w, h)
 }
 
@@ -89,7 +84,7 @@ fn worker() -> Worker {
         Options {
             snapshot_dir: std::env::temp_dir(),
             paused: true,
-            speed: alvis_tui::app::view::Speed::PerSecond(100),
+            speed: Speed::PerSecond(100),
             allow_edited: false,
         },
     )
@@ -98,43 +93,44 @@ fn worker() -> Worker {
 #[test]
 fn the_reaching_mode_follows_the_keys() {
     let mut w = worker();
-    assert!(w.reaching(), "figure3 starts in reaching mode");
+    let reach = |w: &Worker| -> ReachView { w.view().reach().cloned().expect("reaching") };
+    assert!(w.view().reach().is_some(), "figure3 starts in reaching mode");
     w.handle(Command::Step);
-    assert_eq!(w.reacher().unwrap().iterations, 1);
+    assert_eq!(reach(&w).iterations, 1);
     // e: all joints; moving the arrow makes it an arrow target again.
     w.handle(Command::ToggleErrors);
-    assert_eq!(w.reacher().unwrap().settings.errors, Errors::AllJoints);
-    let before = w.view().reach.unwrap();
+    assert_eq!(reach(&w).errors, Errors::AllJoints);
+    let before = reach(&w);
     w.handle(Command::MoveArrow {
         tail: false,
         dx: 1,
         dy: -1,
     });
-    let after = w.view().reach.unwrap();
+    let after = reach(&w);
     assert!((after.head.0 - before.head.0 - 0.02).abs() < 1e-12 && (after.head.1 - before.head.1 + 0.02).abs() < 1e-12);
     assert_eq!(after.tail, before.tail);
     assert_eq!(after.errors, Errors::Arrow);
     assert_eq!(after.iterations, 0, "a new target restarts the count and the strobe");
-    assert!(matches!(w.reacher().unwrap().settings.target, Target::Arrow { .. }));
+    assert_eq!(after.pose, None, "an arrow target has no pose");
     w.handle(Command::MoveArrow {
         tail: true,
         dx: 0,
         dy: 2,
     });
-    assert!((w.view().reach.unwrap().tail.1 - before.tail.1 - 0.04).abs() < 1e-12);
+    assert!((reach(&w).tail.1 - before.tail.1 - 0.04).abs() < 1e-12);
     // The arm follows.
-    let error = w.view().reach.unwrap().worst_error;
+    let error = reach(&w).worst_error;
     for _ in 0..50 {
         w.handle(Command::Step);
     }
-    assert!(w.view().reach.unwrap().worst_error < error);
+    assert!(reach(&w).worst_error < error);
     // b hides the strobe; r brings the preset's target back; m leaves.
     w.handle(Command::ToggleStrobe);
-    assert!(w.view().reach.unwrap().strobe.is_empty());
+    assert!(reach(&w).strobe.is_empty());
     w.handle(Command::Reset);
-    assert!(matches!(w.reacher().unwrap().settings.target, Target::Pose { .. }));
+    assert!(reach(&w).pose.is_some(), "the preset's target is a pose");
     w.handle(Command::ToggleMode);
-    assert!(!w.reaching() && w.view().reach.is_none());
+    assert!(w.view().reach().is_none() && w.view().alvis().is_some());
 }
 
 #[test]
@@ -149,11 +145,11 @@ fn headless_json_for_figure2() {
 
 #[test]
 fn the_mouse_picks_the_nearer_end_and_drags_it() {
-    use alvis_tui::app::state::Pointer;
+    use alvis_tui::app::Pointer;
     let mut w = worker();
     let mut app = App::new(false);
     app.view = Some(w.view());
-    let reach = app.view.as_ref().unwrap().reach.clone().unwrap();
+    let reach = app.view.as_ref().unwrap().reach().cloned().unwrap();
     let near_tail = (reach.tail.0 + 0.01, reach.tail.1);
     let press = app.on_pointer(Pointer::Press, Some(near_tail)).unwrap();
     assert_eq!(
@@ -166,8 +162,8 @@ fn the_mouse_picks_the_nearer_end_and_drags_it() {
     w.handle(press);
     let drag = app.on_pointer(Pointer::Drag, Some((0.1, 0.2))).unwrap();
     w.handle(drag);
-    assert_eq!(w.view().reach.unwrap().tail, (0.1, 0.2));
-    assert_eq!(w.view().reach.unwrap().head, reach.head);
+    assert_eq!(w.view().reach().unwrap().tail, (0.1, 0.2));
+    assert_eq!(w.view().reach().unwrap().head, reach.head);
     assert_eq!(app.on_pointer(Pointer::Release, None), None);
     assert_eq!(
         app.on_pointer(Pointer::Drag, Some((0.3, 0.3))),
@@ -183,18 +179,24 @@ fn the_mouse_picks_the_nearer_end_and_drags_it() {
 
 #[test]
 fn screen_cells_map_onto_the_arm_pane() {
-    use alvis_tui::ui::reach::world_at;
+    use alvis_tui::ui::world_at;
     use ratatui::layout::Rect;
     let w = worker();
     let view = w.view();
     let screen = Rect::new(0, 0, 100, 30);
+    let at = |column, row| world_at(screen, &view, Screen::Reach, column, row);
     // The borders and the info pane are not the arm pane.
-    assert_eq!(world_at(screen, &view, 0, 0), None);
-    assert_eq!(world_at(screen, &view, 90, 5), None);
-    let left = world_at(screen, &view, 1, 10).unwrap();
-    let right = world_at(screen, &view, 60, 10).unwrap();
-    let up = world_at(screen, &view, 30, 1).unwrap();
-    let down = world_at(screen, &view, 30, 18).unwrap();
+    assert_eq!(at(0, 0), None);
+    assert_eq!(at(90, 5), None);
+    assert_eq!(
+        world_at(screen, &view, Screen::Compare, 30, 10),
+        None,
+        "side by side nothing is pointed at"
+    );
+    let left = at(1, 10).unwrap();
+    let right = at(60, 10).unwrap();
+    let up = at(30, 1).unwrap();
+    let down = at(30, 18).unwrap();
     assert!(left.0 < right.0 && (left.1 - right.1).abs() < 1e-12);
     assert!(up.1 > down.1 && (up.0 - down.0).abs() < 1e-12);
 }

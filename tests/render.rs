@@ -3,30 +3,29 @@
 
 mod common;
 
-use alvis_tui::app::state::App;
-use alvis_tui::app::view::{TRAIL, View, push_trail};
+use alvis_tui::app::{AlvisView, App, Message, Notice, Screen, TRAIL, Trail, Update};
 use alvis_tui::sim::run::{Event, Run};
 use alvis_tui::ui::render_to_string;
 
 fn app_of(run: &Run, trail: Vec<(f64, f64)>) -> App {
     let mut app = App::new(false);
-    app.view = Some(View::still(run, trail));
+    app.view = Some(AlvisView::still(run, trail));
     app
 }
 
 /// Step the paper run `n` times, or until a goal is achieved.
 fn advance(n: u64, stop_at_goal: bool) -> (Run, Vec<(f64, f64)>) {
     let mut run = common::run("paper");
-    let mut trail = std::collections::VecDeque::new();
+    let mut trail = Trail::default();
     for _ in 0..n {
         let event = run.step();
-        push_trail(&mut trail, run.tip());
+        trail.push(run.tip());
         if stop_at_goal && matches!(event, Event::Achieved(_)) {
             break;
         }
     }
-    assert!(trail.len() <= TRAIL);
-    (run, trail.into())
+    assert!(trail.points().len() <= TRAIL);
+    (run, trail.points())
 }
 
 #[test]
@@ -64,10 +63,10 @@ fn load_prompt_and_error_message() {
         "{prompt}"
     );
     app.prompt = None;
-    app.message = Some((
-        "load failed: x.ron: cannot read".into(),
-        alvis_tui::app::worker::Tone::Error,
-    ));
+    app.message = Some(Message {
+        notice: Notice::LoadFailed("x.ron: cannot read".into()),
+        from_partner: false,
+    });
     assert!(render_to_string(&app, 100, 30).contains("load failed: x.ron: cannot read"));
 }
 
@@ -102,7 +101,7 @@ fn a_run_with_nan_weights_still_renders() {
 
 #[test]
 fn side_by_side_on_the_same_goals() {
-    use alvis_tui::app::worker::{Command, Update};
+    use alvis_tui::app::Command;
     use alvis_tui::sim::policy::Policy;
     use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
     let paired = |policy| {
@@ -117,15 +116,19 @@ fn side_by_side_on_the_same_goals() {
     let (alvis, random) = (paired(Policy::Alvis), paired(Policy::Random));
     let mut app = App::new(false);
     app.side_by_side = true;
-    app.apply(Update::View(Box::new(View::still(&alvis, Vec::new()))));
-    app.apply_partner(Update::View(Box::new(View::still(&random, Vec::new()))));
+    app.apply(Update::View(Box::new(AlvisView::still(&alvis, Vec::new()))), false);
+    app.apply(Update::View(Box::new(AlvisView::still(&random, Vec::new()))), true);
     insta::assert_snapshot!(render_to_string(&app, 120, 40));
     // What would make the two runs differ in more than their policy is refused.
     let key = |c| KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE);
     assert_eq!(app.on_key(key('p')), None);
     assert_eq!(app.on_key(key('l')), None);
-    assert!(app.message.as_ref().unwrap().0.contains("side by side"));
+    assert_eq!(
+        app.message.as_ref().map(|m| &m.notice),
+        Some(&Notice::NotOnThisScreen(Screen::Compare))
+    );
+    assert!(render_to_string(&app, 120, 40).contains(" not while two runs are side by side"));
     assert_eq!(app.on_key(key(' ')), Some(Command::TogglePause));
-    app.apply_partner(Update::Message("saved x".into(), alvis_tui::app::worker::Tone::Info));
-    assert_eq!(app.message.as_ref().unwrap().0, "random: saved x");
+    app.apply(Update::Notice(Notice::Saved("x".into())), true);
+    assert!(render_to_string(&app, 120, 40).contains(" random: saved x"));
 }

@@ -11,13 +11,15 @@
 
 use std::collections::VecDeque;
 
-use super::view::{TRAIL, push_trail};
+use super::trail::{TRAIL, Trail};
 use crate::sim::run::{GoalRecord, Run};
 
 /// Iterations between checkpoints.
 pub const INTERVAL: u64 = 256;
 /// Checkpoints kept.
 pub const CHECKPOINTS: usize = 10;
+/// How far back stepping always reaches (further, up to a checkpoint more).
+pub const REACH: u64 = (CHECKPOINTS as u64 - 1) * INTERVAL;
 
 /// The checkpoints of the current stretch of run.
 #[derive(Clone, Debug, Default)]
@@ -49,8 +51,8 @@ impl Checkpoint {
 pub struct Replay {
     /// The run as it was.
     pub run: Run,
-    /// Its last tips, oldest first.
-    pub trail: VecDeque<(f64, f64)>,
+    /// Its last tips.
+    pub trail: Trail,
 }
 
 impl History {
@@ -95,10 +97,10 @@ impl History {
         let checkpoint = &self.checkpoints[start];
         let mut run = checkpoint.run.clone();
         run.history = history[..checkpoint.goals].to_vec();
-        let mut trail = VecDeque::with_capacity(TRAIL);
+        let mut trail = Trail::default();
         while run.total_iterations < target {
             run.step();
-            push_trail(&mut trail, run.tip());
+            trail.push(run.tip());
         }
         self.checkpoints.retain(|c| c.iteration() <= target);
         Some(Replay { run, trail })
@@ -133,7 +135,7 @@ mod tests {
             let mut copy = history.clone();
             let replay = copy.replay(target, &live.history).unwrap();
             assert_eq!(replay.run, states[target as usize - 1], "{back} back");
-            assert!(!replay.trail.is_empty());
+            assert!(!replay.trail.points().is_empty());
         }
     }
 

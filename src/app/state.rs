@@ -1,14 +1,15 @@
-//! What the explorer shows and in which mode: the latest view from the worker,
-//! the help overlay, the load prompt and the status message. Key presses turn
-//! into worker commands here, testable without a terminal.
+//! The UI side of the explorer: the newest view from the worker (two side by
+//! side), the help overlay, the load prompt, the latest notice and the mouse
+//! drag. Key presses become worker commands here through the key table,
+//! testable without a terminal.
 
 use std::path::PathBuf;
 
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
-use super::keys::{Action, action};
+use super::bindings::{Action, Lookup, lookup};
+use super::protocol::{Command, Notice, SceneKind, Screen, Update};
 use super::view::View;
-use super::worker::{Command, Tone, Update};
 
 /// The explorer's state.
 #[derive(Clone, Debug, PartialEq)]
@@ -26,8 +27,8 @@ pub struct App {
     pub help: bool,
     /// The load prompt's text, while it is open.
     pub prompt: Option<String>,
-    /// The latest status message.
-    pub message: Option<(String, Tone)>,
+    /// The latest notice.
+    pub message: Option<Message>,
     /// The user asked to leave.
     pub quit: bool,
     /// Colours on (off under `NO_COLOR`).
@@ -36,7 +37,16 @@ pub struct App {
     pub dragging: Option<bool>,
 }
 
-/// What the mouse did, in reaching mode.
+/// A notice on the message line, and whose it is.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Message {
+    /// What happened.
+    pub notice: Notice,
+    /// From the second run side by side.
+    pub from_partner: bool,
+}
+
+/// What the mouse did.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Pointer {
     /// The left button went down.
@@ -63,11 +73,20 @@ impl App {
         }
     }
 
+    /// The screen on show, whose keys act.
+    pub fn screen(&self) -> Screen {
+        match self.view.as_ref().map(View::kind) {
+            _ if self.side_by_side => Screen::Compare,
+            Some(SceneKind::Reach) => Screen::Reach,
+            _ => Screen::Alvis,
+        }
+    }
+
     /// A mouse event over the screen, with the point of the plane under it
     /// when it is inside the arm pane. In reaching mode a press picks the
     /// nearer end of the target arrow and puts it there; a drag moves it.
     pub fn on_pointer(&mut self, pointer: Pointer, at: Option<(f64, f64)>) -> Option<Command> {
-        let reach = self.view.as_ref()?.reach.as_ref()?;
+        let reach = self.view.as_ref()?.reach()?;
         match (pointer, at) {
             (Pointer::Press, Some(p)) => {
                 let dist = |q: (f64, f64)| (q.0 - p.0).hypot(q.1 - p.1);
@@ -84,19 +103,13 @@ impl App {
         }
     }
 
-    /// Take in what the second worker sent (side by side).
-    pub fn apply_partner(&mut self, update: Update) {
+    /// Take in what the worker sent; `from_partner` for the second run side
+    /// by side.
+    pub fn apply(&mut self, update: Update, from_partner: bool) {
         match update {
-            Update::View(view) => self.partner = Some(*view),
-            Update::Message(text, tone) => self.message = Some((format!("random: {text}"), tone)),
-        }
-    }
-
-    /// Take in what the worker sent.
-    pub fn apply(&mut self, update: Update) {
-        match update {
+            Update::View(view) if from_partner => self.partner = Some(*view),
             Update::View(view) => self.view = Some(*view),
-            Update::Message(text, tone) => self.message = Some((text, tone)),
+            Update::Notice(notice) => self.message = Some(Message { notice, from_partner }),
         }
     }
 
@@ -105,9 +118,16 @@ impl App {
         if self.prompt.is_some() {
             return self.on_prompt_key(key);
         }
-        let reaching = self.view.as_ref().is_some_and(|v| v.reach.is_some());
-        let act = action(key, reaching)?;
-        match act {
+        let screen = self.screen();
+        let action = match lookup(&key, screen) {
+            Lookup::Acts(action) => action,
+            Lookup::Elsewhere if !self.help => {
+                self.tell(Notice::NotOnThisScreen(screen));
+                return None;
+            }
+            Lookup::Elsewhere | Lookup::Unbound => return None,
+        };
+        match action {
             Action::Help => {
                 self.help = !self.help;
                 None
@@ -122,19 +142,19 @@ impl App {
             }
             // The overlay covers the screen: other keys wait until it closes.
             _ if self.help => None,
-            // Side by side the two runs must differ in their policy alone.
-            Action::Load | Action::Worker(Command::Load(_) | Command::TogglePolicy | Command::ToggleMode)
-                if self.side_by_side =>
-            {
-                self.message = Some(("not while two runs are side by side".into(), Tone::Info));
-                None
-            }
             Action::Load => {
                 self.prompt = Some(String::new());
                 None
             }
             Action::Worker(command) => Some(command),
         }
+    }
+
+    fn tell(&mut self, notice: Notice) {
+        self.message = Some(Message {
+            notice,
+            from_partner: false,
+        });
     }
 
     fn on_prompt_key(&mut self, key: KeyEvent) -> Option<Command> {
@@ -169,9 +189,18 @@ impl App {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::app::view::AlvisView;
+    use crate::sim::preset::Preset;
+    use crate::sim::run::Run;
 
     fn key(code: KeyCode) -> KeyEvent {
         KeyEvent::new(code, KeyModifiers::NONE)
+    }
+
+    fn view() -> View {
+        let (preset, origin) = Preset::load("paper").unwrap();
+        let net = preset.load_network(&origin).unwrap();
+        AlvisView::still(&Run::new(preset, net), Vec::new())
     }
 
     #[test]
@@ -221,9 +250,33 @@ mod tests {
     }
 
     #[test]
-    fn messages_and_views_are_kept() {
+    fn views_go_to_their_run_and_notices_say_whose_they_are() {
         let mut app = App::new(true);
-        app.apply(Update::Message("saved x".into(), Tone::Info));
-        assert_eq!(app.message, Some(("saved x".into(), Tone::Info)));
+        let (mine, theirs) = (view(), view());
+        app.apply(Update::View(Box::new(mine.clone())), false);
+        assert_eq!(app.view.as_ref(), Some(&mine));
+        assert_eq!(app.partner, None);
+        app.apply(Update::View(Box::new(theirs.clone())), true);
+        assert_eq!(app.partner.as_ref(), Some(&theirs));
+        app.apply(Update::Notice(Notice::AtFirstIteration), true);
+        assert_eq!(
+            app.message,
+            Some(Message {
+                notice: Notice::AtFirstIteration,
+                from_partner: true
+            })
+        );
+    }
+
+    #[test]
+    fn keys_of_another_screen_say_so() {
+        let mut app = App::new(true);
+        app.side_by_side = true;
+        assert_eq!(app.on_key(key(KeyCode::Char('p'))), None);
+        assert_eq!(
+            app.message.as_ref().unwrap().notice,
+            Notice::NotOnThisScreen(Screen::Compare)
+        );
+        assert_eq!(app.on_key(key(KeyCode::Char(' '))), Some(Command::TogglePause));
     }
 }

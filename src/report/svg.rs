@@ -66,33 +66,7 @@ pub fn figure7(title: &str, goals: u32, series: &[Series<'_>], levels: &[Level<'
     axes(&mut s, x_max, y_max, &px, &py);
     for (i, series) in series.iter().enumerate() {
         let colour = COLOURS[i % COLOURS.len()];
-        let upper: Vec<String> = series
-            .points
-            .iter()
-            .map(|(g, e)| format!("{:.1},{:.1}", px(f64::from(*g)), py(e.mean + e.ci95)))
-            .collect();
-        let lower: Vec<String> = series
-            .points
-            .iter()
-            .rev()
-            .map(|(g, e)| format!("{:.1},{:.1}", px(f64::from(*g)), py((e.mean - e.ci95).max(0.0))))
-            .collect();
-        let _ = writeln!(
-            s,
-            r#"<polygon points="{} {}" fill="{colour}" fill-opacity="0.15" stroke="none"/>"#,
-            upper.join(" "),
-            lower.join(" ")
-        );
-        let line: Vec<String> = series
-            .points
-            .iter()
-            .map(|(g, e)| format!("{:.1},{:.1}", px(f64::from(*g)), py(e.mean)))
-            .collect();
-        let _ = writeln!(
-            s,
-            r#"<polyline points="{}" fill="none" stroke="{colour}" stroke-width="2"/>"#,
-            line.join(" ")
-        );
+        curve(&mut s, series, colour, (&px, &py));
         legend(&mut s, i, series.label, colour, false);
     }
     for (j, level) in levels.iter().enumerate() {
@@ -108,6 +82,30 @@ pub fn figure7(title: &str, goals: u32, series: &[Series<'_>], levels: &[Level<'
     }
     s.push_str("</svg>\n");
     s
+}
+
+/// A series' mean as a line over its 95% band.
+fn curve(s: &mut String, series: &Series<'_>, colour: &str, (px, py): (&dyn Fn(f64) -> f64, &dyn Fn(f64) -> f64)) {
+    let at = |g: u32, y: f64| format!("{:.1},{:.1}", px(f64::from(g)), py(y));
+    let upper: Vec<String> = series.points.iter().map(|(g, e)| at(*g, e.mean + e.ci95)).collect();
+    let lower: Vec<String> = series
+        .points
+        .iter()
+        .rev()
+        .map(|(g, e)| at(*g, (e.mean - e.ci95).max(0.0)))
+        .collect();
+    let _ = writeln!(
+        s,
+        r#"<polygon points="{} {}" fill="{colour}" fill-opacity="0.15" stroke="none"/>"#,
+        upper.join(" "),
+        lower.join(" ")
+    );
+    let line: Vec<String> = series.points.iter().map(|(g, e)| at(*g, e.mean)).collect();
+    let _ = writeln!(
+        s,
+        r#"<polyline points="{}" fill="none" stroke="{colour}" stroke-width="2"/>"#,
+        line.join(" ")
+    );
 }
 
 fn axes(s: &mut String, x_max: f64, y_max: f64, px: &dyn Fn(f64) -> f64, py: &dyn Fn(f64) -> f64) {

@@ -150,11 +150,6 @@ impl Alvis {
         self.do_be[t].shrink(params.p_minus, params.k_s);
     }
 
-    /// True when every unit is valid for the given strength cap.
-    pub fn is_valid(&self, cap: f64) -> bool {
-        self.do_be.iter().chain(&self.dont_be).all(|u| u.is_valid(cap))
-    }
-
     /// The network's invariants for `goals` goals and `params`: one do-be
     /// and m don't-bes per goal, each with finite weights, a strength in
     /// [0, cap] and a positive radius.

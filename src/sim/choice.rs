@@ -6,8 +6,6 @@
 //! checksums stay as they were; every variant also carries the kebab-case
 //! spelling as a serde alias, and a test holds the two spellings together.
 
-use std::fmt;
-
 /// An enum whose values a user can name.
 pub trait Choice: Copy + PartialEq + Sized + 'static {
     /// Every value, its name and a one-line description.
@@ -53,19 +51,12 @@ pub fn kebab(name: &str) -> String {
     out
 }
 
-/// Writes a choice by its name.
-pub struct Named<T: Choice>(pub T);
-
-impl<T: Choice> fmt::Display for Named<T> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.0.name())
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use serde::Serialize;
     use serde::de::DeserializeOwned;
+
+    use std::fmt;
 
     use super::*;
     use crate::sim::alvis::Variant;

@@ -10,9 +10,6 @@ use super::error::FieldError;
 use super::robot::{Config, POINTS};
 use super::validate::{all_finite, count, in_range, positive};
 
-/// The keypad's labels in reading order.
-pub const KEYPAD_LABELS: [&str; 12] = ["1", "2", "3", "4", "5", "6", "7", "8", "9", "*", "0", "#"];
-
 /// A rectangular grid of square keys, as written in a preset.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -107,16 +104,14 @@ impl Keypad {
         let in_key = |key: usize, point: usize| self.region(key).contains((x[2 * point], x[2 * point + 1]));
         in_key(goal, 0) && (!self.both_hands || in_key(self.len() - 1 - goal, POINTS - 1))
     }
-
-    /// The goal whose key contains `p`, if any.
-    pub fn goal_at(&self, p: (f64, f64)) -> Option<usize> {
-        (0..self.len()).find(|&g| self.region(g).contains(p))
-    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The keypad's labels in reading order.
+    const KEYPAD_LABELS: [&str; 12] = ["1", "2", "3", "4", "5", "6", "7", "8", "9", "*", "0", "#"];
 
     fn keypad() -> Keypad {
         Keypad {
@@ -155,8 +150,6 @@ mod tests {
         assert!(pad.satisfied(4, &tip_at((0.049, 1.149))));
         assert!(!pad.satisfied(4, &tip_at((0.051, 1.1))));
         assert!(!pad.satisfied(3, &tip_at((0.0, 1.1))));
-        assert_eq!(pad.goal_at((0.2, 0.7)), Some(11));
-        assert_eq!(pad.goal_at((0.1, 0.7)), None);
     }
 
     #[test]

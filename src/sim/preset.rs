@@ -122,6 +122,12 @@ impl Origin {
             Origin::File(p) => p.clone(),
         }
     }
+
+    /// Where a network file named by the preset lives: beside a preset
+    /// file, or among the shipped ones in `presets/`.
+    pub fn network_path(&self, network: &str) -> PathBuf {
+        self.path().parent().unwrap_or(Path::new(".")).join(network)
+    }
 }
 
 /// The names of the shipped presets, comma-separated.
@@ -157,7 +163,7 @@ impl Preset {
     /// Load this preset's network and check it was trained for this trunk.
     pub fn load_network(&self, origin: &Origin) -> Result<FkNet, LoadError> {
         let beside = match origin {
-            Origin::File(p) => Some(p.parent().unwrap_or(Path::new(".")).join(&self.network)).filter(|p| p.exists()),
+            Origin::File(_) => Some(origin.network_path(&self.network)).filter(|p| p.exists()),
             Origin::Builtin(_) => None,
         };
         let (path, text) = if let Some(path) = beside {
@@ -171,7 +177,7 @@ impl Preset {
                     let problem = format!("no network file '{}' beside the preset or shipped", self.network);
                     LoadError::invalid(origin.path(), FieldError::new("network", problem))
                 })?;
-            (PathBuf::from(format!("presets/{}", self.network)), (*text).to_string())
+            (origin.network_path(&self.network), (*text).to_string())
         };
         let file = NetworkFile::parse(&text, &path)?;
         file.check_robot(&self.robot, &path)?;

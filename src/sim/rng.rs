@@ -111,10 +111,14 @@ mod tests {
     }
 
     #[test]
-    fn derived_seeds_differ_and_are_stable() {
-        assert_ne!(derive_seed(1, 0), derive_seed(1, 1));
-        assert_ne!(derive_seed(1, 0), derive_seed(2, 0));
-        assert_eq!(derive_seed(1, 0), derive_seed(1, 0));
+    fn derived_seeds_are_pinned() {
+        // SplitMix64 of (base, index), worked out independently of this
+        // code; a change here re-seeds every repetition of every experiment.
+        assert_eq!(derive_seed(1, 0), 0xe4d9_7177_1b65_2c20);
+        assert_eq!(derive_seed(1, 1), 0xbeeb_8da1_658e_ec67);
+        assert_eq!(derive_seed(2, 0), 0x9758_35de_1c97_56ce);
+        // The explorer's side-by-side goal stream.
+        assert_eq!(derive_seed(1, u64::MAX), 0x5692_161d_100b_05e5);
     }
 
     #[test]

@@ -53,9 +53,6 @@ pub type Config = SVector<f64, COORDS>;
 /// ∂X/∂θ.
 pub type Jacobian = SMatrix<f64, COORDS, JOINTS>;
 
-/// Names of the joint points in configuration order.
-pub const POINT_NAMES: [char; POINTS] = ['a', 'b', 'c', 'd', 'e', 'f'];
-
 /// Which body the five joints make.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Kind {
@@ -264,6 +261,9 @@ impl Robot {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Names of the joint points in configuration order.
+    const POINT_NAMES: [char; POINTS] = ['a', 'b', 'c', 'd', 'e', 'f'];
 
     fn unit_trunk() -> Robot {
         Robot::unit_trunk()

@@ -228,8 +228,12 @@ impl Run {
         preset.validate().map_err(|e| e.under("preset"))?;
         self.net.validate().map_err(|e| e.under("net"))?;
         let goals = preset.goals.len();
-        self.alvis.validate(goals, &preset.alvis).map_err(|e| e.under("alvis"))?;
-        self.arm.validate(&body(preset, &self.net)).map_err(|e| e.under("arm"))?;
+        self.alvis
+            .validate(goals, &preset.alvis)
+            .map_err(|e| e.under("alvis"))?;
+        self.arm
+            .validate(&body(preset, &self.net))
+            .map_err(|e| e.under("arm"))?;
         if self.goal as usize >= goals {
             return Err(FieldError::new(
                 "goal",
@@ -317,7 +321,7 @@ mod tests {
         let sum: u64 = r.history.iter().map(|g| g.iterations).sum();
         assert_eq!(sum + r.iterations_this_goal, r.total_iterations);
         assert!(r.preset.robot.is_legal(&r.arm.theta));
-        assert!(r.alvis.is_valid(r.preset.alvis.strength_cap));
+        assert!(r.alvis.validate(r.preset.goals.len(), &r.preset.alvis).is_ok());
     }
 
     #[test]

@@ -15,7 +15,12 @@ pub fn finite(field: &str, v: f64) -> Result<(), FieldError> {
 /// A finite number in `lo..=hi`.
 pub fn in_range(field: &str, v: f64, lo: f64, hi: f64) -> Result<(), FieldError> {
     finite(field, v)?;
-    if (lo..=hi).contains(&v) {
+    between(field, v, lo, hi)
+}
+
+/// A value in `lo..=hi`.
+fn between<T: Copy + PartialOrd + std::fmt::Display>(field: &str, v: T, lo: T, hi: T) -> Result<(), FieldError> {
+    if lo <= v && v <= hi {
         Ok(())
     } else {
         Err(FieldError::new(
@@ -50,14 +55,7 @@ pub fn all_finite<'a>(field: &str, values: impl IntoIterator<Item = &'a f64>) ->
 
 /// A count within bounds.
 pub fn count(field: &str, v: u64, lo: u64, hi: u64) -> Result<(), FieldError> {
-    if (lo..=hi).contains(&v) {
-        Ok(())
-    } else {
-        Err(FieldError::new(
-            field,
-            format!("must be between {lo} and {hi}, got {v}"),
-        ))
-    }
+    between(field, v, lo, hi)
 }
 
 /// A file's `format_version` is the one this build reads: the one check every

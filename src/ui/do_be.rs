@@ -9,13 +9,13 @@ use ratatui::widgets::Paragraph;
 
 use super::theme::Theme;
 use super::{shapes, unit_pane};
-use crate::app::view::View;
+use crate::app::{AlvisView, View};
 
 /// Draw the do-be pane.
-pub fn render(frame: &mut Frame<'_>, area: Rect, view: &View, theme: Theme) {
-    let unit = &view.do_be;
-    let title = format!(" Do-be · \"touch {}\" ", view.goal_label());
-    let text_area = unit_pane::render(frame, area, (title, 2), view, theme, |ctx| {
+pub fn render(frame: &mut Frame<'_>, area: Rect, (view, alvis): (&View, &AlvisView), theme: Theme) {
+    let unit = &alvis.do_be;
+    let title = format!(" Do-be · \"touch {}\" ", view.label(alvis.goal));
+    let text_area = unit_pane::render(frame, area, (title, 2), (view, alvis.goal), theme, |ctx| {
         shapes::arm(ctx, &unit.ghost, theme.do_be());
         shapes::joints(ctx, &unit.ghost, theme.do_be());
     });

@@ -10,36 +10,36 @@ use ratatui::widgets::Paragraph;
 
 use super::theme::Theme;
 use super::{shapes, unit_pane};
-use crate::app::view::View;
+use crate::app::{AlvisView, View};
 use crate::sim::robot::Robot;
 
 /// Draw the don't-be pane.
-pub fn render(frame: &mut Frame<'_>, area: Rect, view: &View, theme: Theme) {
+pub fn render(frame: &mut Frame<'_>, area: Rect, (view, alvis): (&View, &AlvisView), theme: Theme) {
     // Keep at least two canvas rows per list row.
-    let rows = (view.dont_bes.len() as u16).min(area.height.saturating_sub(5) / 2);
-    let title = format!(" Don't-be · winner {} ", view.winner + 1);
-    let list_area = unit_pane::render(frame, area, (title, rows), view, theme, |ctx| {
-        for (i, unit) in view.dont_bes.iter().enumerate().filter(|(i, _)| *i != view.winner) {
+    let rows = (alvis.dont_bes.len() as u16).min(area.height.saturating_sub(5) / 2);
+    let title = format!(" Don't-be · winner {} ", alvis.winner + 1);
+    let list_area = unit_pane::render(frame, area, (title, rows), (view, alvis.goal), theme, |ctx| {
+        for (i, unit) in alvis.dont_bes.iter().enumerate().filter(|(i, _)| *i != alvis.winner) {
             shapes::arm(ctx, &unit.ghost, theme.dont_be());
             label(ctx, &unit.ghost, format!("{}", i + 1), Style::new().fg(theme.dont_be()));
         }
         ctx.layer();
-        if let Some(w) = view.dont_bes.get(view.winner) {
+        if let Some(w) = alvis.dont_bes.get(alvis.winner) {
             shapes::arm(ctx, &w.ghost, theme.winner());
             shapes::joints(ctx, &w.ghost, theme.winner());
             let bold = Style::new()
                 .fg(theme.winner())
                 .add_modifier(ratatui::style::Modifier::BOLD);
-            label(ctx, &w.ghost, format!("[{}]", view.winner + 1), bold);
+            label(ctx, &w.ghost, format!("[{}]", alvis.winner + 1), bold);
         }
     });
-    let lines: Vec<Line<'_>> = view
+    let lines: Vec<Line<'_>> = alvis
         .dont_bes
         .iter()
         .enumerate()
         .take(rows as usize)
         .map(|(i, u)| {
-            let win = i == view.winner;
+            let win = i == alvis.winner;
             let mark = if win { "►" } else { " " };
             let style = if win { theme.strong() } else { theme.dim() };
             Line::from(vec![Span::styled(

@@ -6,13 +6,11 @@ use ratatui::text::Line;
 use ratatui::widgets::{Block, Clear, Paragraph, Wrap};
 
 use super::theme::Theme;
-use crate::app::keys::{KEYS, REACH_KEYS};
+use crate::app::{Screen, bindings};
 
-/// Draw the overlay centred in `area`, with reaching mode's keys when
-/// `reaching`.
-pub fn render(frame: &mut Frame<'_>, area: Rect, theme: Theme, reaching: bool) {
-    let keys = if reaching { REACH_KEYS } else { KEYS };
-    let notes: &[&str] = if reaching {
+/// Draw the overlay centred in `area`, with the keys of `screen`.
+pub fn render(frame: &mut Frame<'_>, area: Rect, theme: Theme, screen: Screen) {
+    let notes: &[&str] = if screen == Screen::Reach {
         &[
             " The network alone, in reverse: errors at its outputs become",
             " joint changes through the error channel (Figures 2 and 3).",
@@ -24,9 +22,8 @@ pub fn render(frame: &mut Frame<'_>, area: Rect, theme: Theme, reaching: bool) {
             " Don't-be: the goal's m repellers, [winner] of step 2.",
         ]
     };
-    let mut lines: Vec<Line<'_>> = keys
-        .iter()
-        .map(|(k, what)| Line::from(format!(" {k:<12} {what}")))
+    let mut lines: Vec<Line<'_>> = bindings::rows(screen)
+        .map(|b| Line::from(format!(" {:<12} {}", b.keys, b.help)))
         .collect();
     lines.push(Line::raw(""));
     lines.extend(notes.iter().map(|n| Line::styled(*n, theme.dim())));

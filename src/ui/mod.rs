@@ -1,27 +1,32 @@
 //! Pure render functions: the app state into a ratatui frame. Nothing here
 //! reads a clock, a terminal or the simulation; the same code draws the live
-//! explorer and the headless `--render` screen.
-pub mod arm;
-pub mod do_be;
-pub mod dont_be;
-pub mod help;
-pub mod layout;
-pub mod reach;
-pub mod shapes;
-pub mod side_by_side;
-pub mod status;
-pub mod theme;
-pub mod time_per_goal;
-pub mod too_small;
-pub mod unit_pane;
+//! explorer and the headless `--render` screen. `areas` names the screen's
+//! areas once, for drawing and for the mouse alike.
+pub(crate) mod areas;
+mod arm;
+mod do_be;
+mod dont_be;
+mod help;
+mod hit;
+mod notice;
+mod reach;
+mod screen;
+mod shapes;
+mod side_by_side;
+mod status;
+mod theme;
+mod time_per_goal;
+mod too_small;
+mod unit_pane;
 
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::buffer::Buffer;
 
-pub use layout::render;
+pub use hit::world_at;
+pub use screen::render;
 
-use crate::app::state::App;
+use crate::app::App;
 
 /// The screen as plain text lines, drawn by [`render`] into a `TestBackend`.
 pub fn render_to_string(app: &App, width: u16, height: u16) -> String {
@@ -33,7 +38,7 @@ pub fn render_to_string(app: &App, width: u16, height: u16) -> String {
 }
 
 /// A buffer's symbols, one line per row, trailing spaces trimmed.
-pub fn buffer_text(buffer: &Buffer) -> String {
+fn buffer_text(buffer: &Buffer) -> String {
     let area = buffer.area;
     let mut out = String::new();
     for y in area.top()..area.bottom() {

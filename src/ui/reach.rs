@@ -3,54 +3,24 @@
 //! approach, the errors, and their fall over the iterations.
 
 use ratatui::Frame;
-use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::layout::Rect;
 use ratatui::style::Style;
 use ratatui::symbols::Marker;
 use ratatui::text::Line;
 use ratatui::widgets::canvas::{Canvas, Context, Line as Segment};
 use ratatui::widgets::{Axis, Block, Chart, Dataset, GraphType, Paragraph, Wrap};
 
-use super::layout::split;
+use super::areas::ReachAreas;
 use super::shapes;
 use super::theme::Theme;
-use crate::app::view::{ReachView, View};
+use crate::app::{ReachView, View};
 use crate::sim::reaching::Errors;
 
-/// The arm, info and chart panes of the reaching screen in `area`.
-fn panes(area: Rect) -> [Rect; 3] {
-    let chart_height = (area.height / 4).clamp(5, 12);
-    let [top, chart] = area.layout(&Layout::vertical([
-        Constraint::Min(6),
-        Constraint::Length(chart_height),
-    ]));
-    let [arm_area, info_area] = top.layout(&Layout::horizontal([
-        Constraint::Percentage(66),
-        Constraint::Percentage(34),
-    ]));
-    [arm_area, info_area, chart]
-}
-
-/// The point of the plane under terminal cell (`column`, `row`) of a
-/// `screen`-sized terminal, when the cell lies inside the arm pane: how a
-/// mouse press becomes a target.
-pub fn world_at(screen: Rect, view: &View, column: u16, row: u16) -> Option<(f64, f64)> {
-    let [arm_area, _, _] = panes(split(screen)[0]);
-    let inner = arm_area.inner(ratatui::layout::Margin::new(1, 1));
-    if !inner.contains(ratatui::layout::Position::new(column, row)) {
-        return None;
-    }
-    let (x, y) = shapes::workspace(&view.trunk, &view.goals, arm_area);
-    let fx = (f64::from(column - inner.x) + 0.5) / f64::from(inner.width);
-    let fy = (f64::from(row - inner.y) + 0.5) / f64::from(inner.height);
-    Some((x[0] + fx * (x[1] - x[0]), y[1] - fy * (y[1] - y[0])))
-}
-
-/// Draw the three reaching panes into `area`.
-pub fn render(frame: &mut Frame<'_>, area: Rect, view: &View, reach: &ReachView, theme: Theme) {
-    let [arm_area, info_area, chart] = panes(area);
-    arm(frame, arm_area, view, reach, theme);
-    info(frame, info_area, reach, theme);
-    errors(frame, chart, reach, theme);
+/// Draw the three reaching panes into their areas.
+pub fn render(frame: &mut Frame<'_>, areas: ReachAreas, view: &View, reach: &ReachView, theme: Theme) {
+    arm(frame, areas.arm, view, reach, theme);
+    info(frame, areas.info, reach, theme);
+    errors(frame, areas.chart, reach, theme);
 }
 
 fn arrow(ctx: &mut Context<'_>, tail: (f64, f64), head: (f64, f64), color: ratatui::style::Color) {

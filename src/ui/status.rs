@@ -1,37 +1,36 @@
 //! The status line, the message line (or the load prompt) and the key footer.
 
 use ratatui::Frame;
-use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
+use super::areas::Areas;
+use super::notice;
 use super::theme::Theme;
-use crate::app::state::App;
-use crate::app::view::{Mode, ReachView, View};
-use crate::app::worker::Tone;
+use crate::app::{AlvisView, App, Message, Mode, ReachView, SceneView, Tone, View, bindings};
 use crate::sim::reaching::Errors;
 
-/// The status line of a view, in a shorter form on narrow screens.
-pub fn status_line(view: &View, theme: Theme, width: u16) -> Line<'static> {
+/// The status line of the ALVIS run, in a shorter form on narrow screens.
+fn status_line(view: &View, alvis: &AlvisView, theme: Theme, width: u16) -> Line<'static> {
     let mode = match view.mode {
         Mode::Running => "RUNNING",
         Mode::Paused => "PAUSED",
         Mode::ToGoal => "TO GOAL",
     };
-    let mean = view.mean_time.map_or("-".into(), |m| format!("{m:.0}"));
+    let mean = alvis.mean_time.map_or("-".into(), |m| format!("{m:.0}"));
     let rate = if view.rate >= 1e5 {
         format!("{:.2}M it/s", view.rate / 1e6)
     } else {
         format!("{:.0} it/s", view.rate)
     };
-    let policy = view.policy.name().to_uppercase();
+    let policy = alvis.policy.name().to_uppercase();
     let long = format!(
         " {policy} · preset {} · goal {} · {} achieved, {} capped · iteration {} · mean {mean} · speed {} · {rate}",
         view.preset,
-        view.goal_label(),
-        view.achieved,
-        view.capped,
-        view.total_iterations,
+        view.label(alvis.goal),
+        alvis.achieved,
+        alvis.capped,
+        alvis.total_iterations,
         view.speed.label(),
     );
     let text = if long.chars().count() + mode.len() + 2 <= width as usize {
@@ -40,14 +39,14 @@ pub fn status_line(view: &View, theme: Theme, width: u16) -> Line<'static> {
         format!(
             " {policy} {} │ goal {} │ goals {}{} │ it {} │ mean {mean} │ {} {rate}",
             view.preset,
-            view.goal_label(),
-            view.achieved,
-            if view.capped > 0 {
-                format!(" +{} capped", view.capped)
+            view.label(alvis.goal),
+            alvis.achieved,
+            if alvis.capped > 0 {
+                format!(" +{} capped", alvis.capped)
             } else {
                 String::new()
             },
-            view.total_iterations,
+            alvis.total_iterations,
             view.speed.label(),
         )
     };
@@ -58,16 +57,6 @@ pub fn status_line(view: &View, theme: Theme, width: u16) -> Line<'static> {
         ),
         Span::raw(text),
     ])
-}
-
-/// The footer: the main keys, shorter on narrow screens.
-pub fn footer(theme: Theme, width: u16) -> Line<'static> {
-    let text = if width >= 110 {
-        " space pause · → step · ← back · g to goal · +/- speed · s save · l load · r reset · p policy · ? help · q quit"
-    } else {
-        " ␣:pause →←:step g:goal +-:speed s:save l:load r:reset p:policy ?:help q:quit"
-    };
-    Line::styled(text, theme.dim())
 }
 
 /// The status line in reaching mode.
@@ -93,26 +82,16 @@ fn reach_line(view: &View, reach: &ReachView, theme: Theme) -> Line<'static> {
     ])
 }
 
-/// The footer in reaching mode.
-fn reach_footer(theme: Theme, width: u16) -> Line<'static> {
-    let text = if width >= 110 {
-        " arrows: head · shift+arrows: tail · e errors · b strobe · space pause · . step · r restart · m ALVIS · ? help · q quit"
-    } else {
-        " ←↑↓→:head ⇧←↑↓→:tail e:errors b:strobe ␣:pause .:step m:ALVIS ?:help"
-    };
-    Line::styled(text, theme.dim())
-}
-
 /// Side by side, the second run's numbers on the message line.
-fn partner_line(partner: &View, theme: Theme) -> Line<'static> {
-    let mean = partner.mean_time.map_or("-".into(), |m| format!("{m:.0}"));
+fn partner_line(partner: &View, alvis: &AlvisView, theme: Theme) -> Line<'static> {
+    let mean = alvis.mean_time.map_or("-".into(), |m| format!("{m:.0}"));
     Line::styled(
         format!(
             " same goals, side by side · {}: goal {} · {} achieved · iteration {} · mean {mean}",
-            partner.policy.name().to_uppercase(),
-            partner.goal_label(),
-            partner.achieved,
-            partner.total_iterations
+            alvis.policy.name().to_uppercase(),
+            partner.label(alvis.goal),
+            alvis.achieved,
+            alvis.total_iterations
         ),
         theme.dim(),
     )
@@ -120,8 +99,8 @@ fn partner_line(partner: &View, theme: Theme) -> Line<'static> {
 
 /// The message line when there is no message: what is running.
 fn idle_line(view: &View, theme: Theme) -> Line<'static> {
-    let text = match &view.reach {
-        Some(reach) => format!(
+    let text = match &view.scene {
+        SceneView::Reach(reach) => format!(
             " Figures 2 and 3 · errors on {} · strobe {} · k {}",
             if reach.errors == Errors::Arrow {
                 "the arrow"
@@ -135,21 +114,38 @@ fn idle_line(view: &View, theme: Theme) -> Line<'static> {
             },
             reach.k
         ),
-        None => format!(
+        SceneView::Alvis(alvis) => format!(
             " {:?} · {} iterations back available",
-            view.variant, view.back_available
+            alvis.variant, alvis.back_available
         ),
     };
     Line::styled(text, theme.dim())
 }
 
+/// A notice, in its tone; the second run's named as such.
+fn message_line(app: &App, message: &Message, theme: Theme) -> Line<'static> {
+    let mut text = notice::text(&message.notice);
+    if message.from_partner {
+        let who = app
+            .partner
+            .as_ref()
+            .and_then(View::alvis)
+            .map_or("second run", |p| p.policy.name());
+        text = format!("{who}: {text}");
+    }
+    match message.notice.tone() {
+        Tone::Error => Line::styled(format!(" {text}"), theme.error()),
+        Tone::Info => Line::raw(format!(" {text}")),
+    }
+}
+
 /// Draw the three bottom lines.
-pub fn render(frame: &mut Frame<'_>, area: [Rect; 3], app: &App, view: &View, theme: Theme) {
-    let line = match &view.reach {
-        Some(reach) => reach_line(view, reach, theme),
-        None => status_line(view, theme, area[0].width),
+pub fn render(frame: &mut Frame<'_>, areas: &Areas, app: &App, view: &View, theme: Theme) {
+    let line = match &view.scene {
+        SceneView::Reach(reach) => reach_line(view, reach, theme),
+        SceneView::Alvis(alvis) => status_line(view, alvis, theme, areas.status.width),
     };
-    frame.render_widget(Paragraph::new(line), area[0]);
+    frame.render_widget(Paragraph::new(line), areas.status);
     let message = match (&app.prompt, &app.message) {
         (Some(text), _) => Line::from(vec![
             Span::styled(
@@ -158,23 +154,13 @@ pub fn render(frame: &mut Frame<'_>, area: [Rect; 3], app: &App, view: &View, th
             ),
             Span::raw(format!("{text}▏")),
         ]),
-        (None, Some((text, Tone::Error))) => Line::styled(format!(" {text}"), theme.error()),
-        (None, Some((text, Tone::Info))) => Line::raw(format!(" {text}")),
-        (None, None) => match &app.partner {
-            Some(partner) => partner_line(partner, theme),
+        (None, Some(message)) => message_line(app, message, theme),
+        (None, None) => match app.partner.as_ref().and_then(|p| Some((p, p.alvis()?))) {
+            Some((partner, alvis)) => partner_line(partner, alvis, theme),
             None => idle_line(view, theme),
         },
     };
-    frame.render_widget(Paragraph::new(message), area[1]);
-    let keys = if app.side_by_side {
-        Line::styled(
-            " space pause · → step · ← back · g to goal · +/- speed · s save both · r reset · ? help · q quit",
-            theme.dim(),
-        )
-    } else if view.reach.is_some() {
-        reach_footer(theme, area[2].width)
-    } else {
-        footer(theme, area[2].width)
-    };
-    frame.render_widget(Paragraph::new(keys), area[2]);
+    frame.render_widget(Paragraph::new(message), areas.message);
+    let keys = bindings::footer(app.screen(), areas.footer.width);
+    frame.render_widget(Paragraph::new(Line::styled(keys, theme.dim())), areas.footer);
 }

@@ -52,6 +52,9 @@ impl Theme {
         self.pick(Color::Red)
     }
     /// Text that stands out.
+    // Asked of the theme like every other style, so that call sites need
+    // not know which styles depend on colour.
+    #[allow(clippy::unused_self)]
     pub fn strong(self) -> Style {
         Style::new().add_modifier(Modifier::BOLD)
     }

@@ -10,10 +10,10 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Axis, Block, Chart, Dataset, GraphType};
 
 use super::theme::Theme;
-use crate::app::view::View;
+use crate::app::AlvisView;
 
 /// Draw the time-per-goal pane for one run.
-pub fn render(frame: &mut Frame<'_>, area: Rect, view: &View, theme: Theme) {
+pub fn render(frame: &mut Frame<'_>, area: Rect, view: &AlvisView, theme: Theme) {
     render_runs(frame, area, &[view], theme);
 }
 
@@ -37,27 +37,33 @@ fn line(data: &[(f64, f64)], color: Color) -> Dataset<'_> {
 /// One run's goal times and its mean level, as chart points.
 type Series = (Vec<(f64, f64)>, Vec<(f64, f64)>);
 
-/// Draw the pane for one or more runs of the same preset. One run is drawn
-/// against goal numbers; several, which progress at their own pace, each
-/// over its own most recent goals.
-pub fn render_runs(frame: &mut Frame<'_>, area: Rect, views: &[&View], theme: Theme) {
-    let Some(first_view) = views.first() else { return };
-    let ended = |v: &View| v.achieved + v.capped;
+/// Goals achieved or capped.
+fn ended(v: &AlvisView) -> u64 {
+    v.achieved + v.capped
+}
+
+/// The goals on the x axis: how many are shown, and the x bounds. With one
+/// run the axis counts goals; with several, it counts back from each run's
+/// latest.
+fn window(views: &[&AlvisView], area: Rect) -> (usize, u64, [f64; 2]) {
     let width = area.width.saturating_sub(10) as usize * 2;
     let shown = views.iter().map(|v| v.recent_times.len()).max().unwrap_or(0).min(width);
-    // With one run the x axis counts goals; with several, it counts back from each run's latest.
-    let first = if views.len() == 1 {
-        ended(first_view) - shown as u64
-    } else {
-        0
+    let first = match views {
+        [one] => ended(one) - shown as u64,
+        _ => 0,
     };
     let x = [
         first as f64 + 1.0,
         (first as f64 + shown as f64).max(first as f64 + 2.0),
     ];
+    (shown, first, x)
+}
+
+/// Each run's last `shown` goal times, right-aligned on the axis, and its
+/// mean level.
+fn series(views: &[&AlvisView], shown: usize, first: u64, x: [f64; 2]) -> Vec<Series> {
     let level = |v: f64| vec![(x[0], v), (x[1], v)];
-    let baseline = level(first_view.random_baseline);
-    let series: Vec<Series> = views
+    views
         .iter()
         .map(|v| {
             let own = v.recent_times.len().min(shown);
@@ -70,12 +76,11 @@ pub fn render_runs(frame: &mut Frame<'_>, area: Rect, views: &[&View], theme: Th
                 .collect();
             (points, v.mean_time.map(level).unwrap_or_default())
         })
-        .collect();
-    let top = series
-        .iter()
-        .flat_map(|(p, _)| p.iter().map(|q| q.1))
-        .fold(0.0, f64::max);
-    let y_max = top.max(first_view.random_baseline * 1.2).max(1.0);
+        .collect()
+}
+
+/// The title: each run's mean, the baseline, and which goals are shown.
+fn title(views: &[&AlvisView], shown: usize, theme: Theme) -> Line<'static> {
     let mut title = vec![Span::raw(" Time per goal · ")];
     for (i, v) in views.iter().enumerate() {
         let mean = v.mean_time.map_or("-".to_string(), |m| format!("{m:.0}"));
@@ -91,7 +96,7 @@ pub fn render_runs(frame: &mut Frame<'_>, area: Rect, views: &[&View], theme: Th
         title.push(Span::raw(" · "));
     }
     title.push(Span::styled(
-        format!("random baseline {:.0}", first_view.random_baseline),
+        format!("random baseline {:.0}", views[0].random_baseline),
         Style::new().fg(theme.baseline()),
     ));
     let last = views.iter().map(|v| ended(v)).max().unwrap_or(0);
@@ -101,6 +106,22 @@ pub fn render_runs(frame: &mut Frame<'_>, area: Rect, views: &[&View], theme: Th
         format!(" · each run's last {shown} goals ")
     };
     title.push(Span::raw(window));
+    Line::from(title)
+}
+
+/// Draw the pane for one or more runs of the same preset. One run is drawn
+/// against goal numbers; several, which progress at their own pace, each
+/// over its own most recent goals.
+pub fn render_runs(frame: &mut Frame<'_>, area: Rect, views: &[&AlvisView], theme: Theme) {
+    let Some(first_view) = views.first() else { return };
+    let (shown, first, x) = window(views, area);
+    let baseline = vec![(x[0], first_view.random_baseline), (x[1], first_view.random_baseline)];
+    let series = series(views, shown, first, x);
+    let top = series
+        .iter()
+        .flat_map(|(p, _)| p.iter().map(|q| q.1))
+        .fold(0.0, f64::max);
+    let y_max = top.max(first_view.random_baseline * 1.2).max(1.0);
     let mut datasets = vec![line(&baseline, theme.baseline())];
     for (i, (points, mean)) in series.iter().enumerate() {
         let (point_color, mean_color) = colors(i, theme);
@@ -108,7 +129,7 @@ pub fn render_runs(frame: &mut Frame<'_>, area: Rect, views: &[&View], theme: Th
         datasets.push(line(points, point_color));
     }
     let chart = Chart::new(datasets)
-        .block(Block::bordered().title(Line::from(title)))
+        .block(Block::bordered().title(title(views, shown, theme)))
         .legend_position(None)
         .x_axis(Axis::default().bounds(x))
         .y_axis(

@@ -10,7 +10,7 @@ use ratatui::widgets::canvas::{Canvas, Context};
 
 use super::shapes;
 use super::theme::Theme;
-use crate::app::view::View;
+use crate::app::View;
 
 /// Draw the pane; `ghosts` paints over the keypad. Returns the text area of
 /// `text_rows` lines under the canvas.
@@ -18,7 +18,7 @@ pub fn render(
     frame: &mut Frame<'_>,
     area: Rect,
     (title, text_rows): (String, u16),
-    view: &View,
+    (view, goal): (&View, usize),
     theme: Theme,
     ghosts: impl Fn(&mut Context<'_>),
 ) -> Rect {
@@ -32,7 +32,7 @@ pub fn render(
         .x_bounds(x)
         .y_bounds(y)
         .paint(|ctx| {
-            shapes::keypad(ctx, &view.goals, view.goal, (theme.key(), theme.goal()), false);
+            shapes::keypad(ctx, &view.goals, goal, (theme.key(), theme.goal()), false);
             ctx.layer();
             ghosts(ctx);
         });

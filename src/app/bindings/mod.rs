@@ -1,0 +1,235 @@
+//! The one key table, after the conventions of MuJoCo's viewer and terminal
+//! simulators. Each row is a binding: the screens it acts on, its keys as
+//! shown and as matched, what it does, and its words for the help overlay,
+//! the footer and the README. The key dispatch, the help, the footer,
+//! `--help` and the README's tables all come from [`BINDINGS`].
+
+use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+
+mod table;
+
+pub use table::BINDINGS;
+
+use super::protocol::{Command, Screen};
+
+/// What a key asks for: a command for the simulation worker, or something
+/// the explorer does itself.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Action {
+    /// Forward to the worker.
+    Worker(Command),
+    /// Open or close the help overlay.
+    Help,
+    /// Open the load prompt.
+    Load,
+    /// Leave.
+    Quit,
+}
+
+/// A key as matched. Letters match whatever Shift says (terminals send `?`
+/// with or without it); Control matches only in [`Key::Ctrl`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Key {
+    /// A character.
+    Char(char),
+    /// A named key, with or without Shift.
+    Code(KeyCode),
+    /// A named key without Shift.
+    Plain(KeyCode),
+    /// A named key with Shift.
+    Shifted(KeyCode),
+    /// Control and a letter.
+    Ctrl(char),
+}
+
+impl Key {
+    fn matches(self, key: &KeyEvent) -> bool {
+        let ctrl = key.modifiers.contains(KeyModifiers::CONTROL);
+        let shift = key.modifiers.contains(KeyModifiers::SHIFT);
+        match self {
+            Key::Ctrl(c) => ctrl && key.code == KeyCode::Char(c),
+            _ if ctrl => false,
+            Key::Char(c) => key.code == KeyCode::Char(c),
+            Key::Code(code) => key.code == code,
+            Key::Plain(code) => key.code == code && !shift,
+            Key::Shifted(code) => key.code == code && shift,
+        }
+    }
+}
+
+/// One row of the key table.
+#[derive(Debug)]
+pub struct Binding {
+    /// The screens where the keys act (and are listed).
+    pub screens: &'static [Screen],
+    /// The keys as the help shows them.
+    pub keys: &'static str,
+    /// What they do, as the help says it.
+    pub help: &'static str,
+    /// Its entry in the footer on a wide screen.
+    pub footer: Option<&'static str>,
+    /// Its entry in the footer on a narrow screen.
+    pub short: Option<&'static str>,
+    /// The keys as matched, and what each does.
+    pub acts: &'static [(Key, Action)],
+}
+
+/// Width from which the footer has room for its long form.
+pub const WIDE_FOOTER: u16 = 110;
+
+/// What a key press means on a screen.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Lookup {
+    /// This.
+    Acts(Action),
+    /// Nothing here, but the key acts on another screen.
+    Elsewhere,
+    /// Nothing anywhere.
+    Unbound,
+}
+
+/// The rows of `screen`, in order.
+pub fn rows(screen: Screen) -> impl Iterator<Item = &'static Binding> {
+    BINDINGS.iter().filter(move |b| b.screens.contains(&screen))
+}
+
+/// What `key` does on `screen`.
+pub fn lookup(key: &KeyEvent, screen: Screen) -> Lookup {
+    let action_in = |b: &'static Binding| b.acts.iter().find(|(k, _)| k.matches(key)).map(|(_, a)| a);
+    if let Some(action) = rows(screen).find_map(action_in) {
+        return Lookup::Acts(action.clone());
+    }
+    if BINDINGS.iter().any(|b| action_in(b).is_some()) {
+        Lookup::Elsewhere
+    } else {
+        Lookup::Unbound
+    }
+}
+
+/// The footer of `screen`, in its long form on wide screens.
+pub fn footer(screen: Screen, width: u16) -> String {
+    let wide = width >= WIDE_FOOTER;
+    let entries: Vec<&str> = rows(screen)
+        .filter_map(|b| if wide { b.footer } else { b.short })
+        .collect();
+    format!(" {}", entries.join(if wide { " · " } else { " " }))
+}
+
+/// The keys of `screen` as a Markdown table, as the README shows them.
+#[cfg(test)]
+fn markdown(screen: Screen) -> String {
+    use std::fmt::Write;
+    let mut out = String::from("| key | action |\n|---|---|\n");
+    for b in rows(screen) {
+        let _ = writeln!(out, "| `{}` | {} |", b.keys, b.help);
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::table::{arrow, worker};
+    use super::*;
+
+    fn act(code: KeyCode, modifiers: KeyModifiers, screen: Screen) -> Lookup {
+        lookup(&KeyEvent::new(code, modifiers), screen)
+    }
+
+    #[test]
+    fn every_key_acts_once_per_screen() {
+        for screen in [Screen::Alvis, Screen::Reach, Screen::Compare] {
+            let mut seen: Vec<Key> = Vec::new();
+            for (key, _) in rows(screen).flat_map(|b| b.acts) {
+                assert!(!seen.contains(key), "{key:?} twice on {screen:?}");
+                seen.push(*key);
+            }
+        }
+    }
+
+    #[test]
+    fn arrows_step_in_the_run_and_move_the_target_when_reaching() {
+        let none = KeyModifiers::NONE;
+        let shift = KeyModifiers::SHIFT;
+        assert_eq!(
+            act(KeyCode::Left, none, Screen::Alvis),
+            Lookup::Acts(worker(Command::StepBack))
+        );
+        assert_eq!(
+            act(KeyCode::Left, shift, Screen::Alvis),
+            Lookup::Acts(worker(Command::StepBack))
+        );
+        assert_eq!(
+            act(KeyCode::Left, none, Screen::Reach),
+            Lookup::Acts(arrow(false, -1, 0))
+        );
+        assert_eq!(
+            act(KeyCode::Down, shift, Screen::Reach),
+            Lookup::Acts(arrow(true, 0, -1))
+        );
+        assert_eq!(
+            act(KeyCode::Char('?'), shift, Screen::Reach),
+            Lookup::Acts(Action::Help)
+        );
+        assert_eq!(
+            act(KeyCode::Char('c'), KeyModifiers::CONTROL, Screen::Compare),
+            Lookup::Acts(Action::Quit)
+        );
+        assert_eq!(
+            act(KeyCode::Char('s'), KeyModifiers::CONTROL, Screen::Alvis),
+            Lookup::Unbound
+        );
+    }
+
+    #[test]
+    fn keys_of_another_screen_are_told_apart_from_unbound_ones() {
+        assert_eq!(
+            act(KeyCode::Char('e'), KeyModifiers::NONE, Screen::Alvis),
+            Lookup::Elsewhere
+        );
+        assert_eq!(
+            act(KeyCode::Char('p'), KeyModifiers::NONE, Screen::Compare),
+            Lookup::Elsewhere
+        );
+        assert_eq!(
+            act(KeyCode::Char('x'), KeyModifiers::NONE, Screen::Alvis),
+            Lookup::Unbound
+        );
+    }
+
+    #[test]
+    fn footers_come_from_the_table() {
+        assert_eq!(
+            footer(Screen::Alvis, 80),
+            " ␣:pause →←:step g:goal +-:speed s:save l:load r:reset p:policy ?:help q:quit"
+        );
+        assert_eq!(
+            footer(Screen::Reach, WIDE_FOOTER),
+            " arrows: head · shift+arrows: tail · e errors · b strobe · space pause · . step · r restart · m ALVIS · ? help · q quit"
+        );
+        assert_eq!(
+            footer(Screen::Compare, WIDE_FOOTER),
+            " space pause · → step · ← back · g to goal · +/- speed · s save both · r reset · ? help · q quit"
+        );
+    }
+
+    #[test]
+    fn the_readme_key_tables_are_the_table() {
+        let readme = include_str!("../../../README.md");
+        for (screen, name) in [
+            (Screen::Alvis, "alvis"),
+            (Screen::Reach, "reach"),
+            (Screen::Compare, "compare"),
+        ] {
+            let open = format!("<!-- keys:{name} -->\n");
+            let close = format!("<!-- /keys:{name} -->");
+            let start = readme.find(&open).expect("the README marks each key table") + open.len();
+            let end = readme[start..].find(&close).expect("each key table is closed") + start;
+            let expected = markdown(screen);
+            assert_eq!(
+                &readme[start..end],
+                expected,
+                "README key table '{name}' differs from src/app/bindings.rs; it should read:\n{expected}"
+            );
+        }
+    }
+}

@@ -1,0 +1,249 @@
+//! The rows of the key table, in the order the help lists them. A row acts
+//! on the screens it names; where a key says something different on another
+//! screen (`.` steps, `r` restarts reaching), that screen has its own row.
+
+use crossterm::event::KeyCode;
+
+use super::{Action, Binding, Key};
+use crate::app::protocol::{Command, Screen};
+
+const ALL: &[Screen] = &[Screen::Alvis, Screen::Reach, Screen::Compare];
+const RUNS: &[Screen] = &[Screen::Alvis, Screen::Compare];
+const ALVIS: &[Screen] = &[Screen::Alvis];
+const REACH: &[Screen] = &[Screen::Reach];
+const COMPARE: &[Screen] = &[Screen::Compare];
+
+pub(super) const fn worker(command: Command) -> Action {
+    Action::Worker(command)
+}
+
+pub(super) const fn arrow(tail: bool, dx: i8, dy: i8) -> Action {
+    Action::Worker(Command::MoveArrow { tail, dx, dy })
+}
+
+/// Every key of the explorer, in the order the help lists them.
+pub static BINDINGS: &[Binding] = &[
+    Binding {
+        screens: REACH,
+        keys: "← ↑ ↓ →",
+        help: "move the arrow's head (the tip's target)",
+        footer: Some("arrows: head"),
+        short: Some("←↑↓→:head"),
+        acts: &[
+            (Key::Plain(KeyCode::Left), arrow(false, -1, 0)),
+            (Key::Plain(KeyCode::Right), arrow(false, 1, 0)),
+            (Key::Plain(KeyCode::Up), arrow(false, 0, 1)),
+            (Key::Plain(KeyCode::Down), arrow(false, 0, -1)),
+        ],
+    },
+    Binding {
+        screens: REACH,
+        keys: "shift+arrows",
+        help: "move the arrow's tail (b's target)",
+        footer: Some("shift+arrows: tail"),
+        short: Some("⇧←↑↓→:tail"),
+        acts: &[
+            (Key::Shifted(KeyCode::Left), arrow(true, -1, 0)),
+            (Key::Shifted(KeyCode::Right), arrow(true, 1, 0)),
+            (Key::Shifted(KeyCode::Up), arrow(true, 0, 1)),
+            (Key::Shifted(KeyCode::Down), arrow(true, 0, -1)),
+        ],
+    },
+    Binding {
+        screens: REACH,
+        keys: "e",
+        help: "errors on the arrow / on every joint",
+        footer: Some("e errors"),
+        short: Some("e:errors"),
+        acts: &[(Key::Char('e'), worker(Command::ToggleErrors))],
+    },
+    Binding {
+        screens: REACH,
+        keys: "b",
+        help: "logarithmic strobe on / off",
+        footer: Some("b strobe"),
+        short: Some("b:strobe"),
+        acts: &[(Key::Char('b'), worker(Command::ToggleStrobe))],
+    },
+    Binding {
+        screens: ALL,
+        keys: "space",
+        help: "pause / resume",
+        footer: Some("space pause"),
+        short: Some("␣:pause"),
+        acts: &[(Key::Char(' '), worker(Command::TogglePause))],
+    },
+    Binding {
+        screens: RUNS,
+        keys: "→ or .",
+        help: "one iteration forward (pauses)",
+        footer: Some("→ step"),
+        short: Some("→←:step"),
+        acts: &[
+            (Key::Code(KeyCode::Right), worker(Command::Step)),
+            (Key::Char('.'), worker(Command::Step)),
+        ],
+    },
+    Binding {
+        screens: REACH,
+        keys: ".",
+        help: "one iteration (pauses)",
+        footer: Some(". step"),
+        short: Some(".:step"),
+        acts: &[(Key::Char('.'), worker(Command::Step))],
+    },
+    Binding {
+        screens: RUNS,
+        keys: "←",
+        help: "one iteration back (pauses)",
+        footer: Some("← back"),
+        short: None,
+        acts: &[(Key::Code(KeyCode::Left), worker(Command::StepBack))],
+    },
+    Binding {
+        screens: RUNS,
+        keys: "g",
+        help: "run until the next goal is achieved, then pause",
+        footer: Some("g to goal"),
+        short: Some("g:goal"),
+        acts: &[(Key::Char('g'), worker(Command::RunToGoal))],
+    },
+    Binding {
+        screens: REACH,
+        keys: "g",
+        help: "run until close enough, then pause",
+        footer: None,
+        short: None,
+        acts: &[(Key::Char('g'), worker(Command::RunToGoal))],
+    },
+    Binding {
+        screens: RUNS,
+        keys: "+ or =",
+        help: "faster (1, 10, 100, 1000 /s, max)",
+        footer: Some("+/- speed"),
+        short: Some("+-:speed"),
+        acts: &[
+            (Key::Char('+'), worker(Command::Faster)),
+            (Key::Char('='), worker(Command::Faster)),
+        ],
+    },
+    Binding {
+        screens: RUNS,
+        keys: "-",
+        help: "slower",
+        footer: None,
+        short: None,
+        acts: &[(Key::Char('-'), worker(Command::Slower))],
+    },
+    Binding {
+        screens: REACH,
+        keys: "+ or =, -",
+        help: "faster, slower",
+        footer: None,
+        short: None,
+        acts: &[
+            (Key::Char('+'), worker(Command::Faster)),
+            (Key::Char('='), worker(Command::Faster)),
+            (Key::Char('-'), worker(Command::Slower)),
+        ],
+    },
+    Binding {
+        screens: ALVIS,
+        keys: "s",
+        help: "save a snapshot into the snapshot directory",
+        footer: Some("s save"),
+        short: Some("s:save"),
+        acts: &[(Key::Char('s'), worker(Command::Save))],
+    },
+    Binding {
+        screens: COMPARE,
+        keys: "s",
+        help: "save a snapshot of each run into the snapshot directory",
+        footer: Some("s save both"),
+        short: Some("s:save"),
+        acts: &[(Key::Char('s'), worker(Command::Save))],
+    },
+    Binding {
+        screens: ALVIS,
+        keys: "l",
+        help: "load a snapshot (Enter: newest, or type a path)",
+        footer: Some("l load"),
+        short: Some("l:load"),
+        acts: &[(Key::Char('l'), Action::Load)],
+    },
+    Binding {
+        screens: RUNS,
+        keys: "r",
+        help: "reset the run (same preset and seed)",
+        footer: Some("r reset"),
+        short: Some("r:reset"),
+        acts: &[(Key::Char('r'), worker(Command::Reset))],
+    },
+    Binding {
+        screens: REACH,
+        keys: "r",
+        help: "restart from the preset's start and target",
+        footer: Some("r restart"),
+        short: None,
+        acts: &[(Key::Char('r'), worker(Command::Reset))],
+    },
+    Binding {
+        screens: ALVIS,
+        keys: "p",
+        help: "switch policy ALVIS / random",
+        footer: Some("p policy"),
+        short: Some("p:policy"),
+        acts: &[(Key::Char('p'), worker(Command::TogglePolicy))],
+    },
+    Binding {
+        screens: ALVIS,
+        keys: "m",
+        help: "reaching through the network (Figures 2, 3)",
+        footer: None,
+        short: None,
+        acts: &[(Key::Char('m'), worker(Command::ToggleMode))],
+    },
+    Binding {
+        screens: REACH,
+        keys: "m",
+        help: "back to ALVIS",
+        footer: Some("m ALVIS"),
+        short: Some("m:ALVIS"),
+        acts: &[(Key::Char('m'), worker(Command::ToggleMode))],
+    },
+    Binding {
+        screens: ALL,
+        keys: "? h F1",
+        help: "this help",
+        footer: Some("? help"),
+        short: Some("?:help"),
+        acts: &[
+            (Key::Char('?'), Action::Help),
+            (Key::Char('h'), Action::Help),
+            (Key::Code(KeyCode::F(1)), Action::Help),
+        ],
+    },
+    Binding {
+        screens: RUNS,
+        keys: "q Esc ^C",
+        help: "quit",
+        footer: Some("q quit"),
+        short: Some("q:quit"),
+        acts: QUIT,
+    },
+    // Reaching's narrow footer has no room for quitting.
+    Binding {
+        screens: REACH,
+        keys: "q Esc ^C",
+        help: "quit",
+        footer: Some("q quit"),
+        short: None,
+        acts: QUIT,
+    },
+];
+
+const QUIT: &[(Key, Action)] = &[
+    (Key::Char('q'), Action::Quit),
+    (Key::Code(KeyCode::Esc), Action::Quit),
+    (Key::Ctrl('c'), Action::Quit),
+];

@@ -1,0 +1,174 @@
+//! What the explorer's two threads say to each other: [`Command`]s from the
+//! UI to the simulation worker, [`Update`]s back. Neither side imports the
+//! other to speak; both import this. The worker reports in typed
+//! [`Notice`]s and the UI words them, so no prose is built beside the
+//! simulation.
+
+use std::path::PathBuf;
+
+use super::view::View;
+use crate::sim::policy::Policy;
+use crate::sim::reaching::Errors;
+
+/// What the UI asks of the worker.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Command {
+    /// Pause if running, run if paused.
+    TogglePause,
+    /// One iteration forward (pauses first).
+    Step,
+    /// One iteration back (pauses first).
+    StepBack,
+    /// Run until the current goal is achieved, then pause.
+    RunToGoal,
+    /// Up the speed ladder.
+    Faster,
+    /// Down the speed ladder.
+    Slower,
+    /// Save a snapshot into the snapshot directory.
+    Save,
+    /// Load the newest snapshot in the directory, or the given file.
+    Load(Option<PathBuf>),
+    /// Start the run again from its preset and seed.
+    Reset,
+    /// Switch between ALVIS and the random baseline.
+    TogglePolicy,
+    /// Open reaching (Figures 2 and 3) over the ALVIS run, or close it.
+    ToggleMode,
+    /// Reaching: move one end of the target arrow by steps of
+    /// the reaching scene's `ARROW_STEP`.
+    MoveArrow {
+        /// The tail (`b`'s target) rather than the head (`a`'s).
+        tail: bool,
+        /// Steps right (negative: left).
+        dx: i8,
+        /// Steps up (negative: down).
+        dy: i8,
+    },
+    /// Reaching: put one end of the target arrow at a point (a mouse press
+    /// or drag).
+    PlaceArrow {
+        /// The tail rather than the head.
+        tail: bool,
+        /// Where.
+        at: (f64, f64),
+    },
+    /// Reaching: errors on the arrow only, or on every joint of the pose.
+    ToggleErrors,
+    /// Reaching: show or hide the logarithmic strobe.
+    ToggleStrobe,
+    /// Stop the thread.
+    Quit,
+}
+
+/// What the worker tells the UI.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Update {
+    /// The latest state of the run.
+    View(Box<View>),
+    /// Something to tell the user.
+    Notice(Notice),
+}
+
+/// Whether the simulation is advancing by itself.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    /// Stepping at the chosen speed.
+    Running,
+    /// Waiting for commands.
+    Paused,
+    /// Running until the current goal is achieved, then pausing.
+    ToGoal,
+}
+
+/// How a notice should look.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Tone {
+    /// Something happened as asked.
+    Info,
+    /// Something went wrong; nothing changed.
+    Error,
+}
+
+/// Which scene is on screen.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SceneKind {
+    /// The ALVIS run (or the random baseline).
+    Alvis,
+    /// Reaching through the network (Figures 2 and 3).
+    Reach,
+}
+
+/// Something the user should hear about, as data: the UI words it.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Notice {
+    /// A snapshot was written.
+    Saved(PathBuf),
+    /// A snapshot could not be written; the reason as the failing layer
+    /// words it.
+    SaveFailed(String),
+    /// A snapshot was loaded; `own_preset` names its preset when that
+    /// replaced the one running.
+    Loaded {
+        /// The file.
+        path: PathBuf,
+        /// The snapshot's preset, when it differs from the one running.
+        own_preset: Option<String>,
+    },
+    /// A snapshot could not be loaded; nothing changed.
+    LoadFailed(String),
+    /// The run started again.
+    Reset {
+        /// Its preset.
+        preset: String,
+        /// Its seed.
+        seed: u64,
+    },
+    /// The policy now moving the arm.
+    Policy(Policy),
+    /// The scene now on screen.
+    Scene(SceneKind),
+    /// Stepping back at iteration 0.
+    AtFirstIteration,
+    /// Stepped back to this iteration.
+    BackTo(u64),
+    /// Stepping back past what the checkpoints hold; `reach` is how far
+    /// back they always go.
+    NoFurtherBack {
+        /// Iterations the checkpoints cover at least.
+        reach: u64,
+    },
+    /// A command of the ALVIS run given while reaching.
+    NotWhileReaching,
+    /// A key of one screen pressed on another.
+    NotOnThisScreen(Screen),
+    /// Reaching restarted from the preset's start and target.
+    ReachRestarted,
+    /// A moved arrow has no pose, so errors went back to the arrow.
+    ArrowHasNoPose,
+    /// Errors on every joint need a target pose.
+    ErrorsNeedPose,
+    /// Which outputs now carry errors.
+    Errors(Errors),
+}
+
+impl Notice {
+    /// Failures stand out; everything else is information.
+    pub fn tone(&self) -> Tone {
+        match self {
+            Notice::SaveFailed(_) | Notice::LoadFailed(_) => Tone::Error,
+            _ => Tone::Info,
+        }
+    }
+}
+
+/// The screens the explorer shows, each with its own keys.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Screen {
+    /// The ALVIS run: arm, do-be, don't-bes, time per goal.
+    Alvis,
+    /// Reaching through the network.
+    Reach,
+    /// ALVIS and the random baseline side by side (`--compare`).
+    Compare,
+}

@@ -1,0 +1,58 @@
+//! The explorer's snapshots: `s` writes the run into the snapshot directory
+//! under a name that says what it is; `l` reads a file back, or the newest
+//! in the directory.
+
+use std::path::{Path, PathBuf};
+
+use crate::app::protocol::Notice;
+use crate::sim::run::Run;
+use crate::sim::snapshot;
+
+/// Where snapshots go and how strictly they are read.
+#[derive(Clone, Debug)]
+pub struct SnapshotPlace {
+    /// Where `s` saves and `l` looks.
+    pub dir: PathBuf,
+    /// Load snapshots whose checksum does not match.
+    pub allow_edited: bool,
+}
+
+impl SnapshotPlace {
+    /// Save `run` as `PRESET-POLICY-seedN-iterN.ron`.
+    pub fn save(&self, run: &Run) -> Notice {
+        if let Err(e) = std::fs::create_dir_all(&self.dir) {
+            return Notice::SaveFailed(format!("{}: {e}", self.dir.display()));
+        }
+        let name = format!(
+            "{}-{}-seed{}-iter{}.ron",
+            run.preset.name, run.policy, run.preset.seed, run.total_iterations
+        );
+        let path = self.dir.join(name);
+        match snapshot::save(run, &path) {
+            Ok(()) => Notice::Saved(path),
+            Err(e) => Notice::SaveFailed(e.to_string()),
+        }
+    }
+
+    /// The run in `path`, or in the newest snapshot of the directory.
+    pub fn load(&self, path: Option<&Path>) -> Result<(PathBuf, Run), Notice> {
+        let path = match path {
+            Some(p) => p.to_path_buf(),
+            None => newest_snapshot(&self.dir).map_err(Notice::LoadFailed)?,
+        };
+        let run = snapshot::load(&path, self.allow_edited).map_err(|e| Notice::LoadFailed(e.to_string()))?;
+        Ok((path, run))
+    }
+}
+
+/// The most recently modified `.ron` file in `dir`.
+fn newest_snapshot(dir: &Path) -> Result<PathBuf, String> {
+    let entries = std::fs::read_dir(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    entries
+        .filter_map(Result::ok)
+        .filter(|e| e.path().extension().is_some_and(|x| x == "ron"))
+        .filter_map(|e| Some((e.metadata().ok()?.modified().ok()?, e.path())))
+        .max()
+        .map(|(_, p)| p)
+        .ok_or_else(|| format!("no snapshots in {}", dir.display()))
+}

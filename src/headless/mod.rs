@@ -1,0 +1,57 @@
+//! The headless front end: the Figure 7 experiment and the comparison
+//! (`experiment`), single runs and reaches (`steps`), training (`train`) and
+//! sweeps (`sweep`), writing to stdout and files instead of a terminal.
+
+mod experiment;
+mod steps;
+mod sweep;
+mod train;
+
+use std::io::IsTerminal;
+
+use indicatif::{ProgressBar, ProgressStyle};
+
+pub(crate) use experiment::{compare, experiment};
+pub(crate) use steps::{reach, steps};
+pub(crate) use sweep::sweep;
+pub(crate) use train::train;
+
+use crate::setup::Setup;
+use crate::sim::experiment::{self as runner, Outcome, Plan};
+
+/// The plan of `reps` repetitions of `goals` goals from the preset's seed,
+/// on `--threads` threads or every core.
+fn plan(setup: &Setup, reps: u32, goals: u32, threads: Option<u32>) -> Plan {
+    Plan {
+        reps,
+        goals,
+        seed: setup.preset.seed,
+        threads: threads.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get() as u32)),
+    }
+}
+
+/// A progress bar on standard error when it is a terminal, hidden otherwise.
+fn bar(total: u64, what: &str) -> ProgressBar {
+    let bar = if std::io::stderr().is_terminal() {
+        ProgressBar::new(total)
+    } else {
+        ProgressBar::hidden()
+    };
+    bar.set_style(
+        ProgressStyle::with_template("{prefix} [{bar:40}] {pos}/{len} {msg} ({eta})")
+            .expect("the template is valid")
+            .progress_chars("=> "),
+    );
+    bar.set_prefix(what.to_string());
+    bar
+}
+
+/// Run `plan` with a progress bar of its goals.
+fn run_with_bar(setup: &Setup, plan: Plan, what: &str) -> Outcome {
+    let progress = bar(u64::from(plan.reps) * u64::from(plan.goals), what);
+    let outcome = runner::run(&setup.preset, &setup.net, plan, &mut |done, _| {
+        progress.set_position(done);
+    });
+    progress.finish_and_clear();
+    outcome
+}

@@ -1,0 +1,71 @@
+//! The words for each notice the worker or the app raises.
+
+use crate::app::{Notice, SceneKind, Screen};
+use crate::sim::reaching::Errors;
+
+/// What the message line says for `notice`.
+pub fn text(notice: &Notice) -> String {
+    match notice {
+        Notice::Saved(path) => format!("saved {}", path.display()),
+        Notice::SaveFailed(reason) => format!("save failed: {reason}"),
+        Notice::Loaded { path, own_preset } => {
+            let note = own_preset.as_ref().map_or(String::new(), |name| {
+                format!(" (its own preset '{name}' replaces the current one)")
+            });
+            format!("loaded {}{note}", path.display())
+        }
+        Notice::LoadFailed(reason) => format!("load failed: {reason}"),
+        Notice::Reset { preset, seed } => format!("reset: preset '{preset}', seed {seed}"),
+        Notice::Policy(policy) => format!("policy: {policy}"),
+        Notice::Scene(SceneKind::Reach) => "mode: reaching through the network (Figures 2 and 3)".into(),
+        Notice::Scene(SceneKind::Alvis) => "mode: ALVIS".into(),
+        Notice::AtFirstIteration => "already at the first iteration".into(),
+        Notice::BackTo(iteration) => format!("back to iteration {iteration}"),
+        Notice::NoFurtherBack { reach } => format!(
+            "no further back: history starts at the last reset, load or policy switch, or {}+ iterations ago",
+            grouped(*reach)
+        ),
+        Notice::NotWhileReaching => "stepping back is for the ALVIS run (m switches)".into(),
+        Notice::NotOnThisScreen(Screen::Compare) => "not while two runs are side by side".into(),
+        Notice::NotOnThisScreen(Screen::Reach) => "not while reaching (m goes back to ALVIS)".into(),
+        Notice::NotOnThisScreen(Screen::Alvis) => "that key is for reaching (m switches)".into(),
+        Notice::ReachRestarted => "reach restarted: the preset's start and target".into(),
+        Notice::ArrowHasNoPose => "a moved arrow has no pose: errors on the arrow only".into(),
+        Notice::ErrorsNeedPose => "errors on every joint need a target pose: r restores the preset's".into(),
+        Notice::Errors(Errors::Arrow) => "errors: the arrow (a and b)".into(),
+        Notice::Errors(Errors::AllJoints) => "errors: every joint of the pose".into(),
+    }
+}
+
+/// `2304` as `2,304`.
+fn grouped(n: u64) -> String {
+    let digits = n.to_string();
+    let mut out = String::with_capacity(digits.len() + digits.len() / 3);
+    for (i, c) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i).is_multiple_of(3) {
+            out.push(',');
+        }
+        out.push(c);
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_are_grouped_in_thousands() {
+        assert_eq!(grouped(7), "7");
+        assert_eq!(grouped(2304), "2,304");
+        assert_eq!(grouped(1_000_000), "1,000,000");
+    }
+
+    #[test]
+    fn the_step_back_bound_comes_from_the_checkpoints() {
+        let text = text(&Notice::NoFurtherBack {
+            reach: crate::app::STEP_BACK_REACH,
+        });
+        assert!(text.contains("2,304+ iterations ago"), "{text}");
+    }
+}

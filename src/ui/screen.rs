@@ -1,0 +1,49 @@
+//! The whole screen for the app's state: the panes of the scene on show,
+//! the bottom lines, and the help overlay over them, in the areas that
+//! [`Areas`] names.
+
+use ratatui::Frame;
+use ratatui::text::Line;
+use ratatui::widgets::Paragraph;
+
+use super::areas::{Areas, MIN_SIZE};
+use super::theme::Theme;
+use super::{arm, do_be, dont_be, help, reach, side_by_side, status, time_per_goal, too_small};
+use crate::app::{AlvisView, App, SceneView, View};
+
+/// Draw the whole screen for `app`.
+pub fn render(frame: &mut Frame<'_>, app: &App) {
+    let area = frame.area();
+    if area.width < MIN_SIZE.0 || area.height < MIN_SIZE.1 {
+        too_small::render(frame, area, MIN_SIZE);
+        return;
+    }
+    let theme = Theme::new(app.color);
+    let Some(view) = &app.view else {
+        frame.render_widget(Paragraph::new(Line::from(" starting the simulation…")), area);
+        return;
+    };
+    let areas = Areas::of(area);
+    match (&view.scene, app.partner.as_ref()) {
+        (SceneView::Alvis(alvis), Some(partner)) => {
+            if let Some(other) = partner.alvis() {
+                side_by_side::render(frame, areas.compare(), [(view, alvis), (partner, other)], theme);
+            }
+        }
+        (SceneView::Alvis(alvis), None) => alvis_panes(frame, &areas, view, alvis, theme),
+        (SceneView::Reach(reach_view), _) => reach::render(frame, areas.reach(), view, reach_view, theme),
+    }
+    status::render(frame, &areas, app, view, theme);
+    if app.help {
+        help::render(frame, area, theme, app.screen());
+    }
+}
+
+/// The ALVIS screen: arm, do-be map, don't-be subnetwork, time per goal.
+fn alvis_panes(frame: &mut Frame<'_>, areas: &Areas, view: &View, alvis: &AlvisView, theme: Theme) {
+    let panes = areas.alvis();
+    arm::render(frame, panes.arm, (view, alvis), theme, None);
+    do_be::render(frame, panes.do_be, (view, alvis), theme);
+    dont_be::render(frame, panes.dont_be, (view, alvis), theme);
+    time_per_goal::render(frame, panes.chart, alvis, theme);
+}

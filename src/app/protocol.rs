@@ -33,6 +33,8 @@ pub enum Command {
     Reset,
     /// Switch between ALVIS and the random baseline.
     TogglePolicy,
+    /// Pose goal `t` now (step 1 with the choice made by the user).
+    PoseGoal(u32),
     /// Open reaching (Figures 2 and 3) over the ALVIS run, or close it.
     ToggleMode,
     /// Reaching: move one end of the target arrow by steps of
@@ -126,6 +128,10 @@ pub enum Notice {
     },
     /// The policy now moving the arm.
     Policy(Policy),
+    /// The goal now posed, by its label.
+    Posed(String),
+    /// A key or click that names no goal of this preset.
+    NoSuchGoal(String),
     /// The scene now on screen.
     Scene(SceneKind),
     /// Stepping back at iteration 0.

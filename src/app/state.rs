@@ -83,10 +83,16 @@ impl App {
     }
 
     /// A mouse event over the screen, with the point of the plane under it
-    /// when it is inside the arm pane. In reaching mode a press picks the
-    /// nearer end of the target arrow and puts it there; a drag moves it.
+    /// when it is inside the arm pane. On the ALVIS screen a press on a key
+    /// poses its goal. In reaching mode a press picks the nearer end of the
+    /// target arrow and puts it there; a drag moves it.
     pub fn on_pointer(&mut self, pointer: Pointer, at: Option<(f64, f64)>) -> Option<Command> {
-        let reach = self.view.as_ref()?.reach()?;
+        let view = self.view.as_ref()?;
+        if self.screen() == Screen::Alvis {
+            let goal = view.goals.goal_at(at.filter(|_| pointer == Pointer::Press)?)?;
+            return Some(Command::PoseGoal(goal as u32));
+        }
+        let reach = view.reach()?;
         match (pointer, at) {
             (Pointer::Press, Some(p)) => {
                 let dist = |q: (f64, f64)| (q.0 - p.0).hypot(q.1 - p.1);
@@ -146,7 +152,20 @@ impl App {
                 self.prompt = Some(String::new());
                 None
             }
+            Action::Pose(label) => self.pose(&label.to_string()),
             Action::Worker(command) => Some(command),
+        }
+    }
+
+    /// The command posing the goal labelled `label`, if the preset has one.
+    fn pose(&mut self, label: &str) -> Option<Command> {
+        let goals = &self.view.as_ref()?.goals;
+        match goals.labels.iter().position(|l| l == label) {
+            Some(goal) => Some(Command::PoseGoal(goal as u32)),
+            None => {
+                self.tell(Notice::NoSuchGoal(label.to_string()));
+                None
+            }
         }
     }
 
@@ -266,6 +285,18 @@ mod tests {
                 from_partner: true
             })
         );
+    }
+
+    #[test]
+    fn a_key_label_or_a_click_on_a_key_poses_its_goal() {
+        let mut app = App::new(true);
+        app.view = Some(view());
+        assert_eq!(app.on_key(key(KeyCode::Char('5'))), Some(Command::PoseGoal(4)));
+        assert_eq!(app.on_key(key(KeyCode::Char('#'))), Some(Command::PoseGoal(11)));
+        let centre = app.view.as_ref().unwrap().goals.region(2).center;
+        assert_eq!(app.on_pointer(Pointer::Press, Some(centre)), Some(Command::PoseGoal(2)));
+        assert_eq!(app.on_pointer(Pointer::Drag, Some(centre)), None, "only a press poses");
+        assert_eq!(app.on_pointer(Pointer::Press, Some((9.0, 9.0))), None, "off the keys");
     }
 
     #[test]

@@ -3,14 +3,18 @@
 
 use crate::sim::run::GoalRecord;
 
-/// Goals achieved and capped, and the iterations they took.
+/// Goals achieved and capped, and the iterations they took. Goals the user
+/// interrupted by posing another are counted apart and take no part in the
+/// time per goal.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Tally {
     /// Goals achieved.
     pub achieved: u64,
     /// Goals abandoned at the cap.
     pub capped: u64,
-    /// Iterations spent on ended goals.
+    /// Goals interrupted by a posed goal.
+    pub interrupted: u64,
+    /// Iterations spent on achieved and capped goals.
     pub spent: u64,
 }
 
@@ -26,6 +30,10 @@ impl Tally {
 
     /// Count one more ended goal.
     pub fn add(&mut self, record: &GoalRecord) {
+        if record.interrupted {
+            self.interrupted += 1;
+            return;
+        }
         if record.capped {
             self.capped += 1;
         } else {
@@ -47,13 +55,21 @@ mod tests {
 
     #[test]
     fn totals_and_mean() {
-        let record = |iterations, capped| GoalRecord {
+        let record = |iterations, capped, interrupted| GoalRecord {
             goal: 0,
             iterations,
             capped,
+            interrupted,
         };
-        let tally = Tally::of(&[record(10, false), record(30, true)]);
-        assert_eq!((tally.achieved, tally.capped, tally.spent), (1, 1, 40));
+        let tally = Tally::of(&[
+            record(10, false, false),
+            record(30, true, false),
+            record(99, false, true),
+        ]);
+        assert_eq!(
+            (tally.achieved, tally.capped, tally.interrupted, tally.spent),
+            (1, 1, 1, 40)
+        );
         assert_eq!(tally.mean(), Some(20.0));
         assert_eq!(Tally::default().mean(), None);
     }

@@ -11,7 +11,7 @@ use crate::sim::policy::Policy;
 use crate::sim::preset::Preset;
 use crate::sim::reaching::Errors;
 use crate::sim::robot::{Config, Robot};
-use crate::sim::run::Run;
+use crate::sim::run::{GoalRecord, Run};
 use crate::sim::units::SphericalUnit;
 
 /// How many recent goal times the time-per-goal pane keeps.
@@ -162,7 +162,6 @@ impl AlvisView {
     pub fn of(run: &Run, trail: Vec<(f64, f64)>, tally: Tally, back_available: u64) -> Self {
         let t = run.goal as usize;
         let x = &run.arm.x;
-        let recent_from = run.history.len().saturating_sub(RECENT_GOALS);
         Self {
             policy: run.policy,
             variant: run.preset.alvis.variant,
@@ -177,7 +176,7 @@ impl AlvisView {
             achieved: tally.achieved,
             capped: tally.capped,
             mean_time: tally.mean(),
-            recent_times: run.history[recent_from..].iter().map(|g| g.iterations).collect(),
+            recent_times: recent_times(&run.history),
             random_baseline: run.preset.random_baseline,
             back_available,
         }
@@ -188,6 +187,20 @@ impl AlvisView {
         let alvis = Self::of(run, trail, Tally::of(&run.history), 0);
         View::still(&run.preset, SceneView::Alvis(Box::new(alvis)))
     }
+}
+
+/// The last [`RECENT_GOALS`] times per goal, oldest first; interrupted goals
+/// have none.
+fn recent_times(history: &[GoalRecord]) -> Vec<u64> {
+    let mut times: Vec<u64> = history
+        .iter()
+        .rev()
+        .filter(|g| !g.interrupted)
+        .take(RECENT_GOALS)
+        .map(|g| g.iterations)
+        .collect();
+    times.reverse();
+    times
 }
 
 /// The reaching screen (Figures 2 and 3).

@@ -98,6 +98,11 @@ impl Keypad {
         std::iter::once(goal).chain(opposite)
     }
 
+    /// The goal whose key contains `p`, if any (a click on the keypad).
+    pub fn goal_at(&self, p: (f64, f64)) -> Option<usize> {
+        (0..self.len()).find(|&g| self.region(g).contains(p))
+    }
+
     /// Whether a configuration satisfies goal `goal` (Figure 4, step 5): the
     /// tip `a` in its key, and with both hands `f` in the opposite key.
     pub fn satisfied(&self, goal: usize, x: &Config) -> bool {
@@ -150,6 +155,9 @@ mod tests {
         assert!(pad.satisfied(4, &tip_at((0.049, 1.149))));
         assert!(!pad.satisfied(4, &tip_at((0.051, 1.1))));
         assert!(!pad.satisfied(3, &tip_at((0.0, 1.1))));
+        assert_eq!(pad.goal_at((0.0, 1.1)), Some(4));
+        assert_eq!(pad.goal_at((0.2, 0.7)), Some(11));
+        assert_eq!(pad.goal_at((0.1, 0.7)), None);
     }
 
     #[test]

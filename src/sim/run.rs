@@ -24,6 +24,10 @@ pub struct GoalRecord {
     pub iterations: u64,
     /// True when the goal was abandoned at the preset's iteration cap.
     pub capped: bool,
+    /// True when the user posed another goal before this one ended (the
+    /// explorer): neither achieved nor capped, and no time-per-goal.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub interrupted: bool,
 }
 
 /// What one iteration did.
@@ -178,6 +182,7 @@ impl Run {
             goal: self.goal,
             iterations: self.iterations_this_goal,
             capped,
+            interrupted: false,
         };
         self.history.push(record);
         self.iterations_this_goal = 0;
@@ -187,6 +192,28 @@ impl Run {
         } else {
             Event::Achieved(record)
         }
+    }
+
+    /// Step 1 with the choice made by the user: goal `goal` (an index of the
+    /// preset's goals) from now on, without a draw. The goal it replaces is
+    /// recorded as interrupted when it had taken any iterations.
+    pub fn pose(&mut self, goal: u32) -> Option<GoalRecord> {
+        debug_assert!(
+            (goal as usize) < self.preset.goals.len(),
+            "posed goal {goal} is not a goal"
+        );
+        let record = (self.iterations_this_goal > 0).then(|| GoalRecord {
+            goal: self.goal,
+            iterations: self.iterations_this_goal,
+            capped: false,
+            interrupted: true,
+        });
+        if let Some(record) = record {
+            self.history.push(record);
+        }
+        self.iterations_this_goal = 0;
+        self.goal = goal;
+        record
     }
 
     /// A copy of everything but the goal history, which only ever grows by
@@ -288,6 +315,25 @@ impl Run {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_posed_goal_interrupts_the_current_one_without_a_draw() {
+        let mut r = run(Policy::Alvis, 3);
+        r.pose(4);
+        assert!(r.history.is_empty(), "nothing was spent on the goal yet");
+        for _ in 0..10 {
+            r.step();
+        }
+        let rng = r.rng.clone();
+        let record = r.pose(7).expect("ten iterations were spent");
+        assert_eq!(
+            (record.goal, record.iterations, record.interrupted, record.capped),
+            (4, 10, true, false)
+        );
+        assert_eq!((r.goal, r.iterations_this_goal, r.total_iterations), (7, 0, 10));
+        assert_eq!(r.rng, rng, "posing draws nothing");
+        assert!(r.validate().is_ok(), "the counters still add up");
+    }
     use crate::sim::preset::DEFAULT_PRESET;
 
     fn run(policy: Policy, seed: u64) -> Run {

@@ -17,6 +17,10 @@ pub fn text(notice: &Notice) -> String {
         Notice::LoadFailed(reason) => format!("load failed: {reason}"),
         Notice::Reset { preset, seed } => format!("reset: preset '{preset}', seed {seed}"),
         Notice::Policy(policy) => format!("policy: {policy}"),
+        Notice::Posed(label) => {
+            format!("goal posed: \"touch {label}\" (the interrupted goal counts for no time per goal)")
+        }
+        Notice::NoSuchGoal(label) => format!("this preset has no goal \"{label}\""),
         Notice::Scene(SceneKind::Reach) => "mode: reaching through the network (Figures 2 and 3)".into(),
         Notice::Scene(SceneKind::Alvis) => "mode: ALVIS".into(),
         Notice::AtFirstIteration => "already at the first iteration".into(),

@@ -22,6 +22,8 @@ pub enum Action {
     Help,
     /// Open the load prompt.
     Load,
+    /// Pose the goal whose key bears this label.
+    Pose(char),
     /// Leave.
     Quit,
 }

@@ -63,6 +63,20 @@ impl AlvisScene {
         }
     }
 
+    /// Step 1 by the user's choice; stepping back starts again from here,
+    /// since replaying would not pose the goal again.
+    fn pose(&mut self, goal: u32) -> Effect {
+        let labels = &self.run.preset.goals.labels;
+        let Some(label) = labels.get(goal as usize).cloned() else {
+            return Effect::notice(Notice::NoSuchGoal(goal.to_string()));
+        };
+        if let Some(record) = self.run.pose(goal) {
+            self.tally.add(&record);
+        }
+        self.history.restart(&self.run);
+        Effect::notice(Notice::Posed(label))
+    }
+
     fn load(&mut self, path: Option<&std::path::Path>) -> Effect {
         match self.files.load(path) {
             Ok((path, run)) => {
@@ -93,6 +107,7 @@ impl Scene for AlvisScene {
                     seed: preset.seed,
                 })
             }
+            Command::PoseGoal(goal) => self.pose(*goal),
             Command::TogglePolicy => {
                 self.run.policy = self.run.policy.toggled();
                 self.history.restart(&self.run);

@@ -160,13 +160,11 @@ impl App {
     /// The command posing the goal labelled `label`, if the preset has one.
     fn pose(&mut self, label: &str) -> Option<Command> {
         let goals = &self.view.as_ref()?.goals;
-        match goals.labels.iter().position(|l| l == label) {
-            Some(goal) => Some(Command::PoseGoal(goal as u32)),
-            None => {
-                self.tell(Notice::NoSuchGoal(label.to_string()));
-                None
-            }
+        let goal = goals.labels.iter().position(|l| l == label);
+        if goal.is_none() {
+            self.tell(Notice::NoSuchGoal(label.to_string()));
         }
+        goal.map(|g| Command::PoseGoal(g as u32))
     }
 
     fn tell(&mut self, notice: Notice) {

@@ -202,7 +202,7 @@ impl Run {
             (goal as usize) < self.preset.goals.len(),
             "posed goal {goal} is not a goal"
         );
-        let record = (self.iterations_this_goal > 0).then(|| GoalRecord {
+        let record = (self.iterations_this_goal > 0).then_some(GoalRecord {
             goal: self.goal,
             iterations: self.iterations_this_goal,
             capped: false,

@@ -36,6 +36,8 @@ fn worker_rate() -> f64 {
             paused: false,
             speed: Speed::Unthrottled,
             allow_edited: false,
+            journal: None,
+            record: None,
         },
     );
     let (commands, command_rx) = mpsc::channel();

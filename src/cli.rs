@@ -20,6 +20,7 @@ use crate::sim::preset::RunMode;
 /// Figure 7 experiment instead (or, with --steps, one run without a terminal).
 #[derive(Debug, Parser)]
 #[command(name = "alvis-tui", version, about, long_about, max_term_width = 100)]
+#[command(group(clap::ArgGroup::new("single_run").args(["steps", "replay"]).multiple(true)))]
 pub struct Cli {
     /// What to do instead of opening the explorer.
     #[command(subcommand)]
@@ -102,7 +103,11 @@ pub struct HeadlessArgs {
     /// Print the explorer's screen as text (after --steps, or the reach).
     #[arg(long)]
     pub render: bool,
-    /// Screen size for --render, WIDTHxHEIGHT.
+    /// Write the explorer's screens as an asciinema v2 recording (a frame
+    /// every N iterations, N chosen so the run plays in about a minute).
+    #[arg(long, value_name = "FILE.cast")]
+    pub cast: Option<PathBuf>,
+    /// Screen size for --render and --cast, WIDTHxHEIGHT.
     #[arg(long, default_value = "120x40", value_name = "WxH", value_parser = parse_size)]
     pub size: (u16, u16),
 }
@@ -113,9 +118,16 @@ pub struct SnapshotArgs {
     /// Start from a saved snapshot (explorer, or headless with --steps).
     #[arg(long, value_name = "SNAPSHOT")]
     pub load: Option<PathBuf>,
-    /// Headless with --steps: save the final state to FILE.
-    #[arg(long, value_name = "FILE", requires = "steps")]
+    /// Headless with --steps or --replay: save the final state to FILE.
+    #[arg(long, value_name = "FILE", requires = "single_run")]
     pub save: Option<PathBuf>,
+    /// Write the session's journal (its changes and when) to FILE as it goes.
+    #[arg(long, value_name = "FILE", conflicts_with = "compare")]
+    pub record: Option<PathBuf>,
+    /// Run a recorded journal again (explorer, or headless to its last
+    /// change; --steps N to iteration N).
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["load", "compare"])]
+    pub replay: Option<PathBuf>,
     /// Where the explorer's `s` key saves snapshots.
     #[arg(long, value_name = "DIR", default_value = "snapshots")]
     pub snapshot_dir: PathBuf,
@@ -162,6 +174,18 @@ const EXAMPLES: &[(&str, &str)] = &[
     (
         "alvis-tui --headless --steps 3000 --render --size 120x40",
         "the screen as text",
+    ),
+    (
+        "alvis-tui --record session.journal",
+        "the explorer, its changes written down",
+    ),
+    (
+        "alvis-tui --headless --replay session.journal --save s.ron",
+        "that session again",
+    ),
+    (
+        "alvis-tui --headless --steps 3000 --cast run.cast",
+        "an asciinema recording",
     ),
     (
         "alvis-tui sweep --grid alvis.k_r=0.5,1,2 --reps 20",

@@ -15,6 +15,8 @@ use crate::app::{App, Command, Link, Options, Pointer, Speed};
 use crate::cli::SnapshotArgs;
 use crate::error::{Error, Result};
 use crate::setup::Setup;
+use crate::sim::journal::Journal;
+use crate::sim::journal_file::{self, Recorder};
 use crate::sim::policy::Policy;
 use crate::sim::preset::RunMode;
 use crate::sim::run::Run;
@@ -28,11 +30,12 @@ fn colors_wanted() -> bool {
     std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty())
 }
 
-/// The runs to show: `--load`'s snapshot, a fresh run of the preset, or, side
-/// by side, ALVIS and the random baseline posed the same goals.
-fn runs(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) -> Result<Vec<Run>> {
+/// The runs to show: `--load`'s snapshot, `--replay`'s journal, a fresh run
+/// of the preset, or, side by side, ALVIS and the random baseline posed the
+/// same goals; with the journal of the first.
+fn runs(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) -> Result<(Vec<Run>, Option<Journal>)> {
     if side_by_side {
-        return Ok([Policy::Alvis, Policy::Random]
+        let runs = [Policy::Alvis, Policy::Random]
             .into_iter()
             .map(|policy| {
                 let mut preset = setup.preset.clone();
@@ -40,24 +43,38 @@ fn runs(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) -> Result<Ve
                 preset.mode = RunMode::Alvis;
                 Run::paired(preset, setup.net.clone())
             })
-            .collect());
+            .collect();
+        return Ok((runs, None));
     }
-    Ok(vec![match &snapshots.load {
-        Some(path) => snapshot::load(path, snapshots.allow_edited)?,
-        None => Run::new(setup.preset, setup.net),
-    }])
+    if let Some(path) = &snapshots.replay {
+        let replay = journal_file::read(path)?;
+        return Ok((vec![replay.journal.origin(replay.net)], Some(replay.journal)));
+    }
+    Ok(match &snapshots.load {
+        Some(path) => {
+            let saved = snapshot::load_saved(path, snapshots.allow_edited)?;
+            (vec![saved.run], saved.journal)
+        }
+        None => (vec![Run::new(setup.preset, setup.net)], None),
+    })
 }
 
 /// Open the explorer on `setup` (or on `--load`'s snapshot; or, with
 /// `side_by_side`, ALVIS and the random baseline) until the user quits.
 pub(crate) fn run(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) -> Result<()> {
     // Load before touching the terminal, so a bad file is an ordinary error line.
-    let runs = runs(setup, snapshots, side_by_side)?;
+    let (runs, journal) = runs(setup, snapshots, side_by_side)?;
+    if let Some(path) = &snapshots.record {
+        // Fail here, as an ordinary error line, rather than in the worker.
+        Recorder::create(path)?;
+    }
     let options = Options {
         snapshot_dir: snapshots.snapshot_dir.clone(),
         paused: snapshots.load.is_some(),
         speed: Speed::PerSecond(100),
         allow_edited: snapshots.allow_edited,
+        journal,
+        record: snapshots.record.clone(),
     };
     let links = runs
         .into_iter()

@@ -56,7 +56,11 @@ pub fn run(cli: &Cli) -> Result<(), Error> {
                     headless::reach(&setup, h);
                     Ok(())
                 }
-                RunMode::Alvis if h.steps.is_some() || h.render => headless::steps(&setup, h, &cli.snapshot),
+                RunMode::Alvis
+                    if h.steps.is_some() || h.render || h.cast.is_some() || cli.snapshot.replay.is_some() =>
+                {
+                    headless::steps(&setup, h, &cli.snapshot)
+                }
                 RunMode::Alvis if h.compare => headless::compare(&setup, h),
                 RunMode::Alvis => headless::experiment(&setup, h),
             }

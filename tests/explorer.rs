@@ -24,6 +24,8 @@ impl Session {
             paused: true,
             speed: Speed::PerSecond(1),
             allow_edited: false,
+            journal: None,
+            record: None,
         };
         let mut session = Self {
             app: App::new(false),

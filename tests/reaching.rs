@@ -86,6 +86,8 @@ fn worker() -> Worker {
             paused: true,
             speed: Speed::PerSecond(100),
             allow_edited: false,
+            journal: None,
+            record: None,
         },
     )
 }
@@ -171,10 +173,13 @@ fn the_mouse_picks_the_nearer_end_and_drags_it() {
         "no drag after release"
     );
     assert_eq!(app.on_pointer(Pointer::Press, None), None, "outside the arm pane");
-    // In ALVIS mode the mouse does nothing.
+    // In ALVIS mode a press on a key poses its goal instead.
     w.handle(Command::ToggleMode);
     app.view = Some(w.view());
-    assert_eq!(app.on_pointer(Pointer::Press, Some((0.0, 0.0))), None);
+    assert_eq!(
+        app.on_pointer(Pointer::Press, Some((0.0, 0.0))),
+        Some(Command::PoseGoal(8))
+    );
 }
 
 #[test]

@@ -1,29 +1,33 @@
 //! The explorer's brain, with no terminal: the key table (`bindings`), what
 //! the UI holds (`state`) and is sent (`view`), the words between the two
 //! threads (`protocol`), the thread that owns the simulation (`worker`,
-//! `link`, `pace`) and the scenes it runs (`scene`), with stepping back in
-//! time (`history`).
+//! `link`, `pace`) and the scenes it runs (`scene`), with the whole-run
+//! timeline (`timeline`).
 //!
 //! The crate exports what drives the explorer without a terminal (tests,
 //! benches): the app state, the protocol, the views and the worker.
 pub(crate) mod bindings;
-pub(crate) mod history;
 pub(crate) mod link;
+pub(crate) mod live_view;
 pub(crate) mod pace;
+pub(crate) mod panel;
 pub(crate) mod protocol;
 pub(crate) mod scene;
 pub(crate) mod state;
 pub(crate) mod tally;
+pub(crate) mod timeline;
 pub(crate) mod trail;
 pub(crate) mod view;
 pub(crate) mod worker;
 
-pub use history::REACH as STEP_BACK_REACH;
 pub use link::Link;
+pub use live_view::{ParamView, TimelineView};
 pub use pace::Speed;
-pub use protocol::{Command, Mode, Notice, SceneKind, Screen, Tone, Update};
+pub use panel::Panel;
+pub use protocol::{Command, Mode, Notice, SceneKind, Screen, Seek, Tone, Update};
 pub use scene::reach::ReachScene;
 pub use state::{App, Message, Pointer};
+pub use timeline::Timeline;
 pub use trail::{TRAIL, Trail};
 pub use view::{AlvisView, ReachView, SceneView, UnitView, View};
 pub use worker::{Options, Worker};

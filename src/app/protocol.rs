@@ -59,8 +59,31 @@ pub enum Command {
     ToggleErrors,
     /// Reaching: show or hide the logarithmic strobe.
     ToggleStrobe,
+    /// Show another iteration of the run (the whole-run timeline).
+    Seek(Seek),
+    /// Change a live parameter, as `--set` takes it (`alvis.k_r=2`).
+    SetParam(String),
+    /// Every live parameter back to the preset's value.
+    RestoreParams,
     /// Stop the thread.
     Quit,
+}
+
+/// Where in the run to go.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Seek {
+    /// The first iteration.
+    First,
+    /// The furthest iteration reached: now.
+    Now,
+    /// The end of the goal before the iteration shown.
+    PreviousGoal,
+    /// The end of the goal after it.
+    NextGoal,
+    /// This iteration.
+    Iteration(u64),
+    /// The end of the n-th goal (from 1).
+    Goal(usize),
 }
 
 /// What the worker tells the UI.
@@ -138,12 +161,32 @@ pub enum Notice {
     AtFirstIteration,
     /// Stepped back to this iteration.
     BackTo(u64),
-    /// Stepping back past what the checkpoints hold; `reach` is how far
-    /// back they always go.
-    NoFurtherBack {
-        /// Iterations the checkpoints cover at least.
-        reach: u64,
+    /// Stepping back past where the timeline begins (a loaded snapshot).
+    TimelineStarts(u64),
+    /// Showing an iteration of the run; `now` is the furthest reached.
+    At {
+        /// The iteration shown.
+        iteration: u64,
+        /// The furthest.
+        now: u64,
     },
+    /// No goal ended before (or after) the iteration shown.
+    NoGoalThere,
+    /// A live parameter now has this value (`alvis.k_r=2`).
+    Set(String),
+    /// A change refused, in the words `--set` would use.
+    Refused(String),
+    /// This many live parameters went back to the preset's values.
+    Restored(usize),
+    /// A change at a revisited iteration dropped the future after it.
+    Branched {
+        /// Where the new branch starts.
+        at: u64,
+        /// What the change was.
+        then: Box<Notice>,
+    },
+    /// The session's journal file could not be written; recording stopped.
+    RecordFailed(String),
     /// A command of the ALVIS run given while reaching.
     NotWhileReaching,
     /// A key of one screen pressed on another.
@@ -162,7 +205,7 @@ impl Notice {
     /// Failures stand out; everything else is information.
     pub fn tone(&self) -> Tone {
         match self {
-            Notice::SaveFailed(_) | Notice::LoadFailed(_) => Tone::Error,
+            Notice::SaveFailed(_) | Notice::LoadFailed(_) | Notice::Refused(_) | Notice::RecordFailed(_) => Tone::Error,
             _ => Tone::Info,
         }
     }

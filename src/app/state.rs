@@ -35,6 +35,11 @@ pub struct App {
     pub color: bool,
     /// While the mouse drags an end of the target arrow: the tail or not.
     pub dragging: Option<bool>,
+    /// The live parameter panel, while it is open.
+    pub panel: Option<super::panel::Panel>,
+    /// The go-to prompt's text (an iteration, or `g` and a goal), while it
+    /// is open.
+    pub goto: Option<String>,
 }
 
 /// A notice on the message line, and whose it is.
@@ -70,6 +75,8 @@ impl App {
             quit: false,
             color,
             dragging: None,
+            panel: None,
+            goto: None,
         }
     }
 
@@ -124,6 +131,9 @@ impl App {
         if self.prompt.is_some() {
             return self.on_prompt_key(key);
         }
+        if let Some(command) = self.on_live_key(key) {
+            return command;
+        }
         let screen = self.screen();
         let action = match lookup(&key, screen) {
             Lookup::Acts(action) => action,
@@ -153,6 +163,14 @@ impl App {
                 None
             }
             Action::Pose(label) => self.pose(&label.to_string()),
+            Action::Panel => {
+                self.panel = Some(super::panel::Panel::default());
+                None
+            }
+            Action::GoTo => {
+                self.goto = Some(String::new());
+                None
+            }
             Action::Worker(command) => Some(command),
         }
     }

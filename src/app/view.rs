@@ -2,6 +2,7 @@
 //! (in the worker, or in the headless renderer) and sent to the UI whole:
 //! the parts every screen shows, and the scene's own.
 
+use super::live_view::{ParamView, TimelineView};
 use super::pace::Speed;
 use super::protocol::{Mode, SceneKind};
 use super::tally::Tally;
@@ -154,6 +155,10 @@ pub struct AlvisView {
     pub random_baseline: f64,
     /// How many iterations `←` can still go back.
     pub back_available: u64,
+    /// Where the iteration shown is in the whole run.
+    pub timeline: TimelineView,
+    /// The live parameters, now and in the preset.
+    pub params: Vec<ParamView>,
 }
 
 impl AlvisView {
@@ -179,6 +184,8 @@ impl AlvisView {
             recent_times: recent_times(&run.history),
             random_baseline: run.preset.random_baseline,
             back_available,
+            timeline: TimelineView::default(),
+            params: ParamView::rows(&run.preset, &run.preset),
         }
     }
 

@@ -13,6 +13,7 @@ use super::scene::alvis::AlvisScene;
 use super::scene::files::SnapshotPlace;
 use super::scene::{Effect, Scene};
 use super::view::View;
+use crate::sim::journal::Journal;
 use crate::sim::preset::RunMode;
 use crate::sim::run::Run;
 
@@ -27,6 +28,10 @@ pub struct Options {
     pub speed: Speed,
     /// Checking snapshots' checksums.
     pub allow_edited: bool,
+    /// The run's journal (a loaded snapshot's, or `--replay`'s).
+    pub journal: Option<Journal>,
+    /// Where `--record` writes the journal as it grows.
+    pub record: Option<PathBuf>,
 }
 
 const FRAME: Duration = Duration::from_millis(33);
@@ -50,7 +55,12 @@ impl Worker {
             allow_edited: options.allow_edited,
         };
         let mut worker = Self {
-            scenes: vec![Box::new(AlvisScene::new(run, files))],
+            scenes: vec![Box::new(AlvisScene::open(
+                run,
+                &options.journal,
+                options.record.as_deref(),
+                files,
+            ))],
             mode: if options.paused { Mode::Paused } else { Mode::Running },
             speed: options.speed,
             pacer: Pacer::default(),
@@ -206,6 +216,8 @@ mod tests {
             paused: true,
             speed: Speed::PerSecond(10),
             allow_edited: false,
+            journal: None,
+            record: None,
         };
         Worker::new(Run::new(preset, net), options)
     }

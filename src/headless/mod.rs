@@ -2,7 +2,9 @@
 //! (`experiment`), single runs and reaches (`steps`), training (`train`) and
 //! sweeps (`sweep`), writing to stdout and files instead of a terminal.
 
+mod cast;
 mod experiment;
+mod replay;
 mod steps;
 mod sweep;
 mod train;

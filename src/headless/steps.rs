@@ -1,36 +1,54 @@
 //! `--headless --steps N`: one run without a terminal, and a reaching
 //! preset's reach: a one-line summary, JSON, or the explorer's screen.
 
+use super::cast::Cast;
+use super::replay::Start;
 use crate::app::{AlvisView, App, ReachScene, Trail};
 use crate::cli::{HeadlessArgs, SnapshotArgs};
 use crate::error::Result;
 use crate::setup::Setup;
 use crate::sim::reaching;
-use crate::sim::run::Run;
 use crate::sim::snapshot;
 use crate::ui;
 
-/// `--headless --steps N`: one run (fresh, or from `--load`), N iterations,
-/// then `--save`, and the screen (`--render`) or a one-line summary.
+/// `--headless --steps N` or `--replay FILE`: one run (fresh, from `--load`
+/// or replayed), then `--save`, and the screen (`--render`) or a one-line
+/// summary; `--cast` records the screens on the way.
 pub(crate) fn steps(setup: &Setup, args: &HeadlessArgs, snapshots: &SnapshotArgs) -> Result<()> {
-    let mut run = match &snapshots.load {
-        Some(path) => snapshot::load(path, snapshots.allow_edited)?,
-        None => Run::new(setup.preset.clone(), setup.net.clone()),
-    };
-    let n = args.steps.unwrap_or(0);
+    let Start {
+        mut run,
+        journal,
+        next,
+        until,
+    } = Start::of(setup, args, snapshots)?;
+    let n = until - run.total_iterations;
     let mut trail = Trail::default();
+    let title = format!("alvis-tui: preset '{}', seed {}", run.preset.name, run.preset.seed);
+    let mut cast = match &args.cast {
+        Some(path) => Some(Cast::create(path, args.size, (run.total_iterations, until), &title)?),
+        None => None,
+    };
+    let mut film = |run: &crate::sim::run::Run, trail: &Trail| {
+        if let Some(cast) = cast.as_mut().filter(|c| c.wants(run.total_iterations)) {
+            cast.frame(&screen(AlvisView::still(run, trail.points()), args));
+        }
+    };
+    film(&run, &trail);
     let start = std::time::Instant::now();
-    for _ in 0..n {
-        run.step();
+    journal.play(&mut run, next, until, &mut |run| {
         trail.push(run.tip());
-    }
+        film(run, &trail);
+    });
     let wall = start.elapsed().as_secs_f64();
+    if let Some(cast) = cast {
+        cast.finish()?;
+    }
     if let Some(path) = &snapshots.save {
-        snapshot::save(&run, path)?;
+        snapshot::save_with(&run, Some(&journal), path)?;
     }
     let view = AlvisView::still(&run, trail.points());
     if args.render {
-        print_screen(view, args);
+        print!("{}", screen(view, args));
     } else {
         let alvis = view.alvis().expect("an ALVIS view");
         println!(
@@ -71,7 +89,7 @@ pub(crate) fn reach(setup: &Setup, args: &HeadlessArgs) {
     let mut scene = ReachScene::new(&preset, &setup.net);
     scene.run_to_end();
     if args.render {
-        print_screen(scene.still(), args);
+        print!("{}", screen(scene.still(), args));
         return;
     }
     let reacher = &scene.reacher;
@@ -109,8 +127,8 @@ pub(crate) fn reach(setup: &Setup, args: &HeadlessArgs) {
 }
 
 /// The explorer's screen for `view`, as text, at `--size`.
-fn print_screen(view: crate::app::View, args: &HeadlessArgs) {
+fn screen(view: crate::app::View, args: &HeadlessArgs) -> String {
     let mut app = App::new(false);
     app.view = Some(view);
-    print!("{}", ui::render_to_string(&app, args.size.0, args.size.1));
+    ui::render_to_string(&app, args.size.0, args.size.1)
 }

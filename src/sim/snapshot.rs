@@ -5,6 +5,11 @@
 //! finite f64 prints and parses back exactly, re-serialising a loaded run
 //! reproduces that text bit for bit, so any silent change to a number — still
 //! valid RON — changes the checksum.
+//!
+//! Format 2 adds the run's [`Journal`] (what the user changed and when),
+//! covered by the checksum too. A run with nothing in its journal is
+//! written as format 1, byte for byte what builds before the journal wrote
+//! and still read, so plain runs and their pinned digests are unchanged.
 
 use std::path::Path;
 
@@ -12,22 +17,38 @@ use serde::{Deserialize, Serialize};
 
 use super::atomic;
 use super::error::{FieldError, LoadError};
+use super::journal::Journal;
 use super::run::Run;
-use super::validate::format_version;
+use super::validate::format_version_in;
 
-/// The snapshot format this build writes and reads.
-pub const SNAPSHOT_FORMAT: u32 = 1;
+/// The snapshot format this build writes when the run has a journal.
+pub const SNAPSHOT_FORMAT: u32 = 2;
+/// The format of a run without one, the oldest this build reads.
+pub const PLAIN_FORMAT: u32 = 1;
 
 /// What a snapshot file holds.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Snapshot {
-    /// Always [`SNAPSHOT_FORMAT`].
+    /// [`SNAPSHOT_FORMAT`] with a journal, [`PLAIN_FORMAT`] without.
     pub format_version: u32,
-    /// FNV-1a of the compact RON of `run`, as 16 hex digits.
+    /// FNV-1a of the compact RON of `run` (then of `journal`), as 16 hex
+    /// digits.
     pub checksum: String,
     /// The run.
     pub run: Run,
+    /// What the user changed in it, and when (format 2).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub journal: Option<Journal>,
+}
+
+/// A loaded snapshot: the run and its journal, if it has one.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Saved {
+    /// The run.
+    pub run: Run,
+    /// Its journal (none in format 1).
+    pub journal: Option<Journal>,
 }
 
 /// Only the version, read first so that a newer format is named as such
@@ -47,16 +68,36 @@ pub fn fnv1a(bytes: &[u8]) -> u64 {
 
 /// The checksum of a run's state.
 pub fn checksum(run: &Run) -> String {
-    let text = ron::to_string(run).expect("a run always serialises");
+    checksum_with(run, None)
+}
+
+/// The checksum of a run's state and its journal.
+fn checksum_with(run: &Run, journal: Option<&Journal>) -> String {
+    let mut text = ron::to_string(run).expect("a run always serialises");
+    if let Some(journal) = journal {
+        text.push_str(&ron::to_string(journal).expect("a journal always serialises"));
+    }
     format!("{:016x}", fnv1a(text.as_bytes()))
 }
 
-/// The snapshot text of a run.
+/// The snapshot text of a run without a journal.
 pub fn to_ron(run: &Run) -> String {
+    to_ron_with(run, None)
+}
+
+/// The snapshot text of a run and its journal (format 1 when the journal
+/// holds nothing).
+pub fn to_ron_with(run: &Run, journal: Option<&Journal>) -> String {
+    let journal = journal.filter(|j| !j.is_empty());
     let snapshot = Snapshot {
-        format_version: SNAPSHOT_FORMAT,
-        checksum: checksum(run),
+        format_version: if journal.is_some() {
+            SNAPSHOT_FORMAT
+        } else {
+            PLAIN_FORMAT
+        },
+        checksum: checksum_with(run, journal),
         run: run.clone(),
+        journal: journal.cloned(),
     };
     ron::ser::to_string_pretty(&snapshot, ron::ser::PrettyConfig::new().compact_arrays(true))
         .expect("a run always serialises")
@@ -64,7 +105,12 @@ pub fn to_ron(run: &Run) -> String {
 
 /// Save a run to `path` atomically: an existing file survives any failure.
 pub fn save(run: &Run, path: &Path) -> Result<(), LoadError> {
-    atomic::write(path, to_ron(run).as_bytes())
+    save_with(run, None, path)
+}
+
+/// Save a run and its journal to `path` atomically.
+pub fn save_with(run: &Run, journal: Option<&Journal>, path: &Path) -> Result<(), LoadError> {
+    atomic::write(path, to_ron_with(run, journal).as_bytes())
 }
 
 /// Load and validate a snapshot file.
@@ -72,16 +118,37 @@ pub fn load(path: &Path, allow_edited: bool) -> Result<Run, LoadError> {
     parse(&atomic::read(path)?, path, allow_edited)
 }
 
+/// Load and validate a snapshot file with its journal.
+pub fn load_saved(path: &Path, allow_edited: bool) -> Result<Saved, LoadError> {
+    read(&atomic::read(path)?, path, allow_edited)
+}
+
 /// Parse and validate snapshot text; `path` names it in errors.
 pub fn parse(text: &str, path: &Path, allow_edited: bool) -> Result<Run, LoadError> {
+    read(text, path, allow_edited).map(|saved| saved.run)
+}
+
+/// Parse and validate snapshot text with its journal.
+pub fn read(text: &str, path: &Path, allow_edited: bool) -> Result<Saved, LoadError> {
     let probe: VersionProbe = ron::from_str(text).map_err(|e| LoadError::parse(path, &e))?;
-    format_version(probe.format_version, SNAPSHOT_FORMAT).map_err(|e| LoadError::invalid(path, e))?;
+    format_version_in(probe.format_version, PLAIN_FORMAT, SNAPSHOT_FORMAT).map_err(|e| LoadError::invalid(path, e))?;
     let snapshot: Snapshot = ron::from_str(text).map_err(|e| LoadError::parse(path, &e))?;
     snapshot
         .run
         .validate()
         .map_err(|e| LoadError::invalid(path, e.under("run")))?;
-    if !allow_edited && checksum(&snapshot.run) != snapshot.checksum {
+    if (snapshot.format_version == SNAPSHOT_FORMAT) != snapshot.journal.is_some() {
+        return Err(LoadError::invalid(
+            path,
+            FieldError::new("journal", "a format 2 snapshot holds a journal and a format 1 one none"),
+        ));
+    }
+    if let Some(journal) = &snapshot.journal {
+        journal
+            .validate()
+            .map_err(|e| LoadError::invalid(path, e.under("journal")))?;
+    }
+    if !allow_edited && checksum_with(&snapshot.run, snapshot.journal.as_ref()) != snapshot.checksum {
         return Err(LoadError::invalid(
             path,
             FieldError::new(
@@ -90,7 +157,10 @@ pub fn parse(text: &str, path: &Path, allow_edited: bool) -> Result<Run, LoadErr
             ),
         ));
     }
-    Ok(snapshot.run)
+    Ok(Saved {
+        run: snapshot.run,
+        journal: snapshot.journal,
+    })
 }
 
 #[cfg(test)]

@@ -61,12 +61,22 @@ pub fn count(field: &str, v: u64, lo: u64, hi: u64) -> Result<(), FieldError> {
 /// A file's `format_version` is the one this build reads: the one check every
 /// versioned file (preset, network, snapshot) makes first.
 pub fn format_version(found: u32, supported: u32) -> Result<(), FieldError> {
-    if found == supported {
+    format_version_in(found, supported, supported)
+}
+
+/// A format version this build reads: `oldest` to `newest`.
+pub fn format_version_in(found: u32, oldest: u32, newest: u32) -> Result<(), FieldError> {
+    let reads = if oldest == newest {
+        newest.to_string()
+    } else {
+        format!("{oldest} to {newest}")
+    };
+    if (oldest..=newest).contains(&found) {
         Ok(())
     } else {
         Err(FieldError::new(
             "format_version",
-            format!("version {found} is not supported (this build reads {supported})"),
+            format!("version {found} is not supported (this build reads {reads})"),
         ))
     }
 }

@@ -125,6 +125,25 @@ impl Areas {
         CompareAreas { left, right, chart }
     }
 
+    /// The timeline bar: the bottom edge of the ALVIS chart, inside its
+    /// corners.
+    pub fn timeline(&self) -> Rect {
+        let chart = self.alvis().chart;
+        Rect::new(
+            chart.x + 1,
+            chart.bottom().saturating_sub(1),
+            chart.width.saturating_sub(2),
+            1,
+        )
+    }
+
+    /// The live parameter panel over the panes, `rows` high at most.
+    pub fn panel(&self, rows: u16) -> Rect {
+        let width = 86.min(self.panes.width);
+        let height = rows.min(self.panes.height);
+        Rect::new(self.panes.right() - width, self.panes.y, width, height)
+    }
+
     /// The arm pane of `screen`, where the mouse can point (side by side
     /// there is none to point into).
     pub fn arm(&self, screen: Screen) -> Option<Rect> {

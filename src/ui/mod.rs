@@ -9,6 +9,7 @@ mod dont_be;
 mod help;
 mod hit;
 mod notice;
+mod params;
 mod reach;
 mod screen;
 mod shapes;
@@ -16,6 +17,7 @@ mod side_by_side;
 mod status;
 mod theme;
 mod time_per_goal;
+mod timeline;
 mod too_small;
 mod unit_pane;
 

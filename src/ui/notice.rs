@@ -25,10 +25,23 @@ pub fn text(notice: &Notice) -> String {
         Notice::Scene(SceneKind::Alvis) => "mode: ALVIS".into(),
         Notice::AtFirstIteration => "already at the first iteration".into(),
         Notice::BackTo(iteration) => format!("back to iteration {iteration}"),
-        Notice::NoFurtherBack { reach } => format!(
-            "no further back: history starts at the last reset, load or policy switch, or {}+ iterations ago",
-            grouped(*reach)
+        Notice::TimelineStarts(at) => format!(
+            "the timeline starts at iteration {} (the loaded snapshot)",
+            grouped(*at)
         ),
+        Notice::At { iteration, now } if iteration == now => format!("at iteration {}: now", grouped(*now)),
+        Notice::At { iteration, now } => format!(
+            "at iteration {} of {}: → replays it as it was, a change starts a new branch",
+            grouped(*iteration),
+            grouped(*now)
+        ),
+        Notice::NoGoalThere => "no goal ended there".into(),
+        Notice::Set(assignment) => format!("set {assignment} (from the next iteration)"),
+        Notice::Refused(reason) => format!("refused: {reason}"),
+        Notice::Restored(0) => "every parameter already has the preset's value".into(),
+        Notice::Restored(n) => format!("{n} parameters back to the preset's values"),
+        Notice::Branched { at, then } => format!("new branch from iteration {}: {}", grouped(*at), text(then)),
+        Notice::RecordFailed(reason) => format!("recording stopped: {reason}"),
         Notice::NotWhileReaching => "stepping back is for the ALVIS run (m switches)".into(),
         Notice::NotOnThisScreen(Screen::Compare) => "not while two runs are side by side".into(),
         Notice::NotOnThisScreen(Screen::Reach) => "not while reaching (m goes back to ALVIS)".into(),
@@ -63,13 +76,5 @@ mod tests {
         assert_eq!(grouped(7), "7");
         assert_eq!(grouped(2304), "2,304");
         assert_eq!(grouped(1_000_000), "1,000,000");
-    }
-
-    #[test]
-    fn the_step_back_bound_comes_from_the_checkpoints() {
-        let text = text(&Notice::NoFurtherBack {
-            reach: crate::app::STEP_BACK_REACH,
-        });
-        assert!(text.contains("2,304+ iterations ago"), "{text}");
     }
 }

@@ -8,7 +8,7 @@ use ratatui::widgets::Paragraph;
 
 use super::areas::{Areas, MIN_SIZE};
 use super::theme::Theme;
-use super::{arm, do_be, dont_be, help, reach, side_by_side, status, time_per_goal, too_small};
+use super::{arm, do_be, dont_be, help, params, reach, side_by_side, status, time_per_goal, timeline, too_small};
 use crate::app::{AlvisView, App, SceneView, View};
 
 /// Draw the whole screen for `app`.
@@ -34,6 +34,7 @@ pub fn render(frame: &mut Frame<'_>, app: &App) {
         (SceneView::Reach(reach_view), _) => reach::render(frame, areas.reach(), view, reach_view, theme),
     }
     status::render(frame, &areas, app, view, theme);
+    live(frame, &areas, app, theme);
     if app.help {
         help::render(frame, area, theme, app.screen());
     }
@@ -46,4 +47,27 @@ fn alvis_panes(frame: &mut Frame<'_>, areas: &Areas, view: &View, alvis: &AlvisV
     do_be::render(frame, panes.do_be, (view, alvis), theme);
     dont_be::render(frame, panes.dont_be, (view, alvis), theme);
     time_per_goal::render(frame, panes.chart, alvis, theme);
+}
+
+/// What the timeline and the live parameters put over the ALVIS screen:
+/// the bar while revisiting, the go-to prompt, the panel.
+fn live(frame: &mut Frame<'_>, areas: &Areas, app: &App, theme: Theme) {
+    let Some(alvis) = app
+        .view
+        .as_ref()
+        .and_then(View::alvis)
+        .filter(|_| app.partner.is_none())
+    else {
+        return;
+    };
+    if alvis.timeline.revisiting() {
+        timeline::render(frame, areas.timeline(), &alvis.timeline, theme);
+    }
+    if let Some(text) = &app.goto {
+        timeline::prompt(frame, areas.message, text, theme);
+    }
+    if let Some(panel) = &app.panel {
+        let area = areas.panel(alvis.params.len() as u16 + params::EXTRA_ROWS);
+        params::render(frame, area, app, panel, &alvis.params, theme);
+    }
 }

@@ -24,6 +24,10 @@ pub enum Action {
     Load,
     /// Pose the goal whose key bears this label.
     Pose(char),
+    /// Open the live parameter panel.
+    Panel,
+    /// Open the go-to prompt (an iteration or a goal).
+    GoTo,
     /// Leave.
     Quit,
 }

@@ -5,7 +5,7 @@
 use crossterm::event::KeyCode;
 
 use super::{Action, Binding, Key};
-use crate::app::protocol::{Command, Screen};
+use crate::app::protocol::{Command, Screen, Seek};
 
 const ALL: &[Screen] = &[Screen::Alvis, Screen::Reach, Screen::Compare];
 const RUNS: &[Screen] = &[Screen::Alvis, Screen::Compare];
@@ -215,6 +215,35 @@ pub static BINDINGS: &[Binding] = &[
         footer: Some("p policy"),
         short: Some("p:policy"),
         acts: &[(Key::Char('p'), worker(Command::TogglePolicy))],
+    },
+    Binding {
+        screens: ALVIS,
+        keys: "Tab",
+        help: "live parameters: change them while it runs",
+        footer: None,
+        short: None,
+        acts: &[(Key::Code(KeyCode::Tab), Action::Panel)],
+    },
+    Binding {
+        screens: ALVIS,
+        keys: "Home End [ ]",
+        help: "first iteration, now; previous / next goal's end",
+        footer: None,
+        short: None,
+        acts: &[
+            (Key::Code(KeyCode::Home), worker(Command::Seek(Seek::First))),
+            (Key::Code(KeyCode::End), worker(Command::Seek(Seek::Now))),
+            (Key::Char('['), worker(Command::Seek(Seek::PreviousGoal))),
+            (Key::Char(']'), worker(Command::Seek(Seek::NextGoal))),
+        ],
+    },
+    Binding {
+        screens: ALVIS,
+        keys: "t",
+        help: "go to an iteration (1234) or a goal's end (g12)",
+        footer: None,
+        short: None,
+        acts: &[(Key::Char('t'), Action::GoTo)],
     },
     Binding {
         screens: ALVIS,

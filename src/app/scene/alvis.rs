@@ -1,120 +1,207 @@
-//! The ALVIS run as the explorer holds it: the run itself, the checkpoints
-//! that let it step back, the tip's trail and the goal totals; its commands
-//! (step back, save, load, reset, policy) and the opening of reaching.
+//! The ALVIS run as the explorer holds it: the run on its whole-run
+//! timeline with its journal, the tip's trail and the goal totals; its
+//! commands (step back, seek, save, load, reset, and the changes: live
+//! parameters, posed goals, policy switches) and the opening of reaching.
 
 use super::files::SnapshotPlace;
 use super::reach::ReachScene;
+use super::record::Recording;
 use super::{Advanced, Effect, Scene};
-use crate::app::history::{History, REACH};
-use crate::app::protocol::{Command, Notice, SceneKind};
+use crate::app::live_view::{ParamView, TimelineView};
+use crate::app::protocol::{Command, Notice, SceneKind, Seek};
 use crate::app::tally::Tally;
+use crate::app::timeline::Timeline;
 use crate::app::trail::Trail;
 use crate::app::view::{AlvisView, SceneView};
+use crate::sim::journal::{Change, Journal};
+use crate::sim::live;
 use crate::sim::preset::Preset;
 use crate::sim::run::Run;
 
 /// The ALVIS run on screen.
 pub struct AlvisScene {
-    pub(crate) run: Run,
-    history: History,
+    timeline: Timeline,
     trail: Trail,
     tally: Tally,
     files: SnapshotPlace,
+    recording: Recording,
 }
 
 impl AlvisScene {
-    /// The scene of `run`, saving to and loading from `files`.
-    pub fn new(run: Run, files: SnapshotPlace) -> Self {
-        let mut scene = Self {
-            history: History::default(),
+    /// The scene of `run` (a fresh run, or one with its journal), saving to
+    /// and loading from `files`.
+    pub fn new(run: Run, journal: Option<Journal>, files: SnapshotPlace) -> Self {
+        let journal = journal.unwrap_or_else(|| Journal::of(&run));
+        Self {
+            tally: Tally::of(&run.history),
+            timeline: Timeline::new(run, journal),
             trail: Trail::default(),
-            tally: Tally::default(),
             files,
-            run,
-        };
-        scene.restart(None);
+            recording: Recording::default(),
+        }
+    }
+
+    /// The worker's scene: with the journal it was given, recording into
+    /// `record` (which the explorer has checked it can create; should that
+    /// fail now after all, the run goes on unrecorded).
+    pub fn open(run: Run, journal: &Option<Journal>, record: Option<&std::path::Path>, files: SnapshotPlace) -> Self {
+        let mut scene = Self::new(run, journal.clone(), files);
+        if let Some(path) = record {
+            scene.recording = Recording::to(path, &scene.timeline).unwrap_or_default();
+        }
         scene
     }
 
-    /// Start a new stretch: the checkpoints, trail and totals of `run` (or
-    /// of the run as it is), because stepping back across a change other
-    /// than stepping would not reproduce it.
-    fn restart(&mut self, run: Option<Run>) {
-        if let Some(run) = run {
-            self.run = run;
-        }
-        self.history.restart(&self.run);
+    /// The run on screen.
+    pub fn run(&self) -> &Run {
+        self.timeline.run()
+    }
+
+    /// Start a new timeline from `run` and its journal (a reset, a load).
+    fn restart(&mut self, run: Run, journal: Journal) -> Option<Notice> {
+        self.tally = Tally::of(&run.history);
+        self.timeline = Timeline::new(run, journal);
         self.trail.clear();
-        self.tally = Tally::of(&self.run.history);
+        self.recording.start(&self.timeline)
+    }
+
+    fn seek(&mut self, to: Seek) -> Notice {
+        let position = self.run().total_iterations;
+        let target = match to {
+            Seek::First => 0,
+            Seek::Now => self.timeline.frontier(),
+            Seek::Iteration(at) => at,
+            Seek::PreviousGoal => match self
+                .timeline
+                .ends()
+                .map(|(at, _)| at)
+                .take_while(|at| *at < position)
+                .last()
+            {
+                Some(at) => at,
+                None => return Notice::NoGoalThere,
+            },
+            Seek::NextGoal => match self.timeline.ends().map(|(at, _)| at).find(|at| *at > position) {
+                Some(at) => at,
+                None => return Notice::NoGoalThere,
+            },
+            Seek::Goal(n) => match n.checked_sub(1).and_then(|i| self.timeline.ends().nth(i)) {
+                Some((at, _)) => at,
+                None => return Notice::NoGoalThere,
+            },
+        };
+        self.go_to(target)
+    }
+
+    fn go_to(&mut self, target: u64) -> Notice {
+        let shown = self.timeline.seek(target, &mut self.trail);
+        self.tally = Tally::of(&self.run().history);
+        if target < shown {
+            return Notice::TimelineStarts(shown);
+        }
+        Notice::At {
+            iteration: shown,
+            now: self.timeline.frontier(),
+        }
     }
 
     fn step_back(&mut self) -> Notice {
-        let Some(target) = self.run.total_iterations.checked_sub(1) else {
+        let position = self.run().total_iterations;
+        if position == 0 {
             return Notice::AtFirstIteration;
-        };
-        match self.history.replay(target, &self.run.history) {
-            Some(replay) => {
-                self.run = replay.run;
-                self.trail = replay.trail;
-                self.tally = Tally::of(&self.run.history);
-                Notice::BackTo(target)
-            }
-            None => Notice::NoFurtherBack { reach: REACH },
         }
+        if position == self.timeline.base() {
+            return Notice::TimelineStarts(position);
+        }
+        self.go_to(position - 1);
+        Notice::BackTo(position - 1)
     }
 
-    /// Step 1 by the user's choice; stepping back starts again from here,
-    /// since replaying would not pose the goal again.
-    fn pose(&mut self, goal: u32) -> Effect {
-        let labels = &self.run.preset.goals.labels;
-        let Some(label) = labels.get(goal as usize).cloned() else {
-            return Effect::notice(Notice::NoSuchGoal(goal.to_string()));
+    /// A change through the journal, said as `done` says it (or refused in
+    /// `--set`'s words), and recorded.
+    fn change(&mut self, change: Change, done: Notice) -> Notice {
+        let changed = match self.timeline.change(change) {
+            Ok(changed) => changed,
+            Err(e) => return Notice::Refused(e.to_string()),
         };
-        if let Some(record) = self.run.pose(goal) {
+        if let Some(record) = changed.ended {
             self.tally.add(&record);
         }
-        self.history.restart(&self.run);
-        Effect::notice(Notice::Posed(label))
+        if let Some(failed) = self.recording.change(&self.timeline, changed.branched) {
+            return failed;
+        }
+        if changed.branched {
+            let at = self.run().total_iterations;
+            return Notice::Branched {
+                at,
+                then: Box::new(done),
+            };
+        }
+        done
+    }
+
+    /// Step 1 by the user's choice.
+    fn pose(&mut self, goal: u32) -> Notice {
+        let Some(label) = self.run().preset.goals.labels.get(goal as usize).cloned() else {
+            return Notice::NoSuchGoal(goal.to_string());
+        };
+        self.change(Change::Pose(goal), Notice::Posed(label))
+    }
+
+    fn restore_params(&mut self) -> Notice {
+        let assignments = live::restoring(&self.run().preset, &self.timeline.journal().start);
+        let n = assignments.len();
+        let mut notice = Notice::Restored(n);
+        for assignment in assignments {
+            notice = self.change(Change::Set(assignment), Notice::Restored(n));
+        }
+        notice
     }
 
     fn load(&mut self, path: Option<&std::path::Path>) -> Effect {
         match self.files.load(path) {
-            Ok((path, run)) => {
-                let own_preset = (run.preset != self.run.preset).then(|| run.preset.name.clone());
-                self.restart(Some(run));
-                Effect::notice(Notice::Loaded { path, own_preset }).paused()
+            Ok((path, saved)) => {
+                let own_preset = (saved.run.preset != self.run().preset).then(|| saved.run.preset.name.clone());
+                let journal = saved.journal.unwrap_or_else(|| Journal::of(&saved.run));
+                let failed = self.restart(saved.run, journal);
+                Effect::notice(failed.unwrap_or(Notice::Loaded { path, own_preset })).paused()
             }
             Err(notice) => Effect::notice(notice),
         }
+    }
+
+    fn reset(&mut self) -> Notice {
+        let run = self.run().restarted();
+        let journal = Journal::of(&run);
+        let (preset, seed) = (run.preset.name.clone(), run.preset.seed);
+        self.restart(run, journal).unwrap_or(Notice::Reset { preset, seed })
     }
 }
 
 impl Scene for AlvisScene {
     fn preset(&self) -> &Preset {
-        &self.run.preset
+        &self.run().preset
     }
 
     fn handle(&mut self, command: &Command) -> Option<Effect> {
         Some(match command {
             Command::StepBack => Effect::notice(self.step_back()).paused(),
-            Command::Save => Effect::notice(self.files.save(&self.run)),
+            Command::Seek(to) => Effect::notice(self.seek(*to)).paused(),
+            Command::Save => Effect::notice(self.files.save(self.run(), self.timeline.journal())),
             Command::Load(path) => self.load(path.as_deref()),
-            Command::Reset => {
-                self.restart(Some(self.run.restarted()));
-                let preset = &self.run.preset;
-                Effect::notice(Notice::Reset {
-                    preset: preset.name.clone(),
-                    seed: preset.seed,
-                })
-            }
-            Command::PoseGoal(goal) => self.pose(*goal),
+            Command::Reset => Effect::notice(self.reset()),
+            Command::PoseGoal(goal) => Effect::notice(self.pose(*goal)),
             Command::TogglePolicy => {
-                self.run.policy = self.run.policy.toggled();
-                self.history.restart(&self.run);
-                Effect::notice(Notice::Policy(self.run.policy))
+                let policy = self.run().policy.toggled();
+                Effect::notice(self.change(Change::Policy(policy), Notice::Policy(policy)))
             }
+            Command::SetParam(assignment) => {
+                let done = Notice::Set(assignment.clone());
+                Effect::notice(self.change(Change::Set(assignment.clone()), done))
+            }
+            Command::RestoreParams => Effect::notice(self.restore_params()),
             Command::ToggleMode => Effect {
-                open: Some(Box::new(ReachScene::new(&self.run.preset, &self.run.net))),
+                open: Some(Box::new(ReachScene::new(&self.run().preset, &self.run().net))),
                 ..Effect::notice(Notice::Scene(SceneKind::Reach))
             },
             _ => return None,
@@ -122,13 +209,14 @@ impl Scene for AlvisScene {
     }
 
     fn advance(&mut self, n: u32, to_goal: bool) -> Advanced {
+        let mut ended = Vec::new();
         for done in 1..=n {
-            let event = self.run.step();
-            if let Some(record) = event.ended() {
+            let event = self.timeline.step(&mut ended);
+            ended.extend(event.ended());
+            for record in ended.drain(..) {
                 self.tally.add(&record);
             }
-            self.history.record(&self.run);
-            self.trail.push(self.run.tip());
+            self.trail.push(self.run().tip());
             if to_goal && event.ended().is_some() {
                 return Advanced { done, ended: true };
             }
@@ -137,13 +225,12 @@ impl Scene for AlvisScene {
     }
 
     fn view(&self) -> SceneView {
-        let back = self.history.earliest().map_or(0, |e| self.run.total_iterations - e);
-        SceneView::Alvis(Box::new(AlvisView::of(
-            &self.run,
-            self.trail.points(),
-            self.tally,
-            back,
-        )))
+        let run = self.run();
+        let back = run.total_iterations - self.timeline.base();
+        let mut view = AlvisView::of(run, self.trail.points(), self.tally, back);
+        view.timeline = TimelineView::of(&self.timeline);
+        view.params = ParamView::rows(&run.preset, &self.timeline.journal().start);
+        SceneView::Alvis(Box::new(view))
     }
 }
 
@@ -164,7 +251,7 @@ mod tests {
             dir: dir.to_path_buf(),
             allow_edited: false,
         };
-        AlvisScene::new(Run::new(preset, net), files)
+        AlvisScene::new(Run::new(preset, net), None, files)
     }
 
     fn temp_dir(name: &str) -> PathBuf {
@@ -183,26 +270,26 @@ mod tests {
         let mut states = Vec::new();
         for _ in 0..300 {
             s.advance(1, false);
-            states.push(s.run.clone());
+            states.push(s.run().clone());
         }
         // states[i] is the state after i + 1 iterations.
         for i in (250..299).rev() {
             assert_eq!(notice(s.handle(&Command::StepBack)), Notice::BackTo(i as u64 + 1));
-            assert!(s.run == states[i], "back at iteration {}", i + 1);
+            assert!(*s.run() == states[i], "back at iteration {}", i + 1);
         }
         for (i, state) in states.iter().enumerate().skip(251) {
             s.advance(1, false);
-            assert!(&s.run == state, "forward at iteration {}", i + 1);
+            assert!(s.run() == state, "forward at iteration {}", i + 1);
         }
     }
 
     #[test]
     fn running_to_a_goal_stops_right_after_it_ends() {
         let mut s = scene(&temp_dir("goal"));
-        let before = s.run.history.len();
+        let before = s.run().history.len();
         while !s.advance(BATCH, true).ended {}
-        assert_eq!(s.run.history.len(), before + 1);
-        assert_eq!(s.run.iterations_this_goal, 0);
+        assert_eq!(s.run().history.len(), before + 1);
+        assert_eq!(s.run().iterations_this_goal, 0);
     }
 
     #[test]
@@ -212,18 +299,18 @@ mod tests {
         s.advance(100, false);
         let saved = notice(s.handle(&Command::Save));
         assert_eq!(saved.tone(), Tone::Info, "{saved:?}");
-        let kept = s.run.clone();
+        let kept = s.run().clone();
         s.advance(100, false);
         let effect = s.handle(&Command::Load(None)).unwrap();
         assert!(effect.pause, "a load pauses to be looked at");
-        assert!(s.run == kept, "the loaded run differs from the saved one");
+        assert!(*s.run() == kept, "the loaded run differs from the saved one");
         let bad = dir.join("zz-bad.ron");
         std::fs::write(&bad, "(format_version: 1, checksum: \"x\", run: (").unwrap();
         let Notice::LoadFailed(reason) = notice(s.handle(&Command::Load(Some(bad)))) else {
             panic!("a bad file is refused");
         };
         assert!(reason.contains("zz-bad.ron"), "{reason}");
-        assert!(s.run == kept, "a refused file changed the run");
+        assert!(*s.run() == kept, "a refused file changed the run");
         std::fs::remove_dir_all(&dir).unwrap();
     }
 
@@ -234,7 +321,7 @@ mod tests {
         let mut s = scene(&dir);
         assert_eq!(notice(s.handle(&Command::Save)).tone(), Tone::Error);
         s.advance(10, false);
-        assert_eq!(s.run.total_iterations, 10);
+        assert_eq!(s.run().total_iterations, 10);
         std::fs::remove_file(&dir).unwrap();
     }
 
@@ -244,8 +331,8 @@ mod tests {
         s.advance(50, false);
         assert_eq!(notice(s.handle(&Command::TogglePolicy)), Notice::Policy(Policy::Random));
         s.handle(&Command::Reset);
-        assert_eq!(s.run.total_iterations, 0);
-        assert_eq!(s.run.policy, Policy::Random);
+        assert_eq!(s.run().total_iterations, 0);
+        assert_eq!(s.run().policy, Policy::Random);
     }
 
     #[test]
@@ -265,15 +352,15 @@ mod tests {
         let mut pair = [Policy::Alvis, Policy::Random].map(|policy| {
             let mut preset = preset.clone();
             preset.policy = policy;
-            AlvisScene::new(Run::paired(preset, net.clone()), files.clone())
+            AlvisScene::new(Run::paired(preset, net.clone()), None, files.clone())
         });
-        let launched = first_goals(&pair[0].run);
-        assert_eq!(first_goals(&pair[1].run), launched);
+        let launched = first_goals(&pair[0].run());
+        assert_eq!(first_goals(&pair[1].run()), launched);
         for scene in &mut pair {
             scene.advance(500, false);
             scene.handle(&Command::Reset);
         }
-        assert_eq!(first_goals(&pair[0].run), launched);
-        assert_eq!(first_goals(&pair[1].run), launched);
+        assert_eq!(first_goals(&pair[0].run()), launched);
+        assert_eq!(first_goals(&pair[1].run()), launched);
     }
 }

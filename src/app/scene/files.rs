@@ -5,8 +5,9 @@
 use std::path::{Path, PathBuf};
 
 use crate::app::protocol::Notice;
+use crate::sim::journal::Journal;
 use crate::sim::run::Run;
-use crate::sim::snapshot;
+use crate::sim::snapshot::{self, Saved};
 
 /// Where snapshots go and how strictly they are read.
 #[derive(Clone, Debug)]
@@ -18,8 +19,8 @@ pub struct SnapshotPlace {
 }
 
 impl SnapshotPlace {
-    /// Save `run` as `PRESET-POLICY-seedN-iterN.ron`.
-    pub fn save(&self, run: &Run) -> Notice {
+    /// Save `run` and its journal as `PRESET-POLICY-seedN-iterN.ron`.
+    pub fn save(&self, run: &Run, journal: &Journal) -> Notice {
         if let Err(e) = std::fs::create_dir_all(&self.dir) {
             return Notice::SaveFailed(format!("{}: {e}", self.dir.display()));
         }
@@ -28,20 +29,21 @@ impl SnapshotPlace {
             run.preset.name, run.policy, run.preset.seed, run.total_iterations
         );
         let path = self.dir.join(name);
-        match snapshot::save(run, &path) {
+        match snapshot::save_with(run, Some(journal), &path) {
             Ok(()) => Notice::Saved(path),
             Err(e) => Notice::SaveFailed(e.to_string()),
         }
     }
 
-    /// The run in `path`, or in the newest snapshot of the directory.
-    pub fn load(&self, path: Option<&Path>) -> Result<(PathBuf, Run), Notice> {
+    /// The run and journal in `path`, or in the newest snapshot of the
+    /// directory.
+    pub fn load(&self, path: Option<&Path>) -> Result<(PathBuf, Saved), Notice> {
         let path = match path {
             Some(p) => p.to_path_buf(),
             None => newest_snapshot(&self.dir).map_err(Notice::LoadFailed)?,
         };
-        let run = snapshot::load(&path, self.allow_edited).map_err(|e| Notice::LoadFailed(e.to_string()))?;
-        Ok((path, run))
+        let saved = snapshot::load_saved(&path, self.allow_edited).map_err(|e| Notice::LoadFailed(e.to_string()))?;
+        Ok((path, saved))
     }
 }
 

@@ -6,6 +6,7 @@
 pub mod alvis;
 pub mod files;
 pub mod reach;
+pub mod record;
 
 use super::protocol::{Command, Notice};
 use super::view::SceneView;

@@ -1,0 +1,81 @@
+//! What the screen shows of the timeline and the live parameters: the
+//! timeline bar's marks and the panel's rows, made by the ALVIS scene.
+
+use super::timeline::Timeline;
+use crate::sim::live::{LIVE, Value};
+use crate::sim::preset::Preset;
+
+/// Columns of goal marks the worker sends; the bar resamples them to its
+/// width.
+pub const BINS: usize = 240;
+
+/// Where the iteration on screen is in the whole run.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct TimelineView {
+    /// The first iteration that can be revisited.
+    pub base: u64,
+    /// The iteration shown.
+    pub position: u64,
+    /// The furthest reached: now.
+    pub now: u64,
+    /// Goals achieved in each of [`BINS`] equal spans of `0..=now`.
+    pub achieved: Vec<u32>,
+}
+
+impl TimelineView {
+    /// The bar of `timeline`.
+    pub fn of(timeline: &Timeline) -> Self {
+        let now = timeline.frontier();
+        let mut achieved = vec![0u32; BINS];
+        for (at, goal) in timeline.ends() {
+            if !goal.capped && !goal.interrupted {
+                achieved[bin(at, now)] += 1;
+            }
+        }
+        Self {
+            base: timeline.base(),
+            position: timeline.run().total_iterations,
+            now,
+            achieved,
+        }
+    }
+
+    /// The iteration shown is not the furthest reached.
+    pub fn revisiting(&self) -> bool {
+        self.position < self.now
+    }
+}
+
+/// The bin of iteration `at` in `0..=now`.
+pub fn bin(at: u64, now: u64) -> usize {
+    ((u128::from(at) * BINS as u128) / (u128::from(now) + 1)) as usize
+}
+
+/// One row of the parameter panel.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamView {
+    /// Its `--set` name.
+    pub name: &'static str,
+    /// Its value now.
+    pub value: Value,
+    /// Its value in the preset the run started from.
+    pub preset: Value,
+}
+
+impl ParamView {
+    /// Whether it differs from the preset's value.
+    pub fn changed(&self) -> bool {
+        self.value != self.preset
+    }
+
+    /// The panel's rows for a run of `now`, started from `start`.
+    pub fn rows(now: &Preset, start: &Preset) -> Vec<Self> {
+        LIVE.iter()
+            .map(|l| Self {
+                name: l.name,
+                value: l.value(now),
+                preset: l.value(start),
+            })
+            .collect()
+    }
+}

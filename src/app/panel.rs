@@ -1,0 +1,154 @@
+//! The parameter panel and the go-to prompt on the UI side: which row is
+//! picked, the value being typed, the iteration being typed, and the keys
+//! they take. A key they do not take goes on to the key table, so the run
+//! can be paused, stepped and watched with the panel open.
+
+use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+
+use super::live_view::ParamView;
+use super::protocol::{Command, Seek};
+use super::state::App;
+use crate::sim::live;
+
+/// The panel's state while it is open.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Panel {
+    /// The picked row.
+    pub selected: usize,
+    /// The value being typed for it, after Enter.
+    pub typing: Option<String>,
+}
+
+/// What a key did to the panel or the prompt.
+enum Taken {
+    /// Taken, with this for the worker.
+    Command(Option<Command>),
+    /// Not theirs: on to the key table.
+    Pass,
+}
+
+impl App {
+    /// A key for the go-to prompt or the panel, when one is open; `None`
+    /// when the key goes on to the key table.
+    pub(crate) fn on_live_key(&mut self, key: KeyEvent) -> Option<Option<Command>> {
+        let taken = if self.goto.is_some() {
+            self.on_goto_key(key)
+        } else if self.panel.is_some() {
+            self.on_panel_key(key)
+        } else {
+            Taken::Pass
+        };
+        match taken {
+            Taken::Command(command) => Some(command),
+            Taken::Pass => None,
+        }
+    }
+
+    fn params(&self) -> &[ParamView] {
+        self.view.as_ref().and_then(|v| v.alvis()).map_or(&[], |a| &a.params)
+    }
+
+    fn on_panel_key(&mut self, key: KeyEvent) -> Taken {
+        let rows = self.params().len();
+        let Some(panel) = self.panel.as_mut() else {
+            return Taken::Pass;
+        };
+        if let Some(text) = panel.typing.as_mut() {
+            let Some(done) = edit(text, key) else {
+                return Taken::Command(None);
+            };
+            panel.typing = None;
+            let name = live::LIVE[panel.selected].name;
+            return Taken::Command(done.map(|value| Command::SetParam(format!("{name}={}", value.trim()))));
+        }
+        let command = match key.code {
+            KeyCode::Esc | KeyCode::Tab => {
+                self.panel = None;
+                None
+            }
+            KeyCode::Up | KeyCode::Char('k') => {
+                panel.selected = (panel.selected + rows.max(1) - 1) % rows.max(1);
+                None
+            }
+            KeyCode::Down | KeyCode::Char('j') => {
+                panel.selected = (panel.selected + 1) % rows.max(1);
+                None
+            }
+            KeyCode::Char(c @ ('+' | '=' | '-')) => {
+                let selected = panel.selected;
+                let value = self.params().get(selected).map(|p| p.value);
+                value.map(|v| Command::SetParam(live::LIVE[selected].nudged(v, c != '-')))
+            }
+            KeyCode::Enter => {
+                let selected = panel.selected;
+                let value = self.params().get(selected).map(|p| p.value.text());
+                if let Some(panel) = self.panel.as_mut() {
+                    panel.typing = value;
+                }
+                None
+            }
+            KeyCode::Char('d') => Some(Command::RestoreParams),
+            _ => return Taken::Pass,
+        };
+        Taken::Command(command)
+    }
+
+    fn on_goto_key(&mut self, key: KeyEvent) -> Taken {
+        let Some(text) = self.goto.as_mut() else {
+            return Taken::Pass;
+        };
+        let Some(done) = edit(text, key) else {
+            return Taken::Command(None);
+        };
+        self.goto = None;
+        Taken::Command(done.and_then(|text| target(&text)).map(Command::Seek))
+    }
+}
+
+/// A key for a line being typed: `None` while typing goes on; then the
+/// text on Enter, or `Some(None)` when Esc (or Ctrl-C) drops it.
+fn edit(text: &mut String, key: KeyEvent) -> Option<Option<String>> {
+    match key.code {
+        KeyCode::Enter => Some(Some(std::mem::take(text))),
+        KeyCode::Esc => Some(None),
+        KeyCode::Char('c') if key.modifiers.contains(KeyModifiers::CONTROL) => Some(None),
+        KeyCode::Backspace => {
+            text.pop();
+            None
+        }
+        KeyCode::Char(c) => {
+            text.push(c);
+            None
+        }
+        _ => None,
+    }
+}
+
+/// `1234` is an iteration, `g12` the end of the twelfth goal; thousands
+/// may be grouped (`1,234` or `1_234`).
+fn target(text: &str) -> Option<Seek> {
+    let text = text.trim();
+    let (goal, number) = match text.strip_prefix(['g', 'G']) {
+        Some(rest) => (true, rest),
+        None => (false, text),
+    };
+    let digits: String = number.chars().filter(|c| !matches!(c, ',' | '_' | ' ')).collect();
+    let n: u64 = digits.parse().ok()?;
+    Some(if goal {
+        Seek::Goal(n as usize)
+    } else {
+        Seek::Iteration(n)
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn iterations_and_goals_are_typed_as_numbers() {
+        assert_eq!(target("1,234"), Some(Seek::Iteration(1234)));
+        assert_eq!(target(" g12 "), Some(Seek::Goal(12)));
+        assert_eq!(target("twelve"), None);
+    }
+}

@@ -1,0 +1,254 @@
+//! The whole-run timeline: any iteration of the run can be revisited
+//! exactly. The run is a pure function of its preset, seed and journal, so a
+//! state is recovered by re-simulating from the nearest checkpoint before
+//! it, the journal's changes applied at their iterations on the way.
+//!
+//! Checkpoints are copies of the run without its goal history (about 22 KB
+//! each, the network included) and come in two kinds:
+//! - sparse ones across the whole run, every `spacing` iterations: when more
+//!   than [`SPARSE`] are held the spacing doubles and every other one goes,
+//!   so a run of n iterations keeps between [`SPARSE`]/2 and [`SPARSE`] of
+//!   them (plus the first), and a seek re-simulates fewer than
+//!   max(256, 2n/[`SPARSE`]) iterations;
+//! - up to [`DENSE`] dense ones every [`INTERVAL`] iterations, those nearest
+//!   the state on screen, so that stepping back and forth near it is cheap.
+//!
+//! The memory is therefore at most `SPARSE + DENSE + 1` checkpoints (139,
+//! about 3 MB) whatever the run's length, plus the goal records (24 bytes a
+//! goal), which the goal history holds anyway.
+
+use std::collections::BTreeMap;
+
+use super::trail::{TRAIL, Trail};
+use crate::sim::error::FieldError;
+use crate::sim::journal::{Change, Entry, Journal, apply};
+use crate::sim::run::{Event, GoalRecord, Run};
+
+/// Iterations between dense checkpoints, and the first sparse spacing.
+pub const INTERVAL: u64 = 256;
+/// Dense checkpoints kept.
+pub const DENSE: usize = 10;
+/// Sparse checkpoints kept, at most.
+pub const SPARSE: usize = 128;
+
+/// A run without its history, how long the history was, and how many
+/// journal entries it has taken.
+#[derive(Clone, Debug)]
+struct Checkpoint {
+    run: Run,
+    goals: usize,
+    applied: usize,
+}
+
+/// A run, its journal and the checkpoints to revisit any iteration of it.
+#[derive(Clone, Debug)]
+pub struct Timeline {
+    run: Run,
+    journal: Journal,
+    /// Entries of the journal the run on screen has taken.
+    next: usize,
+    /// The goal history up to the furthest iteration of this branch.
+    goals: Vec<GoalRecord>,
+    /// The furthest iteration reached in this branch.
+    frontier: u64,
+    /// The first iteration that can be revisited.
+    base: u64,
+    dense: BTreeMap<u64, Checkpoint>,
+    sparse: BTreeMap<u64, Checkpoint>,
+    spacing: u64,
+}
+
+/// What a change did to the timeline.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Changed {
+    /// The change was made at a revisited iteration, so the future after it
+    /// was dropped: a new branch starts here.
+    pub branched: bool,
+    /// The goal a posed goal interrupted.
+    pub ended: Option<GoalRecord>,
+}
+
+impl Timeline {
+    /// The timeline of `run` (which has taken every entry of `journal` up to
+    /// its iteration), revisitable from there on.
+    pub fn new(run: Run, journal: Journal) -> Self {
+        let at = run.total_iterations;
+        let next = journal.applied_by(at);
+        let mut timeline = Self {
+            goals: run.history.clone(),
+            frontier: at,
+            base: at,
+            dense: BTreeMap::new(),
+            sparse: BTreeMap::new(),
+            spacing: INTERVAL,
+            next,
+            journal,
+            run,
+        };
+        let first = timeline.checkpoint();
+        timeline.sparse.insert(at, first);
+        timeline
+    }
+
+    /// The state on screen.
+    pub fn run(&self) -> &Run {
+        &self.run
+    }
+
+    /// The journal of this branch, including changes ahead of a revisited
+    /// iteration.
+    pub fn journal(&self) -> &Journal {
+        &self.journal
+    }
+
+    /// The first iteration that can be revisited.
+    pub fn base(&self) -> u64 {
+        self.base
+    }
+
+    /// The furthest iteration reached in this branch: "now".
+    pub fn frontier(&self) -> u64 {
+        self.frontier
+    }
+
+    /// Every goal ended in this branch up to its furthest iteration.
+    pub fn goals(&self) -> &[GoalRecord] {
+        &self.goals
+    }
+
+    fn checkpoint(&self) -> Checkpoint {
+        Checkpoint {
+            run: self.run.without_history(),
+            goals: self.run.history.len(),
+            applied: self.next,
+        }
+    }
+
+    /// One iteration, then the journal's changes due at the new one; the
+    /// goals a replayed pose interrupted go into `ended`.
+    pub fn step(&mut self, ended: &mut Vec<GoalRecord>) -> Event {
+        let event = self.run.step();
+        self.keep_checkpoints();
+        self.next = self.journal.apply_due(&mut self.run, self.next, ended);
+        self.sync_goals();
+        event
+    }
+
+    /// The goals and the frontier follow the run past the furthest point.
+    fn sync_goals(&mut self) {
+        if self.run.history.len() > self.goals.len() {
+            let known = self.goals.len();
+            self.goals.extend_from_slice(&self.run.history[known..]);
+        }
+        self.frontier = self.frontier.max(self.run.total_iterations);
+    }
+
+    /// Keep a checkpoint of the state just stepped to (before the journal's
+    /// changes at its iteration) when one is due.
+    fn keep_checkpoints(&mut self) {
+        let at = self.run.total_iterations;
+        if at.is_multiple_of(INTERVAL) {
+            let checkpoint = self.checkpoint();
+            self.dense.insert(at, checkpoint);
+            if self.dense.len() > DENSE {
+                let farthest = *self
+                    .dense
+                    .keys()
+                    .max_by_key(|k| k.abs_diff(at))
+                    .expect("more than DENSE are held");
+                self.dense.remove(&farthest);
+            }
+        }
+        if at.is_multiple_of(self.spacing) && !self.sparse.contains_key(&at) {
+            let checkpoint = self.checkpoint();
+            self.sparse.insert(at, checkpoint);
+            if self.sparse.len() > SPARSE + 1 {
+                self.spacing *= 2;
+                let (base, spacing) = (self.base, self.spacing);
+                self.sparse.retain(|k, _| *k == base || k.is_multiple_of(spacing));
+            }
+        }
+    }
+
+    /// Make `change` at the iteration on screen. Made at a revisited
+    /// iteration, it drops the branch's future first.
+    pub fn change(&mut self, change: Change) -> Result<Changed, FieldError> {
+        let at = self.run.total_iterations;
+        let branched = at < self.frontier || self.journal.entries.len() > self.next;
+        let known = self.run.history.len();
+        // A refused change leaves the run as it was.
+        let ended = apply(&mut self.run, &change)?;
+        if branched {
+            self.journal.branch(at);
+            self.goals.truncate(known);
+            self.frontier = at;
+            self.dense.retain(|k, _| *k <= at);
+            self.sparse.retain(|k, _| *k <= at);
+        }
+        self.journal.entries.push(Entry { at, change });
+        self.next = self.journal.entries.len();
+        self.sync_goals();
+        Ok(Changed { branched, ended })
+    }
+
+    /// Show iteration `target` (kept between the base and the frontier), as
+    /// it was, with the tips that led to it in `trail`; returns the
+    /// iteration shown.
+    pub fn seek(&mut self, target: u64, trail: &mut Trail) -> u64 {
+        let target = target.clamp(self.base, self.frontier);
+        let now = self.run.total_iterations;
+        let start = self.start_for(target);
+        if !(now <= target && start.is_none_or(|s| s <= now)) {
+            let at = start.expect("the base checkpoint is at or before every target");
+            self.restore(at);
+            trail.clear();
+        }
+        let mut ended = Vec::new();
+        while self.run.total_iterations < target {
+            self.step(&mut ended);
+            trail.push(self.run.tip());
+        }
+        target
+    }
+
+    /// The checkpoint to replay `target` from: the nearest before it, or one
+    /// a trail's length further back when that costs little more.
+    fn start_for(&self, target: u64) -> Option<u64> {
+        let before = |at: u64| {
+            let dense = self.dense.range(..=at).next_back().map(|(k, _)| *k);
+            let sparse = self.sparse.range(..=at).next_back().map(|(k, _)| *k);
+            dense.max(sparse)
+        };
+        let nearest = before(target)?;
+        match before(target.saturating_sub(TRAIL as u64)) {
+            Some(earlier) if nearest - earlier <= 2 * INTERVAL => Some(earlier),
+            _ => Some(nearest),
+        }
+    }
+
+    fn restore(&mut self, at: u64) {
+        let checkpoint = self
+            .dense
+            .get(&at)
+            .or_else(|| self.sparse.get(&at))
+            .expect("a checkpoint found by start_for");
+        let mut run = checkpoint.run.clone();
+        run.history = self.goals[..checkpoint.goals].to_vec();
+        let applied = checkpoint.applied;
+        self.run = run;
+        self.next = self.journal.apply_due(&mut self.run, applied, &mut Vec::new());
+    }
+
+    /// The iterations at which this branch's goals ended, in order.
+    pub fn ends(&self) -> impl Iterator<Item = (u64, &GoalRecord)> + '_ {
+        self.goals.iter().scan(0u64, |at, g| {
+            *at += g.iterations;
+            Some((*at, g))
+        })
+    }
+
+    /// Checkpoints held (the memory bound's count).
+    pub fn checkpoints(&self) -> usize {
+        self.dense.len() + self.sparse.len()
+    }
+}

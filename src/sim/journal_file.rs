@@ -1,0 +1,246 @@
+//! The journal as a file that grows as the session goes (`--record`) and
+//! plays it again (`--replay`): one RON record per line, each appended and
+//! flushed when it happens, so a crash loses nothing already done.
+//!
+//! ```text
+//! Start(format_version: 1, net: "8c0f…", start: (…the preset…), paired: false)
+//! Change(at: 1200, change: Set("alvis.k_r=2"))
+//! Change(at: 1450, change: Pose(4))
+//! Branch(at: 1300)
+//! Change(at: 1300, change: Policy(Random))
+//! ```
+//! `Branch(at)` drops every change after `at` (the user went back to `at`
+//! and changed something there); a later `Start` (a reset) begins again.
+
+use std::fs::{File, OpenOptions};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use super::atomic;
+use super::error::{FieldError, LoadError};
+use super::fk_net::FkNet;
+use super::journal::{Change, Entry, Journal};
+use super::preset::{Origin, Preset};
+use super::snapshot::fnv1a;
+use super::validate::format_version;
+
+/// The journal file format this build writes and reads.
+pub const JOURNAL_FORMAT: u32 = 1;
+
+/// One line of a journal file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Record {
+    /// A session begins: the run's preset and the network it ran with.
+    Start {
+        /// Always [`JOURNAL_FORMAT`].
+        format_version: u32,
+        /// FNV-1a of the network's compact RON, to refuse another one.
+        net: String,
+        /// The preset, its policy the one launched.
+        start: Preset,
+        /// Goals from a stream of their own.
+        paired: bool,
+    },
+    /// A change at an iteration.
+    Change {
+        /// The iteration.
+        at: u64,
+        /// What changed.
+        change: Change,
+    },
+    /// Every change after `at` is void.
+    Branch {
+        /// Where the run branched.
+        at: u64,
+    },
+}
+
+/// The checksum a journal file names its network by.
+pub fn net_digest(net: &FkNet) -> String {
+    let text = ron::to_string(net).expect("a network always serialises");
+    format!("{:016x}", fnv1a(text.as_bytes()))
+}
+
+impl Record {
+    /// The record that starts a session of `journal` run with `net`.
+    pub fn start(journal: &Journal, net: &FkNet) -> Self {
+        Record::Start {
+            format_version: JOURNAL_FORMAT,
+            net: net_digest(net),
+            start: journal.start.clone(),
+            paired: journal.paired,
+        }
+    }
+
+    /// The record of an entry.
+    pub fn change(entry: &Entry) -> Self {
+        Record::Change {
+            at: entry.at,
+            change: entry.change.clone(),
+        }
+    }
+}
+
+/// An open journal file, appended to line by line.
+#[derive(Debug)]
+pub struct Recorder {
+    file: File,
+    path: PathBuf,
+}
+
+impl Recorder {
+    /// Create (or empty) `path` for a new recording.
+    pub fn create(path: &Path) -> Result<Self, LoadError> {
+        let file = OpenOptions::new()
+            .create(true)
+            .write(true)
+            .truncate(true)
+            .open(path)
+            .map_err(|e| io(path, "cannot create", e))?;
+        Ok(Self {
+            file,
+            path: path.to_path_buf(),
+        })
+    }
+
+    /// Append one record and flush it to the operating system.
+    pub fn write(&mut self, record: &Record) -> Result<(), LoadError> {
+        let mut line = ron::to_string(record).expect("a record always serialises");
+        line.push('\n');
+        self.file
+            .write_all(line.as_bytes())
+            .and_then(|()| self.file.flush())
+            .map_err(|e| io(&self.path, "cannot write", e))
+    }
+}
+
+fn io(path: &Path, action: &'static str, source: std::io::Error) -> LoadError {
+    LoadError::Io {
+        path: path.to_path_buf(),
+        action,
+        source,
+    }
+}
+
+/// A journal read back, with the network it must run with.
+#[derive(Clone, Debug)]
+pub struct Replay {
+    /// The journal of the file's last session.
+    pub journal: Journal,
+    /// Its network.
+    pub net: FkNet,
+}
+
+/// Read a journal file: the last session in it, with its network (found
+/// beside the file or among the shipped ones) checked against the recorded
+/// one.
+pub fn read(path: &Path) -> Result<Replay, LoadError> {
+    let text = atomic::read(path)?;
+    let mut session: Option<(String, Journal)> = None;
+    for (i, line) in text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty()) {
+        let record: Record = ron::from_str(line).map_err(|e| {
+            let mut error = LoadError::parse(path, &e);
+            if let LoadError::Parse { line, .. } = &mut error {
+                *line = i + 1;
+            }
+            error
+        })?;
+        let at_line = |e: FieldError| LoadError::invalid(path, e.under(&format!("line {}", i + 1)));
+        take(&mut session, record).map_err(at_line)?;
+    }
+    let (digest, journal) =
+        session.ok_or_else(|| LoadError::invalid(path, FieldError::whole("has no Start record")))?;
+    journal.validate().map_err(|e| LoadError::invalid(path, e))?;
+    let net = journal.start.load_network(&Origin::File(path.to_path_buf()))?;
+    if net_digest(&net) != digest {
+        let problem = format!(
+            "the network '{}' found for it is not the one it was recorded with",
+            journal.start.network
+        );
+        return Err(LoadError::invalid(path, FieldError::new("net", problem)));
+    }
+    Ok(Replay { journal, net })
+}
+
+/// Fold one record into the session read so far.
+fn take(session: &mut Option<(String, Journal)>, record: Record) -> Result<(), FieldError> {
+    match (record, session.as_mut()) {
+        (
+            Record::Start {
+                format_version: v,
+                net,
+                start,
+                paired,
+            },
+            _,
+        ) => {
+            format_version(v, JOURNAL_FORMAT)?;
+            let journal = Journal {
+                start,
+                paired,
+                begins: 0,
+                entries: Vec::new(),
+            };
+            *session = Some((net, journal));
+        }
+        (Record::Change { at, change }, Some((_, journal))) => journal.entries.push(Entry { at, change }),
+        (Record::Branch { at }, Some((_, journal))) => journal.branch(at),
+        (_, None) => return Err(FieldError::whole("comes before the Start record")),
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::policy::Policy;
+    use crate::sim::preset::DEFAULT_PRESET;
+    use crate::sim::run::Run;
+
+    fn temp(name: &str) -> PathBuf {
+        std::env::temp_dir().join(format!("alvis-journal-{name}-{}.ron", std::process::id()))
+    }
+
+    #[test]
+    fn a_recorded_session_reads_back_with_its_branches() {
+        let (preset, origin) = Preset::load(DEFAULT_PRESET).unwrap();
+        let net = preset.load_network(&origin).unwrap();
+        let journal = Journal::of(&Run::new(preset, net.clone()));
+        let path = temp("ok");
+        let mut recorder = Recorder::create(&path).unwrap();
+        let entry = |at, change| Record::Change { at, change };
+        for record in [
+            Record::start(&journal, &net),
+            entry(10, Change::Pose(2)),
+            entry(30, Change::Set("alvis.q=0.05".into())),
+            Record::Branch { at: 20 },
+            entry(20, Change::Policy(Policy::Random)),
+        ] {
+            recorder.write(&record).unwrap();
+        }
+        let replay = read(&path).unwrap();
+        assert_eq!(
+            replay.journal.entries,
+            [
+                Entry {
+                    at: 10,
+                    change: Change::Pose(2)
+                },
+                Entry {
+                    at: 20,
+                    change: Change::Policy(Policy::Random)
+                },
+            ]
+        );
+        assert_eq!(replay.net, net);
+        std::fs::write(&path, "Change(at: 1, change: Pose(2))\n").unwrap();
+        let err = read(&path).unwrap_err().to_string();
+        assert!(err.ends_with("line 1: comes before the Start record"), "{err}");
+        std::fs::write(&path, "Start(\n").unwrap();
+        let err = read(&path).unwrap_err().to_string();
+        assert!(err.starts_with(&format!("{}:1:", path.display())), "{err}");
+        std::fs::remove_file(&path).unwrap();
+    }
+}

@@ -252,3 +252,59 @@ impl Timeline {
         self.dense.len() + self.sparse.len()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::preset::{DEFAULT_PRESET, Preset};
+
+    fn timeline() -> Timeline {
+        let (preset, origin) = Preset::load(DEFAULT_PRESET).unwrap();
+        let net = preset.load_network(&origin).unwrap();
+        let run = Run::new(preset, net);
+        Timeline::new(run.clone(), Journal::of(&run))
+    }
+
+    #[test]
+    fn the_checkpoints_stay_within_the_bound_as_the_run_grows() {
+        let mut t = timeline();
+        let mut ended = Vec::new();
+        let mut most = 0;
+        for _ in 0..300_000 {
+            t.step(&mut ended);
+            most = most.max(t.checkpoints());
+        }
+        assert!(most <= SPARSE + DENSE + 1, "{most} checkpoints");
+        assert!(t.sparse.len() >= SPARSE / 2, "the sparse ones cover the run");
+        assert!(t.spacing <= 2 * 300_000 / SPARSE as u64, "spacing {}", t.spacing);
+        let goals = t.goals().len();
+        assert_eq!(goals, t.run().history.len(), "the goal records are all else");
+    }
+
+    #[test]
+    fn stepping_back_replays_the_states_and_a_change_there_branches() {
+        let mut t = timeline();
+        let mut states = Vec::new();
+        for _ in 0..1_000 {
+            t.step(&mut Vec::new());
+            states.push(t.run().clone());
+        }
+        let mut trail = Trail::default();
+        for k in (900..1_000).rev() {
+            assert_eq!(t.seek(k, &mut trail), k);
+            assert!(*t.run() == states[k as usize - 1], "back at {k}");
+        }
+        t.change(Change::Pose(1)).unwrap();
+        assert_eq!(t.seek(1_000, &mut trail), 900, "a change at 900 ends the branch there");
+        for _ in 0..50 {
+            t.step(&mut Vec::new());
+        }
+        assert_eq!(t.seek(5, &mut trail), 5);
+        assert!(*t.run() == states[4]);
+        let changed = t.change(Change::Set("alvis.k_r=3".into())).unwrap();
+        assert!(changed.branched);
+        assert_eq!(t.journal().entries.len(), 1, "the pose at 900 went with its branch");
+        assert!(t.change(Change::Set("alvis.k_r=-3".into())).is_err());
+        assert_eq!(t.run().preset.alvis.k_r, 3.0, "a refusal changes nothing");
+    }
+}

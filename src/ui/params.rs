@@ -12,24 +12,24 @@ use super::notice;
 use super::theme::Theme;
 use crate::app::{App, Notice, Panel, ParamView};
 
-/// Rows the panel needs besides its parameters: the border, a gap, the
-/// keys and the message.
-pub const EXTRA_ROWS: u16 = 6;
+/// Rows the panel needs besides its parameters: the border, the heading,
+/// a gap, the keys and the message.
+pub const EXTRA_ROWS: u16 = 7;
 
 /// Draw the panel into `area`.
 pub fn render(frame: &mut Frame<'_>, area: Rect, app: &App, panel: &Panel, params: &[ParamView], theme: Theme) {
-    let mut lines: Vec<Line<'_>> = params
-        .iter()
-        .enumerate()
-        .map(|(i, p)| {
-            row(
-                p,
-                i == panel.selected,
-                panel.typing.as_deref().filter(|_| i == panel.selected),
-                theme,
-            )
-        })
-        .collect();
+    let mut lines: Vec<Line<'_>> = vec![Line::styled(
+        format!("   {:<31} {:<20} {}", "parameter", "now", "preset"),
+        theme.dim(),
+    )];
+    lines.extend(params.iter().enumerate().map(|(i, p)| {
+        row(
+            p,
+            i == panel.selected,
+            panel.typing.as_deref().filter(|_| i == panel.selected),
+            theme,
+        )
+    }));
     lines.push(Line::raw(""));
     lines.push(Line::styled(
         " ↑↓ pick · +/- change · Enter type · d preset's · Esc close",
@@ -50,7 +50,7 @@ fn row<'a>(p: &ParamView, picked: bool, typing: Option<&str>, theme: Theme) -> L
     let value = typing.map_or_else(|| p.value.text(), |t| format!("{t}▏"));
     let mark = if p.changed() { '*' } else { ' ' };
     let text = format!(
-        "{}{mark} {:<32} {:<21} preset {}",
+        "{}{mark} {:<31} {:<20} {}",
         if picked { '▸' } else { ' ' },
         p.name,
         value,

@@ -15,6 +15,7 @@ use crate::app::{App, Command, Link, Options, Pointer, Speed};
 use crate::cli::SnapshotArgs;
 use crate::error::{Error, Result};
 use crate::setup::Setup;
+use crate::sim::error::{FieldError, LoadError};
 use crate::sim::journal::Journal;
 use crate::sim::journal_file::{self, Recorder};
 use crate::sim::policy::Policy;
@@ -66,6 +67,11 @@ pub(crate) fn run(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) ->
     let (runs, journal) = runs(setup, snapshots, side_by_side)?;
     if let Some(path) = &snapshots.record {
         // Fail here, as an ordinary error line, rather than in the worker.
+        if journal.as_ref().map_or(runs[0].total_iterations, |j| j.begins) > 0 {
+            let problem =
+                "a snapshot saved without a journal cannot be replayed from its preset, so it cannot be recorded";
+            return Err(LoadError::invalid(path, FieldError::new("--record", problem)).into());
+        }
         Recorder::create(path)?;
     }
     let options = Options {

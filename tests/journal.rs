@@ -112,13 +112,9 @@ fn a_session_through_a_worker_thread_replays_byte_for_byte() {
         link.send(command);
     }
     let path = loop {
-        match link
-            .updates
-            .recv_timeout(Duration::from_secs(60))
-            .expect("the worker answers")
-        {
-            Update::Notice(Notice::Saved(path)) => break path,
-            _ => {}
+        let update = link.updates.recv_timeout(Duration::from_secs(60));
+        if let Update::Notice(Notice::Saved(path)) = update.expect("the worker answers") {
+            break path;
         }
     };
     assert!(link.stop());

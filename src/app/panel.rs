@@ -20,7 +20,7 @@ pub struct Panel {
 }
 
 /// What a key did to the panel or the prompt.
-enum Taken {
+pub(crate) enum Taken {
     /// Taken, with this for the worker.
     Command(Option<Command>),
     /// Not theirs: on to the key table.
@@ -28,19 +28,14 @@ enum Taken {
 }
 
 impl App {
-    /// A key for the go-to prompt or the panel, when one is open; `None`
-    /// when the key goes on to the key table.
-    pub(crate) fn on_live_key(&mut self, key: KeyEvent) -> Option<Option<Command>> {
-        let taken = if self.goto.is_some() {
+    /// A key for the go-to prompt or the panel, when one is open.
+    pub(crate) fn on_live_key(&mut self, key: KeyEvent) -> Taken {
+        if self.goto.is_some() {
             self.on_goto_key(key)
         } else if self.panel.is_some() {
             self.on_panel_key(key)
         } else {
             Taken::Pass
-        };
-        match taken {
-            Taken::Command(command) => Some(command),
-            Taken::Pass => None,
         }
     }
 
@@ -54,8 +49,10 @@ impl App {
             return Taken::Pass;
         };
         if let Some(text) = panel.typing.as_mut() {
-            let Some(done) = edit(text, key) else {
-                return Taken::Command(None);
+            let done = match edit(text, key) {
+                Edited::Typing => return Taken::Command(None),
+                Edited::Dropped => None,
+                Edited::Done(value) => Some(value),
             };
             panel.typing = None;
             let name = live::LIVE[panel.selected].name;
@@ -97,30 +94,41 @@ impl App {
         let Some(text) = self.goto.as_mut() else {
             return Taken::Pass;
         };
-        let Some(done) = edit(text, key) else {
-            return Taken::Command(None);
+        let done = match edit(text, key) {
+            Edited::Typing => return Taken::Command(None),
+            Edited::Dropped => None,
+            Edited::Done(text) => Some(text),
         };
         self.goto = None;
         Taken::Command(done.and_then(|text| target(&text)).map(Command::Seek))
     }
 }
 
-/// A key for a line being typed: `None` while typing goes on; then the
-/// text on Enter, or `Some(None)` when Esc (or Ctrl-C) drops it.
-fn edit(text: &mut String, key: KeyEvent) -> Option<Option<String>> {
+/// Where a line being typed is.
+enum Edited {
+    /// Still being typed.
+    Typing,
+    /// Entered.
+    Done(String),
+    /// Dropped with Esc or Ctrl-C.
+    Dropped,
+}
+
+/// A key for a line being typed.
+fn edit(text: &mut String, key: KeyEvent) -> Edited {
     match key.code {
-        KeyCode::Enter => Some(Some(std::mem::take(text))),
-        KeyCode::Esc => Some(None),
-        KeyCode::Char('c') if key.modifiers.contains(KeyModifiers::CONTROL) => Some(None),
+        KeyCode::Enter => Edited::Done(std::mem::take(text)),
+        KeyCode::Esc => Edited::Dropped,
+        KeyCode::Char('c') if key.modifiers.contains(KeyModifiers::CONTROL) => Edited::Dropped,
         KeyCode::Backspace => {
             text.pop();
-            None
+            Edited::Typing
         }
         KeyCode::Char(c) => {
             text.push(c);
-            None
+            Edited::Typing
         }
-        _ => None,
+        _ => Edited::Typing,
     }
 }
 

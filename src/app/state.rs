@@ -131,7 +131,7 @@ impl App {
         if self.prompt.is_some() {
             return self.on_prompt_key(key);
         }
-        if let Some(command) = self.on_live_key(key) {
+        if let super::panel::Taken::Command(command) = self.on_live_key(key) {
             return command;
         }
         let screen = self.screen();

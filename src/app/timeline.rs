@@ -3,7 +3,7 @@
 //! state is recovered by re-simulating from the nearest checkpoint before
 //! it, the journal's changes applied at their iterations on the way.
 //!
-//! Checkpoints are copies of the run without its goal history (about 22 KB
+//! Checkpoints are copies of the run without its goal history (under 24 KB
 //! each, the network included) and come in two kinds:
 //! - sparse ones across the whole run, every `spacing` iterations: when more
 //!   than [`SPARSE`] are held the spacing doubles and every other one goes,
@@ -14,8 +14,8 @@
 //!   the state on screen, so that stepping back and forth near it is cheap.
 //!
 //! The memory is therefore at most `SPARSE + DENSE + 1` checkpoints (139,
-//! about 3 MB) whatever the run's length, plus the goal records (24 bytes a
-//! goal), which the goal history holds anyway.
+//! under 3.3 MB) whatever the run's length, plus the goal records (16 bytes
+//! a goal), which the goal history holds anyway.
 
 use std::collections::BTreeMap;
 
@@ -275,8 +275,15 @@ mod tests {
             most = most.max(t.checkpoints());
         }
         assert!(most <= SPARSE + DENSE + 1, "{most} checkpoints");
+        let units = t.run().alvis.do_be.len() + t.run().alvis.dont_be.len();
+        let bytes = std::mem::size_of::<Checkpoint>() + units * std::mem::size_of::<crate::sim::units::SphericalUnit>();
+        assert!(
+            bytes < 24_000,
+            "a checkpoint holds {bytes} bytes besides the preset's few strings"
+        );
         assert!(t.sparse.len() >= SPARSE / 2, "the sparse ones cover the run");
         assert!(t.spacing <= 2 * 300_000 / SPARSE as u64, "spacing {}", t.spacing);
+        assert_eq!(std::mem::size_of::<GoalRecord>(), 16, "the README's bytes a goal");
         let goals = t.goals().len();
         assert_eq!(goals, t.run().history.len(), "the goal records are all else");
     }

@@ -57,7 +57,7 @@ impl Worker {
         let mut worker = Self {
             scenes: vec![Box::new(AlvisScene::open(
                 run,
-                &options.journal,
+                options.journal,
                 options.record.as_deref(),
                 files,
             ))],

@@ -37,17 +37,14 @@ impl Start {
                 until,
             });
         }
-        let (run, journal) = match &snapshots.load {
-            Some(path) => {
-                let saved = snapshot::load_saved(path, snapshots.allow_edited)?;
-                let journal = saved.journal.unwrap_or_else(|| Journal::of(&saved.run));
-                (saved.run, journal)
-            }
-            None => {
-                let run = Run::new(setup.preset.clone(), setup.net.clone());
-                let journal = Journal::of(&run);
-                (run, journal)
-            }
+        let (run, journal) = if let Some(path) = &snapshots.load {
+            let saved = snapshot::load_saved(path, snapshots.allow_edited)?;
+            let journal = saved.journal.unwrap_or_else(|| Journal::of(&saved.run));
+            (saved.run, journal)
+        } else {
+            let run = Run::new(setup.preset.clone(), setup.net.clone());
+            let journal = Journal::of(&run);
+            (run, journal)
         };
         Ok(Self {
             next: journal.applied_by(run.total_iterations),

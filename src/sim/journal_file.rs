@@ -39,7 +39,7 @@ pub enum Record {
         /// FNV-1a of the network's compact RON, to refuse another one.
         net: String,
         /// The preset, its policy the one launched.
-        start: Preset,
+        start: Box<Preset>,
         /// Goals from a stream of their own.
         paired: bool,
     },
@@ -69,7 +69,7 @@ impl Record {
         Record::Start {
             format_version: JOURNAL_FORMAT,
             net: net_digest(net),
-            start: journal.start.clone(),
+            start: Box::new(journal.start.clone()),
             paired: journal.paired,
         }
     }
@@ -178,7 +178,7 @@ fn take(session: &mut Option<(String, Journal)>, record: Record) -> Result<(), F
         ) => {
             format_version(v, JOURNAL_FORMAT)?;
             let journal = Journal {
-                start,
+                start: *start,
                 paired,
                 begins: 0,
                 entries: Vec::new(),

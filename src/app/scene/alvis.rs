@@ -44,8 +44,8 @@ impl AlvisScene {
     /// The worker's scene: with the journal it was given, recording into
     /// `record` (which the explorer has checked it can create; should that
     /// fail now after all, the run goes on unrecorded).
-    pub fn open(run: Run, journal: &Option<Journal>, record: Option<&std::path::Path>, files: SnapshotPlace) -> Self {
-        let mut scene = Self::new(run, journal.clone(), files);
+    pub fn open(run: Run, journal: Option<Journal>, record: Option<&std::path::Path>, files: SnapshotPlace) -> Self {
+        let mut scene = Self::new(run, journal, files);
         if let Some(path) = record {
             scene.recording = Recording::to(path, &scene.timeline).unwrap_or_default();
         }
@@ -354,13 +354,13 @@ mod tests {
             preset.policy = policy;
             AlvisScene::new(Run::paired(preset, net.clone()), None, files.clone())
         });
-        let launched = first_goals(&pair[0].run());
-        assert_eq!(first_goals(&pair[1].run()), launched);
+        let launched = first_goals(pair[0].run());
+        assert_eq!(first_goals(pair[1].run()), launched);
         for scene in &mut pair {
             scene.advance(500, false);
             scene.handle(&Command::Reset);
         }
-        assert_eq!(first_goals(&pair[0].run()), launched);
-        assert_eq!(first_goals(&pair[1].run()), launched);
+        assert_eq!(first_goals(pair[0].run()), launched);
+        assert_eq!(first_goals(pair[1].run()), launched);
     }
 }

@@ -82,6 +82,11 @@ fn the_panel_the_timeline_bar_and_a_branch() {
     let params = &e.app.view.as_ref().unwrap().alvis().unwrap().params;
     assert_eq!(params.iter().filter(|p| p.changed()).count(), 2, "k_r and the variant");
     e.snapshot("panel");
+    e.key(KeyCode::Char('d'));
+    let params = &e.app.view.as_ref().unwrap().alvis().unwrap().params;
+    assert!(params.iter().all(|p| !p.changed()), "d brings back the preset's values");
+    e.key(KeyCode::Char('k'));
+    e.key(KeyCode::Char('+'));
     e.key(KeyCode::Esc);
     assert!(e.app.panel.is_none() && !e.app.quit, "Esc closes the panel");
     e.key(KeyCode::Char('t'));

@@ -18,7 +18,7 @@ pub struct TimelineView {
     pub position: u64,
     /// The furthest reached: now.
     pub now: u64,
-    /// Goals achieved in each of [`BINS`] equal spans of `0..=now`.
+    /// Goals achieved in each of `BINS` (240) equal spans of `0..=now`.
     pub achieved: Vec<u32>,
 }
 

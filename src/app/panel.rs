@@ -6,7 +6,7 @@
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
 use super::live_view::ParamView;
-use super::protocol::{Command, Seek};
+use super::protocol::{Command, Screen, Seek};
 use super::state::App;
 use crate::sim::live;
 
@@ -28,9 +28,14 @@ pub(crate) enum Taken {
 }
 
 impl App {
-    /// A key for the go-to prompt or the panel, when one is open.
+    /// A key for the go-to prompt or the panel, when one is open (they
+    /// belong to the ALVIS screen and close when it is not on show).
     pub(crate) fn on_live_key(&mut self, key: KeyEvent) -> Taken {
-        if self.goto.is_some() {
+        if self.screen() != Screen::Alvis {
+            self.panel = None;
+            self.goto = None;
+            Taken::Pass
+        } else if self.goto.is_some() {
             self.on_goto_key(key)
         } else if self.panel.is_some() {
             self.on_panel_key(key)

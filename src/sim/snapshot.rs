@@ -204,6 +204,36 @@ mod tests {
     }
 
     #[test]
+    fn a_journal_makes_format_2_and_its_checksum_covers_the_journal() {
+        use crate::sim::journal::{Change, Entry, Journal, apply};
+        let mut run = run();
+        let mut journal = Journal::of(&Run::new(run.preset.clone(), run.net.clone()));
+        assert!(
+            to_ron_with(&run, Some(&journal)) == to_ron(&run),
+            "an empty journal is format 1"
+        );
+        let change = Change::Set("alvis.eta=0.5".into());
+        apply(&mut run, &change).unwrap();
+        journal.entries.push(Entry {
+            at: run.total_iterations,
+            change,
+        });
+        let text = to_ron_with(&run, Some(&journal));
+        assert!(text.contains("format_version: 2"));
+        let saved = read(&text, Path::new("mem"), false).unwrap();
+        assert_eq!(
+            (saved.run.preset.alvis.eta, saved.journal.as_ref()),
+            (0.5, Some(&journal))
+        );
+        let forged = text.replacen("alvis.eta=0.5", "alvis.eta=0.6", 1);
+        let err = read(&forged, Path::new("s.ron"), false).unwrap_err().to_string();
+        assert!(err.starts_with("s.ron: checksum"), "{err}");
+        let plain = text.replacen("format_version: 2", "format_version: 1", 1);
+        let err = read(&plain, Path::new("s.ron"), true).unwrap_err().to_string();
+        assert!(err.starts_with("s.ron: journal"), "{err}");
+    }
+
+    #[test]
     fn newer_versions_and_broken_invariants_are_named() {
         let original = run();
         let newer = to_ron(&original).replacen("format_version: 1", "format_version: 9", 1);

@@ -148,14 +148,20 @@ impl AlvisScene {
         self.change(Change::Pose(goal), Notice::Posed(label))
     }
 
+    /// Every live parameter back to the preset's value, one change each;
+    /// a branch, a refusal or a failed recording, if one came, is what the
+    /// user hears of.
     fn restore_params(&mut self) -> Notice {
         let assignments = live::restoring(&self.run().preset, &self.timeline.journal().start);
-        let n = assignments.len();
-        let mut notice = Notice::Restored(n);
+        let done = Notice::Restored(assignments.len());
+        let mut heard = done.clone();
         for assignment in assignments {
-            notice = self.change(Change::Set(assignment), Notice::Restored(n));
+            let notice = self.change(Change::Set(assignment), done.clone());
+            if heard == done {
+                heard = notice;
+            }
         }
-        notice
+        heard
     }
 
     fn load(&mut self, path: Option<&std::path::Path>) -> Effect {
@@ -281,6 +287,19 @@ mod tests {
             s.advance(1, false);
             assert!(s.run() == state, "forward at iteration {}", i + 1);
         }
+    }
+
+    #[test]
+    fn restoring_at_a_revisited_iteration_says_it_branched() {
+        let mut s = scene(&temp_dir("restore"));
+        s.advance(300, false);
+        let set = Command::SetParam("alvis.k_r=2".into());
+        assert_eq!(notice(s.handle(&set)), Notice::Set("alvis.k_r=2".into()));
+        s.advance(100, false);
+        s.handle(&Command::Seek(Seek::Iteration(350)));
+        let then = Box::new(Notice::Restored(1));
+        assert_eq!(notice(s.handle(&Command::RestoreParams)), Notice::Branched { at: 350, then });
+        assert_eq!(s.run().preset.alvis.k_r, 1.0);
     }
 
     #[test]

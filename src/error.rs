@@ -14,6 +14,12 @@ pub enum Error {
     /// The terminal could not be driven.
     #[error("terminal: {0}")]
     Terminal(#[from] std::io::Error),
+    /// Options that do not go together.
+    #[error("{0}")]
+    Usage(String),
+    /// The explorer was asked for without a terminal to draw on.
+    #[error("the explorer needs a terminal on standard output; to write results to a file or pipe, use --headless")]
+    NotATerminal,
     /// The simulation thread stopped unexpectedly.
     #[error("simulation thread: {0}")]
     Worker(String),

@@ -2,6 +2,7 @@
 //! crossterm. The simulation runs on its own thread ([`Worker`]); this thread
 //! reads keys, takes in the newest view and draws at most ~30 frames a second.
 
+use std::io::IsTerminal;
 use std::sync::mpsc::TryRecvError;
 use std::time::{Duration, Instant};
 
@@ -51,6 +52,9 @@ fn runs(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) -> Result<Ve
 /// Open the explorer on `setup` (or on `--load`'s snapshot; or, with
 /// `side_by_side`, ALVIS and the random baseline) until the user quits.
 pub(crate) fn run(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) -> Result<()> {
+    if !std::io::stdout().is_terminal() {
+        return Err(Error::NotATerminal);
+    }
     // Load before touching the terminal, so a bad file is an ordinary error line.
     let runs = runs(setup, snapshots, side_by_side)?;
     let options = Options {
@@ -65,12 +69,18 @@ pub(crate) fn run(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) ->
         .collect::<std::io::Result<Vec<_>>>()?;
     let mut terminal = ratatui::try_init()?;
     exit_on_panic();
-    // Mouse reports let the target arrow be dragged in reaching mode.
-    let _ = crossterm::execute!(std::io::stdout(), EnableMouseCapture);
+    // Clicks pose goals and drag the target arrow; side by side they do
+    // nothing, so the mouse is left to the terminal there (to select text).
+    let mouse = !side_by_side;
+    if mouse {
+        let _ = crossterm::execute!(std::io::stdout(), EnableMouseCapture);
+    }
     let mut app = App::new(colors_wanted());
     app.side_by_side = side_by_side;
     let result = event_loop(&mut terminal, &mut app, &links);
-    let _ = crossterm::execute!(std::io::stdout(), DisableMouseCapture);
+    if mouse {
+        let _ = crossterm::execute!(std::io::stdout(), DisableMouseCapture);
+    }
     ratatui::restore();
     for link in links {
         if !link.stop() {
@@ -137,6 +147,7 @@ fn event_loop(terminal: &mut DefaultTerminal, app: &mut App, links: &[Link]) -> 
     let mut dirty = true;
     while !app.quit {
         dirty |= drain(app, links)?;
+        dirty |= app.expire(Instant::now());
         if dirty && last_draw.elapsed() >= FRAME {
             terminal.draw(|frame| ui::render(frame, app))?;
             last_draw = Instant::now();

@@ -50,6 +50,17 @@ pub fn run(cli: &Cli) -> Result<(), Error> {
         }
         None => {
             let setup = Setup::from_args(&cli.setup)?;
+            if h.compare && cli.setup.policy.is_some() {
+                return Err(Error::Usage(
+                    "--compare runs both policies (and, headless, every ablation); leave out --policy".into(),
+                ));
+            }
+            if h.compare && setup.preset.mode == RunMode::Reach {
+                return Err(Error::Usage(format!(
+                    "--compare compares ALVIS runs; preset '{}' is a reaching demonstration",
+                    setup.preset.name
+                )));
+            }
             match setup.preset.mode {
                 _ if !h.headless => explorer::run(setup, &cli.snapshot, h.compare),
                 RunMode::Reach => {

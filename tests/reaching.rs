@@ -171,10 +171,10 @@ fn the_mouse_picks_the_nearer_end_and_drags_it() {
         "no drag after release"
     );
     assert_eq!(app.on_pointer(Pointer::Press, None), None, "outside the arm pane");
-    // In ALVIS mode the mouse does nothing.
+    // In ALVIS mode a press off the keys does nothing.
     w.handle(Command::ToggleMode);
     app.view = Some(w.view());
-    assert_eq!(app.on_pointer(Pointer::Press, Some((0.0, 0.0))), None);
+    assert_eq!(app.on_pointer(Pointer::Press, Some((9.0, 9.0))), None);
 }
 
 #[test]

@@ -3,7 +3,7 @@
 
 mod common;
 
-use alvis_tui::app::{AlvisView, App, Message, Notice, Screen, TRAIL, Trail, Update};
+use alvis_tui::app::{AlvisView, App, Notice, Screen, TRAIL, Trail, Update};
 use alvis_tui::sim::run::{Event, Run};
 use alvis_tui::ui::render_to_string;
 
@@ -56,17 +56,14 @@ fn help_overlay() {
 fn load_prompt_and_error_message() {
     let (run, trail) = advance(150, false);
     let mut app = app_of(&run, trail);
-    app.prompt = Some("snapshots/old.ron".into());
+    app.prompt = Some(alvis_tui::app::Prompt::typed("snapshots/old.ron"));
     let prompt = render_to_string(&app, 100, 30);
     assert!(
         prompt.contains("load snapshot") && prompt.contains("snapshots/old.ron"),
         "{prompt}"
     );
     app.prompt = None;
-    app.message = Some(Message {
-        notice: Notice::LoadFailed("x.ron: cannot read".into()),
-        from_partner: false,
-    });
+    app.apply(Update::Notice(Notice::LoadFailed("x.ron: cannot read".into())), false);
     assert!(render_to_string(&app, 100, 30).contains("load failed: x.ron: cannot read"));
 }
 
@@ -123,10 +120,7 @@ fn side_by_side_on_the_same_goals() {
     let key = |c| KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE);
     assert_eq!(app.on_key(key('p')), None);
     assert_eq!(app.on_key(key('l')), None);
-    assert_eq!(
-        app.message.as_ref().map(|m| &m.notice),
-        Some(&Notice::NotOnThisScreen(Screen::Compare))
-    );
+    assert_eq!(app.notice(), Some(&Notice::NotOnThisScreen(Screen::Compare)));
     assert!(render_to_string(&app, 120, 40).contains(" not while two runs are side by side"));
     assert_eq!(app.on_key(key(' ')), Some(Command::TogglePause));
     app.apply(Update::Notice(Notice::Saved("x".into())), true);

@@ -14,11 +14,13 @@ pub enum Speed {
 }
 
 /// The speed ladder of `+` and `-`.
-pub const SPEEDS: [Speed; 5] = [
+pub const SPEEDS: [Speed; 7] = [
     Speed::PerSecond(1),
     Speed::PerSecond(10),
     Speed::PerSecond(100),
-    Speed::PerSecond(1000),
+    Speed::PerSecond(1_000),
+    Speed::PerSecond(10_000),
+    Speed::PerSecond(100_000),
     Speed::Unthrottled,
 ];
 
@@ -45,6 +47,7 @@ impl Speed {
     /// As the status line shows it.
     pub fn label(self) -> String {
         match self {
+            Speed::PerSecond(n) if n >= 1000 => format!("{}k/s", n / 1000),
             Speed::PerSecond(n) => format!("{n}/s"),
             Speed::Unthrottled => "max".to_string(),
         }
@@ -82,8 +85,10 @@ impl Pacer {
         match speed {
             Speed::Unthrottled => BATCH,
             Speed::PerSecond(rate) => {
+                // At most a second's worth, and never more than a batch
+                // between two looks at the commands.
                 self.budget = (self.budget + elapsed * f64::from(rate)).min(f64::from(rate).max(1.0));
-                let n = self.budget.floor();
+                let n = self.budget.floor().min(f64::from(BATCH));
                 self.budget -= n;
                 n as u32
             }
@@ -135,9 +140,11 @@ mod tests {
     fn the_speed_ladder_stops_at_both_ends() {
         assert_eq!(Speed::PerSecond(1).slower(), Speed::PerSecond(1));
         assert_eq!(Speed::PerSecond(1).faster(), Speed::PerSecond(10));
-        assert_eq!(Speed::PerSecond(1000).faster(), Speed::Unthrottled);
+        assert_eq!(Speed::PerSecond(1000).faster(), Speed::PerSecond(10_000));
+        assert_eq!(Speed::PerSecond(100_000).faster(), Speed::Unthrottled);
         assert_eq!(Speed::Unthrottled.faster(), Speed::Unthrottled);
-        assert_eq!(Speed::Unthrottled.slower(), Speed::PerSecond(1000));
+        assert_eq!(Speed::Unthrottled.slower(), Speed::PerSecond(100_000));
+        assert_eq!(Speed::PerSecond(10_000).label(), "10k/s");
     }
 
     #[test]

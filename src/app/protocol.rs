@@ -29,6 +29,8 @@ pub enum Command {
     Save,
     /// Load the newest snapshot in the directory, or the given file.
     Load(Option<PathBuf>),
+    /// List the snapshot directory, newest first, for the load prompt.
+    ListSnapshots,
     /// Start the run again from its preset and seed.
     Reset,
     /// Switch between ALVIS and the random baseline.
@@ -119,6 +121,9 @@ pub enum Notice {
     },
     /// A snapshot could not be loaded; nothing changed.
     LoadFailed(String),
+    /// The snapshot directory's files, newest first (for the load prompt,
+    /// not the message line).
+    Snapshots(Vec<PathBuf>),
     /// The run started again.
     Reset {
         /// Its preset.
@@ -152,8 +157,8 @@ pub enum Notice {
     ReachRestarted,
     /// A moved arrow has no pose, so errors went back to the arrow.
     ArrowHasNoPose,
-    /// Errors on every joint need a target pose.
-    ErrorsNeedPose,
+    /// No pose puts `a` and `b` on the arrow, so errors stay on it.
+    NoPoseForArrow,
     /// Which outputs now carry errors.
     Errors(Errors),
 }

@@ -3,11 +3,12 @@
 //! drag. Key presses become worker commands here through the key table,
 //! testable without a terminal.
 
-use std::path::PathBuf;
+use std::time::{Duration, Instant};
 
-use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use crossterm::event::{KeyCode, KeyEvent};
 
 use super::bindings::{Action, Lookup, lookup};
+use super::prompt::{Outcome, Prompt};
 use super::protocol::{Command, Notice, SceneKind, Screen, Update};
 use super::view::View;
 
@@ -25,25 +26,71 @@ pub struct App {
     pub side_by_side: bool,
     /// Help overlay open.
     pub help: bool,
-    /// The load prompt's text, while it is open.
-    pub prompt: Option<String>,
-    /// The latest notice.
-    pub message: Option<Message>,
+    /// The help's page: the keys, or what the panes show.
+    pub help_page: usize,
+    /// How far the help is scrolled.
+    pub help_scroll: u16,
+    /// The load prompt, while it is open.
+    pub prompt: Option<Prompt>,
+    /// The latest notice of each run, until it expires.
+    pub messages: Vec<Message>,
     /// The user asked to leave.
     pub quit: bool,
     /// Colours on (off under `NO_COLOR`).
     pub color: bool,
     /// While the mouse drags an end of the target arrow: the tail or not.
     pub dragging: Option<bool>,
+    /// How the time-per-goal pane shows the run.
+    pub chart: ChartView,
 }
 
-/// A notice on the message line, and whose it is.
+/// Which view of the time per goal, on which scale, how large.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct ChartView {
+    /// Recent goals, the whole run, or each key.
+    pub mode: ChartMode,
+    /// A log10 axis.
+    pub log: bool,
+    /// The chart takes the panes' whole area.
+    pub zoom: bool,
+}
+
+/// The views of the time-per-goal pane, in the order `c` cycles them.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ChartMode {
+    /// The last goals: each goal's time and a moving average.
+    #[default]
+    Recent,
+    /// The whole run in bins, as Figure 7.
+    Whole,
+    /// Each key's first and later times, on the keypad.
+    Keys,
+}
+
+impl ChartMode {
+    /// The next view.
+    #[must_use]
+    pub fn next(self) -> Self {
+        match self {
+            ChartMode::Recent => ChartMode::Whole,
+            ChartMode::Whole => ChartMode::Keys,
+            ChartMode::Keys => ChartMode::Recent,
+        }
+    }
+}
+
+/// How long a notice stays on the message line.
+pub const MESSAGE_TIME: Duration = Duration::from_secs(4);
+
+/// A notice on the message line, whose it is, and since when.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Message {
     /// What happened.
     pub notice: Notice,
     /// From the second run side by side.
     pub from_partner: bool,
+    /// When it arrived.
+    pub since: Instant,
 }
 
 /// What the mouse did.
@@ -65,11 +112,14 @@ impl App {
             partner: None,
             side_by_side: false,
             help: false,
+            help_page: 0,
+            help_scroll: 0,
             prompt: None,
-            message: None,
+            messages: Vec::new(),
             quit: false,
             color,
             dragging: None,
+            chart: ChartView::default(),
         }
     }
 
@@ -115,7 +165,12 @@ impl App {
         match update {
             Update::View(view) if from_partner => self.partner = Some(*view),
             Update::View(view) => self.view = Some(*view),
-            Update::Notice(notice) => self.message = Some(Message { notice, from_partner }),
+            Update::Notice(Notice::Snapshots(files)) => {
+                if let Some(prompt) = self.prompt.as_mut() {
+                    prompt.files = files;
+                }
+            }
+            Update::Notice(notice) => self.show(notice, from_partner),
         }
     }
 
@@ -123,6 +178,9 @@ impl App {
     pub fn on_key(&mut self, key: KeyEvent) -> Option<Command> {
         if self.prompt.is_some() {
             return self.on_prompt_key(key);
+        }
+        if self.help && self.on_help_key(key) {
+            return None;
         }
         let screen = self.screen();
         let action = match lookup(&key, screen) {
@@ -138,8 +196,12 @@ impl App {
                 self.help = !self.help;
                 None
             }
-            Action::Quit if self.help && key.code == KeyCode::Esc => {
-                self.help = false;
+            Action::Close => {
+                if self.help {
+                    self.help = false;
+                } else {
+                    self.chart.zoom = false;
+                }
                 None
             }
             Action::Quit => {
@@ -149,10 +211,22 @@ impl App {
             // The overlay covers the screen: other keys wait until it closes.
             _ if self.help => None,
             Action::Load => {
-                self.prompt = Some(String::new());
-                None
+                self.prompt = Some(Prompt::default());
+                Some(Command::ListSnapshots)
             }
             Action::Pose(label) => self.pose(&label.to_string()),
+            Action::Chart => {
+                self.chart.mode = self.chart.mode.next();
+                None
+            }
+            Action::LogScale => {
+                self.chart.log = !self.chart.log;
+                None
+            }
+            Action::Zoom => {
+                self.chart.zoom = !self.chart.zoom;
+                None
+            }
             Action::Worker(command) => Some(command),
         }
     }
@@ -167,44 +241,67 @@ impl App {
         goal.map(|g| Command::PoseGoal(g as u32))
     }
 
+    /// The help's own keys: Tab turns the page, the arrows scroll.
+    fn on_help_key(&mut self, key: KeyEvent) -> bool {
+        match key.code {
+            KeyCode::Tab | KeyCode::BackTab => {
+                self.help_page = 1 - self.help_page.min(1);
+                self.help_scroll = 0;
+            }
+            KeyCode::Down | KeyCode::PageDown => self.help_scroll = self.help_scroll.saturating_add(1),
+            KeyCode::Up | KeyCode::PageUp => self.help_scroll = self.help_scroll.saturating_sub(1),
+            _ => return false,
+        }
+        true
+    }
+
     fn tell(&mut self, notice: Notice) {
-        self.message = Some(Message {
+        self.show(notice, false);
+    }
+
+    /// Show `notice` in place of its run's last one.
+    fn show(&mut self, notice: Notice, from_partner: bool) {
+        self.messages.retain(|m| m.from_partner != from_partner);
+        self.messages.push(Message {
             notice,
-            from_partner: false,
+            from_partner,
+            since: Instant::now(),
         });
+        self.messages.sort_by_key(|m| m.from_partner);
+    }
+
+    /// Forget the notices older than [`MESSAGE_TIME`] at `now`; true when
+    /// one went.
+    pub fn expire(&mut self, now: Instant) -> bool {
+        let before = self.messages.len();
+        self.messages.retain(|m| now.duration_since(m.since) < MESSAGE_TIME);
+        self.messages.len() != before
+    }
+
+    /// The newest notice, if any.
+    pub fn notice(&self) -> Option<&Notice> {
+        self.messages.iter().max_by_key(|m| m.since).map(|m| &m.notice)
     }
 
     fn on_prompt_key(&mut self, key: KeyEvent) -> Option<Command> {
-        let text = self.prompt.as_mut()?;
-        match key.code {
-            KeyCode::Esc => {
+        match self.prompt.as_mut()?.key(key) {
+            Outcome::Open => None,
+            Outcome::Cancelled => {
                 self.prompt = None;
                 None
             }
-            KeyCode::Char('c') if key.modifiers.contains(KeyModifiers::CONTROL) => {
+            Outcome::Load(path) => {
                 self.prompt = None;
-                None
+                Some(Command::Load(path))
             }
-            KeyCode::Enter => {
-                let path = text.trim().to_string();
-                self.prompt = None;
-                Some(Command::Load((!path.is_empty()).then(|| PathBuf::from(path))))
-            }
-            KeyCode::Backspace => {
-                text.pop();
-                None
-            }
-            KeyCode::Char(c) => {
-                text.push(c);
-                None
-            }
-            _ => None,
         }
     }
 }
 
 #[cfg(test)]
 mod tests {
+    use crossterm::event::KeyModifiers;
+
     use super::*;
     use crate::app::view::AlvisView;
     use crate::sim::preset::Preset;
@@ -247,12 +344,12 @@ mod tests {
     #[test]
     fn the_load_prompt_takes_a_path_or_nothing() {
         let mut app = App::new(true);
-        assert_eq!(app.on_key(key(KeyCode::Char('l'))), None);
+        assert_eq!(app.on_key(key(KeyCode::Char('l'))), Some(Command::ListSnapshots));
         for c in "a/b.ronx".chars() {
             app.on_key(key(KeyCode::Char(c)));
         }
         app.on_key(key(KeyCode::Backspace));
-        assert_eq!(app.prompt.as_deref(), Some("a/b.ron"));
+        assert_eq!(app.prompt.as_ref().map(|p| p.text.as_str()), Some("a/b.ron"));
         assert_eq!(
             app.on_key(key(KeyCode::Enter)),
             Some(Command::Load(Some("a/b.ron".into())))
@@ -276,13 +373,12 @@ mod tests {
         app.apply(Update::View(Box::new(theirs.clone())), true);
         assert_eq!(app.partner.as_ref(), Some(&theirs));
         app.apply(Update::Notice(Notice::AtFirstIteration), true);
-        assert_eq!(
-            app.message,
-            Some(Message {
-                notice: Notice::AtFirstIteration,
-                from_partner: true
-            })
-        );
+        app.apply(Update::Notice(Notice::BackTo(3)), false);
+        let shown: Vec<(&Notice, bool)> = app.messages.iter().map(|m| (&m.notice, m.from_partner)).collect();
+        assert_eq!(shown, [(&Notice::BackTo(3), false), (&Notice::AtFirstIteration, true)]);
+        assert!(!app.expire(Instant::now()));
+        assert!(app.expire(Instant::now() + MESSAGE_TIME));
+        assert!(app.messages.is_empty(), "notices expire");
     }
 
     #[test]
@@ -302,10 +398,7 @@ mod tests {
         let mut app = App::new(true);
         app.side_by_side = true;
         assert_eq!(app.on_key(key(KeyCode::Char('p'))), None);
-        assert_eq!(
-            app.message.as_ref().unwrap().notice,
-            Notice::NotOnThisScreen(Screen::Compare)
-        );
+        assert_eq!(app.notice(), Some(&Notice::NotOnThisScreen(Screen::Compare)));
         assert_eq!(app.on_key(key(KeyCode::Char(' '))), Some(Command::TogglePause));
     }
 }

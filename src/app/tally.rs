@@ -1,12 +1,20 @@
-//! Running totals over a run's goal history, kept up to date one goal at a
-//! time so that a frame never rescans a long history.
+//! Running statistics of a run's goal history, kept up to date one goal at
+//! a time so that a frame never rescans a long history: the totals, the
+//! whole run's curve in bins (Figure 7 for one run), and each key's first
+//! and later times.
 
 use crate::sim::run::GoalRecord;
 
-/// Goals achieved and capped, and the iterations they took. Goals the user
-/// interrupted by posing another are counted apart and take no part in the
-/// time per goal.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+/// Goals per bin of the whole-run curve at the start, as in Figure 7's
+/// binning by ten.
+pub const FIRST_BIN: u64 = 10;
+/// Bins the whole-run curve keeps: past this, neighbours merge and the bin
+/// width doubles, so a run of any length takes the same memory.
+pub const MAX_BINS: usize = 512;
+
+/// The statistics of ended goals. Goals the user interrupted by posing
+/// another are counted apart and take no part in the times.
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Tally {
     /// Goals achieved.
     pub achieved: u64,
@@ -16,10 +24,34 @@ pub struct Tally {
     pub interrupted: u64,
     /// Iterations spent on achieved and capped goals.
     pub spent: u64,
+    /// The whole run in bins of `bin_width` goals: (iterations, goals) each.
+    bins: Vec<(u64, u64)>,
+    bin_width: u64,
+    /// Per goal index: the first visit's time, and the later visits' total
+    /// time and count.
+    keys: Vec<KeyTimes>,
+}
+
+/// One key's times per goal.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct KeyTimes {
+    /// Iterations the first visit took.
+    pub first: Option<u64>,
+    /// Iterations of every later visit.
+    pub later_spent: u64,
+    /// Later visits.
+    pub later: u64,
+}
+
+impl KeyTimes {
+    /// Mean iterations of the later visits.
+    pub fn later_mean(&self) -> Option<f64> {
+        (self.later > 0).then(|| self.later_spent as f64 / self.later as f64)
+    }
 }
 
 impl Tally {
-    /// The totals of a whole history.
+    /// The statistics of a whole history.
     pub fn of(history: &[GoalRecord]) -> Self {
         let mut tally = Self::default();
         for record in history {
@@ -40,6 +72,36 @@ impl Tally {
             self.achieved += 1;
         }
         self.spent += record.iterations;
+        self.bin(record.iterations);
+        let g = record.goal as usize;
+        if self.keys.len() <= g {
+            self.keys.resize(g + 1, KeyTimes::default());
+        }
+        let key = &mut self.keys[g];
+        if key.first.is_none() {
+            key.first = Some(record.iterations);
+        } else {
+            key.later_spent += record.iterations;
+            key.later += 1;
+        }
+    }
+
+    fn bin(&mut self, iterations: u64) {
+        if self.bin_width == 0 {
+            self.bin_width = FIRST_BIN;
+        }
+        match self.bins.last_mut() {
+            Some(last) if last.1 < self.bin_width => *last = (last.0 + iterations, last.1 + 1),
+            _ => self.bins.push((iterations, 1)),
+        }
+        if self.bins.len() > MAX_BINS {
+            self.bins = self
+                .bins
+                .chunks(2)
+                .map(|pair| pair.iter().fold((0, 0), |a, b| (a.0 + b.0, a.1 + b.1)))
+                .collect();
+            self.bin_width *= 2;
+        }
     }
 
     /// Mean iterations per ended goal.
@@ -47,24 +109,51 @@ impl Tally {
         let ended = self.achieved + self.capped;
         (ended > 0).then(|| self.spent as f64 / ended as f64)
     }
+
+    /// The whole run's curve: (the last goal of each bin, its mean time).
+    pub fn curve(&self) -> Vec<(u64, f64)> {
+        let mut end = 0;
+        self.bins
+            .iter()
+            .map(|(spent, goals)| {
+                end += goals;
+                (end, *spent as f64 / *goals as f64)
+            })
+            .collect()
+    }
+
+    /// Goals per bin of [`Tally::curve`].
+    pub fn bin_width(&self) -> u64 {
+        self.bin_width.max(FIRST_BIN)
+    }
+
+    /// Each goal's first and later times, by goal index, for `goals` goals.
+    pub fn keys(&self, goals: usize) -> Vec<KeyTimes> {
+        let mut keys = self.keys.clone();
+        keys.resize(goals.max(keys.len()), KeyTimes::default());
+        keys
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    #[test]
-    fn totals_and_mean() {
-        let record = |iterations, capped, interrupted| GoalRecord {
-            goal: 0,
+    fn record(goal: u32, iterations: u64, capped: bool, interrupted: bool) -> GoalRecord {
+        GoalRecord {
+            goal,
             iterations,
             capped,
             interrupted,
-        };
+        }
+    }
+
+    #[test]
+    fn totals_and_mean() {
         let tally = Tally::of(&[
-            record(10, false, false),
-            record(30, true, false),
-            record(99, false, true),
+            record(0, 10, false, false),
+            record(1, 30, true, false),
+            record(2, 99, false, true),
         ]);
         assert_eq!(
             (tally.achieved, tally.capped, tally.interrupted, tally.spent),
@@ -72,5 +161,32 @@ mod tests {
         );
         assert_eq!(tally.mean(), Some(20.0));
         assert_eq!(Tally::default().mean(), None);
+    }
+
+    #[test]
+    fn the_curve_bins_by_ten_then_widens_to_stay_bounded() {
+        let history: Vec<GoalRecord> = (0..25).map(|i| record(0, i, false, false)).collect();
+        let tally = Tally::of(&history);
+        // Goals 1-10 took 0..9 (mean 4.5), 11-20 took 10..19, 21-25 took 20..24.
+        assert_eq!(tally.curve(), vec![(10, 4.5), (20, 14.5), (25, 22.0)]);
+        let long: Vec<GoalRecord> = (0..20_000).map(|_| record(0, 7, false, false)).collect();
+        let tally = Tally::of(&long);
+        assert!(tally.curve().len() <= MAX_BINS);
+        assert_eq!(tally.curve().last(), Some(&(20_000, 7.0)));
+        assert_eq!(tally.bin_width(), 40);
+    }
+
+    #[test]
+    fn each_key_keeps_its_first_and_later_times() {
+        let tally = Tally::of(&[
+            record(4, 900, false, false),
+            record(4, 100, false, false),
+            record(4, 50, false, false),
+        ]);
+        let keys = tally.keys(12);
+        assert_eq!(keys.len(), 12);
+        assert_eq!(keys[4].first, Some(900));
+        assert_eq!(keys[4].later_mean(), Some(75.0));
+        assert_eq!(keys[0], KeyTimes::default());
     }
 }

@@ -4,14 +4,15 @@
 
 use super::pace::Speed;
 use super::protocol::{Mode, SceneKind};
-use super::tally::Tally;
+use super::tally::{KeyTimes, Tally};
 use crate::sim::alvis::Variant;
+use crate::sim::forces::Forces;
 use crate::sim::goals::Keypad;
 use crate::sim::policy::Policy;
 use crate::sim::preset::Preset;
 use crate::sim::reaching::Errors;
 use crate::sim::robot::{Config, Robot};
-use crate::sim::run::{GoalRecord, Run};
+use crate::sim::run::{GoalRecord, Run, body};
 use crate::sim::units::SphericalUnit;
 
 /// How many recent goal times the time-per-goal pane keeps.
@@ -154,12 +155,20 @@ pub struct AlvisView {
     pub random_baseline: f64,
     /// How many iterations `←` can still go back.
     pub back_available: u64,
+    /// What moves the arm next (none under the random policy).
+    pub forces: Option<Forces>,
+    /// The whole run's time per goal: (last goal of a bin, its mean).
+    pub curve: Vec<(u64, f64)>,
+    /// Goals per bin of `curve`.
+    pub bin_width: u64,
+    /// Each goal's first and later times.
+    pub keys: Vec<KeyTimes>,
 }
 
 impl AlvisView {
     /// The view of `run`, with its tip trail, its goal totals and how far
     /// back stepping can go.
-    pub fn of(run: &Run, trail: Vec<(f64, f64)>, tally: Tally, back_available: u64) -> Self {
+    pub fn of(run: &Run, trail: Vec<(f64, f64)>, tally: &Tally, back_available: u64) -> Self {
         let t = run.goal as usize;
         let x = &run.arm.x;
         Self {
@@ -179,12 +188,17 @@ impl AlvisView {
             recent_times: recent_times(&run.history),
             random_baseline: run.preset.random_baseline,
             back_available,
+            curve: tally.curve(),
+            bin_width: tally.bin_width(),
+            keys: tally.keys(run.preset.goals.len()),
+            forces: (run.policy == Policy::Alvis)
+                .then(|| Forces::of(&run.alvis, &run.preset.alvis, &body(&run.preset, &run.net), &run.arm, t)),
         }
     }
 
     /// A paused run outside the explorer, with the given tip trail.
     pub fn still(run: &Run, trail: Vec<(f64, f64)>) -> View {
-        let alvis = Self::of(run, trail, Tally::of(&run.history), 0);
+        let alvis = Self::of(run, trail, &Tally::of(&run.history), 0);
         View::still(&run.preset, SceneView::Alvis(Box::new(alvis)))
     }
 }

@@ -154,7 +154,13 @@ impl Worker {
                 dirty = true;
             }
             if self.mode != Mode::Paused {
-                let n = self.pacer.due(self.speed);
+                // Running to a goal goes as fast as it can, whatever the speed.
+                let speed = if self.mode == Mode::ToGoal {
+                    Speed::Unthrottled
+                } else {
+                    self.speed
+                };
+                let n = self.pacer.due(speed);
                 let done = self.advance(n);
                 self.rate.add(u64::from(done));
                 dirty |= done > 0;
@@ -236,6 +242,27 @@ mod tests {
             w.advance(64);
         }
         assert!(w.view().reach().unwrap().converged, "errors on every joint reach it");
+    }
+
+    #[test]
+    fn errors_on_every_joint_work_on_an_arrow_and_restart_from_the_start() {
+        let mut w = worker("paper");
+        w.handle(Command::ToggleMode);
+        assert_eq!(w.handle(Command::ToggleErrors), Some(Notice::Errors(Errors::AllJoints)));
+        assert!(
+            w.view().reach().unwrap().pose.is_some(),
+            "the arrow's pose is the target"
+        );
+        let mut figure3 = worker("figure3");
+        figure3.handle(Command::Step);
+        figure3.handle(Command::ToggleErrors);
+        assert_eq!(figure3.view().reach().unwrap().iterations, 0, "from the preset's start");
+        figure3.mode = Mode::ToGoal;
+        while figure3.mode == Mode::ToGoal {
+            figure3.advance(64);
+        }
+        // The README's figure: errors on every joint reach figure3's target in 552.
+        assert_eq!(figure3.view().reach().unwrap().iterations, 552);
     }
 
     #[test]

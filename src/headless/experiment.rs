@@ -7,7 +7,8 @@ use std::path::Path;
 use super::{bar, plan, run_with_bar};
 use crate::cli::HeadlessArgs;
 use crate::error::Result;
-use crate::report::{compare as comparison, csv, summary::Summary, svg};
+use crate::report::summary::{Summary, counted};
+use crate::report::{compare as comparison, csv, svg};
 use crate::setup::Setup;
 use crate::sim::atomic;
 use crate::sim::experiment::Outcome;
@@ -100,17 +101,34 @@ pub(crate) fn compare(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
         atomic::write(path, svg::figure7(&title, plan.goals, &series, &[]).as_bytes())?;
     }
     if args.json {
-        let summaries: Vec<&Summary> = rows.iter().map(|r| &r.summary).collect();
+        let summaries: Vec<Named<'_>> = rows
+            .iter()
+            .map(|r| Named {
+                run: r.name,
+                summary: &r.summary,
+            })
+            .collect();
         println!(
             "{}",
             serde_json::to_string_pretty(&summaries).expect("summaries always serialise")
         );
     } else {
         println!(
-            "{} repetitions x {} goals, seed {}, preset '{}'\n",
-            plan.reps, plan.goals, plan.seed, setup.preset.name
+            "{} x {}, seed {}, preset '{}'\n",
+            counted(u64::from(plan.reps), "repetition"),
+            counted(u64::from(plan.goals), "goal"),
+            plan.seed,
+            setup.preset.name
         );
         print!("{table}");
     }
     Ok(())
+}
+
+/// A contender's summary in `--compare --json`, under its name.
+#[derive(serde::Serialize)]
+struct Named<'a> {
+    run: &'a str,
+    #[serde(flatten)]
+    summary: &'a Summary,
 }

@@ -5,6 +5,7 @@ use crate::app::{AlvisView, App, ReachScene, Trail};
 use crate::cli::{HeadlessArgs, SnapshotArgs};
 use crate::error::Result;
 use crate::setup::Setup;
+use crate::sim::choice::Choice;
 use crate::sim::reaching;
 use crate::sim::run::Run;
 use crate::sim::snapshot;
@@ -91,9 +92,9 @@ pub(crate) fn reach(setup: &Setup, args: &HeadlessArgs) {
     } else {
         let o = &summary.outcome;
         println!(
-            "reach on preset '{}' with errors on {:?}: {} after {} iterations; head error {:.4}, tail error {:.4}, worst {:.4} (tolerance {})",
+            "reach on preset '{}' with errors on {}: {} after {} iterations; head error {:.4}, tail error {:.4}, worst {:.4} (tolerance {})",
             summary.preset,
-            reacher.settings.errors,
+            Choice::name(reacher.settings.errors),
             if o.converged {
                 "close enough"
             } else {

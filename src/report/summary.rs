@@ -126,21 +126,34 @@ impl Summary {
             (
                 "total iterations".to_string(),
                 format!(
-                    "{} in {:.2} s on {} threads ({:.2} M iterations/s)",
+                    "{} in {:.2} s on {} ({:.2} M iterations/s)",
                     self.total_iterations,
                     self.wall_seconds,
-                    self.threads,
+                    counted(u64::from(self.threads), "thread"),
                     self.iterations_per_second / 1e6
                 ),
             ),
         ];
         let mut text = format!(
-            "{} on preset '{}'{variant}: {} repetitions x {} goals, seed {}\n",
-            self.policy, self.preset, self.reps, self.goals, self.seed
+            "{} on preset '{}'{variant}: {} x {}, seed {}\n",
+            self.policy,
+            self.preset,
+            counted(u64::from(self.reps), "repetition"),
+            counted(u64::from(self.goals), "goal"),
+            self.seed
         );
         for (label, value) in rows {
             let _ = writeln!(text, "  {label:<30} {value}");
         }
         text
+    }
+}
+
+/// `1 repetition`, `75 repetitions`.
+pub fn counted(n: u64, thing: &str) -> String {
+    if n == 1 {
+        format!("1 {thing}")
+    } else {
+        format!("{n} {thing}s")
     }
 }

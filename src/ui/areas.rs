@@ -46,6 +46,8 @@ pub struct AlvisAreas {
     pub do_be: Rect,
     /// The don't-be subnetwork.
     pub dont_be: Rect,
+    /// Why the arm moves, joint by joint.
+    pub why: Rect,
     /// Time per goal.
     pub chart: Rect,
 }
@@ -89,18 +91,33 @@ impl Areas {
         }
     }
 
-    /// The ALVIS panes.
-    pub fn alvis(&self) -> AlvisAreas {
-        let [top, chart] = with_chart(self.panes, 8, ChartShare::QUARTER);
+    /// The ALVIS panes; `zoom` gives the chart the whole of them.
+    pub fn alvis(&self, zoom: bool) -> AlvisAreas {
+        if zoom {
+            let none = Rect::new(self.panes.x, self.panes.y, 0, 0);
+            return AlvisAreas {
+                arm: none,
+                do_be: none,
+                dont_be: none,
+                why: none,
+                chart: self.panes,
+            };
+        }
+        let [top, bottom] = with_chart(self.panes, 6, ChartShare::WHY);
         let [arm, do_be, dont_be] = top.layout(&Layout::horizontal([
             Constraint::Percentage(44),
             Constraint::Percentage(28),
             Constraint::Percentage(28),
         ]));
+        let [why, chart] = bottom.layout(&Layout::horizontal([
+            Constraint::Percentage(44),
+            Constraint::Percentage(56),
+        ]));
         AlvisAreas {
             arm,
             do_be,
             dont_be,
+            why,
             chart,
         }
     }
@@ -129,7 +146,7 @@ impl Areas {
     /// there is none to point into).
     pub fn arm(&self, screen: Screen) -> Option<Rect> {
         match screen {
-            Screen::Alvis => Some(self.alvis().arm),
+            Screen::Alvis => Some(self.alvis(false).arm),
             Screen::Reach => Some(self.reach().arm),
             Screen::Compare => None,
         }
@@ -140,18 +157,33 @@ impl Areas {
 #[derive(Clone, Copy)]
 struct ChartShare {
     divisor: u16,
+    min: u16,
     max: u16,
 }
 
 impl ChartShare {
-    const QUARTER: Self = Self { divisor: 4, max: 12 };
-    const THIRD: Self = Self { divisor: 3, max: 14 };
+    const QUARTER: Self = Self {
+        divisor: 4,
+        min: 5,
+        max: 12,
+    };
+    const THIRD: Self = Self {
+        divisor: 3,
+        min: 5,
+        max: 14,
+    };
+    /// Room for the five joints of the why panel beside the chart.
+    const WHY: Self = Self {
+        divisor: 3,
+        min: 8,
+        max: 14,
+    };
 }
 
-/// The chart rule: a share of the height, at least five rows and at most the
-/// share's maximum, under panes of at least `min_top` rows.
+/// The chart rule: a share of the height, within the share's bounds, under
+/// panes of at least `min_top` rows.
 fn with_chart(area: Rect, min_top: u16, share: ChartShare) -> [Rect; 2] {
-    let height = (area.height / share.divisor).clamp(5, share.max);
+    let height = (area.height / share.divisor).clamp(share.min, share.max);
     area.layout(&Layout::vertical([
         Constraint::Min(min_top),
         Constraint::Length(height),

@@ -15,19 +15,17 @@ use crate::app::{AlvisView, View};
 pub fn render(frame: &mut Frame<'_>, area: Rect, (view, alvis): (&View, &AlvisView), theme: Theme) {
     let unit = &alvis.do_be;
     let title = format!(" Do-be · \"touch {}\" ", view.label(alvis.goal));
-    let text_area = unit_pane::render(frame, area, (title, 2), (view, alvis.goal), theme, |ctx| {
+    // Negative reinforcement wears s⁺ down during a search, so zero strength
+    // does not mean nothing was recorded: the ghost arm shows what was.
+    let note = if unit.strength > 0.0 { " pulls " } else { " no pull " };
+    let text_area = unit_pane::render(frame, area, ((title, note), 3), (view, alvis.goal), theme, |ctx| {
         shapes::arm(ctx, &unit.ghost, theme.do_be());
         shapes::joints(ctx, &unit.ghost, theme.do_be());
     });
-    // Negative reinforcement wears s⁺ down during a search, so zero strength
-    // does not mean nothing was recorded: the ghost arm shows what was.
-    let note = if unit.strength > 0.0 { "pulling" } else { "no pull" };
     let text = vec![
-        Line::styled(
-            format!("s⁺ {:.3}  r⁺ {:.3}", unit.strength, unit.radius),
-            theme.strong(),
-        ),
-        Line::styled(format!("d⁺ {:.3}  {note}", unit.activation), theme.dim()),
+        Line::styled(format!("strength s⁺ {:.3}", unit.strength), theme.strong()),
+        Line::raw(format!("radius r⁺ {:.3}", unit.radius)),
+        Line::styled(format!("activation d⁺ {:.3}", unit.activation), theme.dim()),
     ];
     frame.render_widget(Paragraph::new(text), text_area);
 }

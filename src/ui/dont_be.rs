@@ -15,10 +15,20 @@ use crate::sim::robot::Robot;
 
 /// Draw the don't-be pane.
 pub fn render(frame: &mut Frame<'_>, area: Rect, (view, alvis): (&View, &AlvisView), theme: Theme) {
-    // Keep at least two canvas rows per list row.
-    let rows = (alvis.dont_bes.len() as u16).min(area.height.saturating_sub(5) / 2);
-    let title = format!(" Don't-be · winner {} ", alvis.winner + 1);
-    let list_area = unit_pane::render(frame, area, (title, rows), (view, alvis.goal), theme, |ctx| {
+    // A header and one row per unit, keeping at least two canvas rows per
+    // text row.
+    let rows = (alvis.dont_bes.len() as u16 + 1).min(area.height.saturating_sub(5) / 2);
+    let title = if alvis.forces.is_some() {
+        format!(" Don't-be · winner [{}] ", alvis.winner + 1)
+    } else {
+        " Don't-be · not acting (random) ".to_string()
+    };
+    let note = if alvis.forces.is_some() {
+        " ► winner, pushes "
+    } else {
+        ""
+    };
+    let list_area = unit_pane::render(frame, area, ((title, note), rows), (view, alvis.goal), theme, |ctx| {
         for (i, unit) in alvis.dont_bes.iter().enumerate().filter(|(i, _)| *i != alvis.winner) {
             shapes::arm(ctx, &unit.ghost, theme.dont_be());
             label(ctx, &unit.ghost, format!("{}", i + 1), Style::new().fg(theme.dont_be()));
@@ -33,27 +43,43 @@ pub fn render(frame: &mut Frame<'_>, area: Rect, (view, alvis): (&View, &AlvisVi
             label(ctx, &w.ghost, format!("[{}]", alvis.winner + 1), bold);
         }
     });
-    let lines: Vec<Line<'_>> = alvis
-        .dont_bes
-        .iter()
-        .enumerate()
-        .take(rows as usize)
-        .map(|(i, u)| {
-            let win = i == alvis.winner;
-            let mark = if win { "►" } else { " " };
-            let style = if win { theme.strong() } else { theme.dim() };
-            Line::from(vec![Span::styled(
-                format!(
-                    "{mark}{} s⁻ {:.3} r⁻ {:.2} d {:.2}",
-                    i + 1,
-                    u.strength,
-                    u.radius,
-                    u.activation
-                ),
-                style,
-            )])
-        })
-        .collect();
+    let wide = area.width >= 32;
+    let header = if wide {
+        " #  strength radius activation"
+    } else {
+        "   str. rad. act."
+    };
+    let mut lines = vec![Line::styled(header, theme.dim())];
+    lines.extend(
+        alvis
+            .dont_bes
+            .iter()
+            .enumerate()
+            .take(rows.saturating_sub(1) as usize)
+            .map(|(i, u)| {
+                let win = i == alvis.winner;
+                let mark = if win { "►" } else { " " };
+                let style = if win { theme.strong() } else { theme.dim() };
+                let text = if wide {
+                    format!(
+                        "{mark}{}   {:.3}   {:.2}   {:.3}",
+                        i + 1,
+                        u.strength,
+                        u.radius,
+                        u.activation
+                    )
+                } else {
+                    format!(
+                        "{mark}{} {:4.2} {:4.2} {:4.2}",
+                        i + 1,
+                        u.strength,
+                        u.radius,
+                        u.activation
+                    )
+                };
+                Line::styled(text, style)
+            }),
+    );
     frame.render_widget(Paragraph::new(lines), list_area);
 }
 

@@ -9,6 +9,7 @@ mod dont_be;
 mod help;
 mod hit;
 mod notice;
+mod prompt;
 mod reach;
 mod screen;
 mod shapes;
@@ -18,6 +19,7 @@ mod theme;
 mod time_per_goal;
 mod too_small;
 mod unit_pane;
+mod why;
 
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;

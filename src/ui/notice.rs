@@ -15,6 +15,7 @@ pub fn text(notice: &Notice) -> String {
             format!("loaded {}{note}", path.display())
         }
         Notice::LoadFailed(reason) => format!("load failed: {reason}"),
+        Notice::Snapshots(files) => format!("{} snapshots", files.len()),
         Notice::Reset { preset, seed } => format!("reset: preset '{preset}', seed {seed}"),
         Notice::Policy(policy) => format!("policy: {policy}"),
         Notice::Posed(label) => {
@@ -35,7 +36,7 @@ pub fn text(notice: &Notice) -> String {
         Notice::NotOnThisScreen(Screen::Alvis) => "that key is for reaching (m switches)".into(),
         Notice::ReachRestarted => "reach restarted: the preset's start and target".into(),
         Notice::ArrowHasNoPose => "a moved arrow has no pose: errors on the arrow only".into(),
-        Notice::ErrorsNeedPose => "errors on every joint need a target pose: r restores the preset's".into(),
+        Notice::NoPoseForArrow => "no pose of the arm puts a and b on this arrow: errors stay on the arrow".into(),
         Notice::Errors(Errors::Arrow) => "errors: the arrow (a and b)".into(),
         Notice::Errors(Errors::AllJoints) => "errors: every joint of the pose".into(),
     }

@@ -7,7 +7,7 @@ use ratatui::layout::Rect;
 use ratatui::style::Style;
 use ratatui::symbols::Marker;
 use ratatui::text::Line;
-use ratatui::widgets::canvas::{Canvas, Context, Line as Segment};
+use ratatui::widgets::canvas::Canvas;
 use ratatui::widgets::{Axis, Block, Chart, Dataset, GraphType, Paragraph, Wrap};
 
 use super::areas::ReachAreas;
@@ -21,26 +21,6 @@ pub fn render(frame: &mut Frame<'_>, areas: ReachAreas, view: &View, reach: &Rea
     arm(frame, areas.arm, view, reach, theme);
     info(frame, areas.info, reach, theme);
     errors(frame, areas.chart, reach, theme);
-}
-
-fn arrow(ctx: &mut Context<'_>, tail: (f64, f64), head: (f64, f64), color: ratatui::style::Color) {
-    let all = [tail.0, tail.1, head.0, head.1];
-    if all.iter().any(|v| !v.is_finite()) {
-        return;
-    }
-    ctx.draw(&Segment::new(tail.0, tail.1, head.0, head.1, color));
-    let (dx, dy) = (head.0 - tail.0, head.1 - tail.1);
-    let len = dx.hypot(dy).max(1e-9);
-    let (ux, uy) = (dx / len * 0.03, dy / len * 0.03);
-    for (sx, sy) in [(-uy, ux), (uy, -ux)] {
-        ctx.draw(&Segment::new(
-            head.0,
-            head.1,
-            head.0 - ux + sx * 0.6,
-            head.1 - uy + sy * 0.6,
-            color,
-        ));
-    }
 }
 
 fn arm(frame: &mut Frame<'_>, area: Rect, view: &View, reach: &ReachView, theme: Theme) {
@@ -69,7 +49,7 @@ fn arm(frame: &mut Frame<'_>, area: Rect, view: &View, reach: &ReachView, theme:
                 shapes::arm(ctx, ghost, theme.trail(1));
             }
             ctx.layer();
-            arrow(ctx, reach.tail, reach.head, theme.goal());
+            shapes::arrow(ctx, (reach.tail, reach.head), 0.03, theme.goal(), false);
             ctx.layer();
             shapes::arm(ctx, &reach.arm, theme.arm());
             shapes::joints(ctx, &reach.arm, theme.arm());

@@ -8,8 +8,8 @@ use ratatui::widgets::Paragraph;
 
 use super::areas::{Areas, MIN_SIZE};
 use super::theme::Theme;
-use super::{arm, do_be, dont_be, help, reach, side_by_side, status, time_per_goal, too_small};
-use crate::app::{AlvisView, App, SceneView, View};
+use super::{arm, do_be, dont_be, help, prompt, reach, side_by_side, status, time_per_goal, too_small, why};
+use crate::app::{AlvisView, App, ChartView, SceneView, View};
 
 /// Draw the whole screen for `app`.
 pub fn render(frame: &mut Frame<'_>, app: &App) {
@@ -27,23 +27,41 @@ pub fn render(frame: &mut Frame<'_>, app: &App) {
     match (&view.scene, app.partner.as_ref()) {
         (SceneView::Alvis(alvis), Some(partner)) => {
             if let Some(other) = partner.alvis() {
-                side_by_side::render(frame, areas.compare(), [(view, alvis), (partner, other)], theme);
+                side_by_side::render(
+                    frame,
+                    areas.compare(),
+                    [(view, alvis), (partner, other)],
+                    app.chart,
+                    theme,
+                );
             }
         }
-        (SceneView::Alvis(alvis), None) => alvis_panes(frame, &areas, view, alvis, theme),
+        (SceneView::Alvis(alvis), None) => alvis_panes(frame, &areas, (view, alvis), app.chart, theme),
         (SceneView::Reach(reach_view), _) => reach::render(frame, areas.reach(), view, reach_view, theme),
     }
     status::render(frame, &areas, app, view, theme);
+    if let Some(p) = &app.prompt {
+        prompt::render(frame, areas.panes, p, theme);
+    }
     if app.help {
-        help::render(frame, area, theme, app.screen());
+        help::render(frame, area, app, theme);
     }
 }
 
 /// The ALVIS screen: arm, do-be map, don't-be subnetwork, time per goal.
-fn alvis_panes(frame: &mut Frame<'_>, areas: &Areas, view: &View, alvis: &AlvisView, theme: Theme) {
-    let panes = areas.alvis();
-    arm::render(frame, panes.arm, (view, alvis), theme, None);
-    do_be::render(frame, panes.do_be, (view, alvis), theme);
-    dont_be::render(frame, panes.dont_be, (view, alvis), theme);
-    time_per_goal::render(frame, panes.chart, alvis, theme);
+fn alvis_panes(
+    frame: &mut Frame<'_>,
+    areas: &Areas,
+    (view, alvis): (&View, &AlvisView),
+    chart: ChartView,
+    theme: Theme,
+) {
+    let panes = areas.alvis(chart.zoom);
+    if !chart.zoom {
+        arm::render(frame, panes.arm, (view, alvis), theme, None);
+        do_be::render(frame, panes.do_be, (view, alvis), theme);
+        dont_be::render(frame, panes.dont_be, (view, alvis), theme);
+        why::render(frame, panes.why, alvis, theme);
+    }
+    time_per_goal::render(frame, panes.chart, (&view.goals, &[alvis]), chart, theme);
 }

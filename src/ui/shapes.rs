@@ -3,36 +3,57 @@
 //! handed to the canvas (a NaN line end can hang its line drawing).
 
 use ratatui::layout::Rect;
-use ratatui::style::Color;
+use ratatui::style::{Color, Modifier, Style};
 use ratatui::widgets::canvas::{Context, Line, Points, Rectangle};
 
 use crate::sim::goals::Region;
-use crate::sim::robot::{Config, POINTS, Robot};
+use crate::sim::robot::{Config, Kind, POINTS, Robot};
 
-/// x and y bounds that show a square of half-side `half` around `center`
-/// inside `area` (borders included) without stretching it: braille dots are
-/// square when a cell is twice as tall as it is wide.
-pub fn bounds(center: (f64, f64), half: f64, area: Rect) -> ([f64; 2], [f64; 2]) {
+/// x and y bounds that show the box `x` × `y` inside `area` (borders
+/// included) without stretching it: braille dots are square when a cell is
+/// twice as tall as it is wide, so the shorter side is widened about its
+/// centre.
+pub fn fit(x: [f64; 2], y: [f64; 2], area: Rect) -> ([f64; 2], [f64; 2]) {
     let w = f64::from(area.width.saturating_sub(2).max(1));
     let h = f64::from(area.height.saturating_sub(2).max(1));
     let aspect = w / (2.0 * h);
-    let (hx, hy) = if aspect >= 1.0 {
-        (half * aspect, half)
+    let (hx, hy) = ((x[1] - x[0]) / 2.0, (y[1] - y[0]) / 2.0);
+    let (hx, hy) = if hx >= hy * aspect {
+        (hx, hx / aspect)
     } else {
-        (half, half / aspect)
+        (hy * aspect, hy)
     };
-    ([center.0 - hx, center.0 + hx], [center.1 - hy, center.1 + hy])
+    let (cx, cy) = (f64::midpoint(x[0], x[1]), f64::midpoint(y[0], y[1]));
+    ([cx - hx, cx + hx], [cy - hy, cy + hy])
 }
 
-/// The part of the plane every pane shows: centred between the anchor and
-/// the keypad, wide enough for most of the trunk's reach (a fully stretched
-/// trunk leaves the picture rather than shrinking the keys to a few dots).
+/// The part of the plane every pane shows: all the arm can reach, and the
+/// keypad, so that the whole arm is always in view. The trunk's first limb
+/// leaves its anchor upwards (its angle against the base line is within the
+/// joint limits), which bounds how low the rest can hang; the pincer's
+/// hands reach round their palm in every direction.
 pub fn workspace(trunk: &Robot, goals: &crate::sim::goals::Keypad, area: Rect) -> ([f64; 2], [f64; 2]) {
-    let center = (
-        f64::midpoint(trunk.anchor.0, goals.center.0),
-        f64::midpoint(trunk.anchor.1, goals.center.1),
-    );
-    bounds(center, trunk.total_length() * 0.8, area)
+    let reach = trunk.total_length();
+    let (ax, ay) = trunk.anchor;
+    let low = match trunk.kind {
+        Kind::Trunk => {
+            let first = trunk.segment_lengths[0];
+            ay + first * trunk.min_angle().sin().min(trunk.max_angle().sin()) - (reach - first)
+        }
+        Kind::Pincer => ay - reach,
+    };
+    let pad = goals.regions().fold((f64::MAX, f64::MIN, f64::MAX, f64::MIN), |b, r| {
+        (
+            b.0.min(r.center.0 - r.half),
+            b.1.max(r.center.0 + r.half),
+            b.2.min(r.center.1 - r.half),
+            b.3.max(r.center.1 + r.half),
+        )
+    });
+    let margin = 0.03 * reach;
+    let x = [(ax - reach).min(pad.0) - margin, (ax + reach).max(pad.1) + margin];
+    let y = [low.min(pad.2) - margin, (ay + reach).max(pad.3) + margin];
+    fit(x, y, area)
 }
 
 fn finite(p: (f64, f64)) -> bool {
@@ -46,6 +67,37 @@ pub fn arm(ctx: &mut Context<'_>, x: &Config, color: Color) {
         if finite(a) && finite(b) {
             ctx.draw(&Line::new(a.0, a.1, b.0, b.1, color));
         }
+    }
+}
+
+/// An arrow from `tail` to `head` with a head `size` long: solid, or dotted
+/// so that it differs without colour.
+pub fn arrow(ctx: &mut Context<'_>, (tail, head): ((f64, f64), (f64, f64)), size: f64, color: Color, dotted: bool) {
+    if !(finite(tail) && finite(head)) {
+        return;
+    }
+    let (dx, dy) = (head.0 - tail.0, head.1 - tail.1);
+    let len = dx.hypot(dy);
+    if len <= f64::EPSILON {
+        return;
+    }
+    if dotted {
+        let dots = ((len / size) * 3.0).ceil().clamp(2.0, 60.0) as usize;
+        let pts: Vec<(f64, f64)> = (0..=dots)
+            .filter(|i| i % 2 == 0)
+            .map(|i| {
+                let f = i as f64 / dots as f64;
+                (tail.0 + f * dx, tail.1 + f * dy)
+            })
+            .collect();
+        ctx.draw(&Points::new(&pts, color));
+    } else {
+        ctx.draw(&Line::new(tail.0, tail.1, head.0, head.1, color));
+    }
+    let (ux, uy) = (dx / len * size, dy / len * size);
+    for (sx, sy) in [(-uy, ux), (uy, -ux)] {
+        let end = (head.0 - ux + sx * 0.6, head.1 - uy + sy * 0.6);
+        ctx.draw(&Line::new(head.0, head.1, end.0, end.1, color));
     }
 }
 
@@ -66,32 +118,49 @@ pub fn key(ctx: &mut Context<'_>, region: &Region, color: Color) {
     ));
 }
 
-/// Every key of the pad, the current goal's (both of them, for two hands) in
-/// the second colour; with `labels`,
-/// each key's label at its centre.
-pub fn keypad(
-    ctx: &mut Context<'_>,
-    goals: &crate::sim::goals::Keypad,
-    current: usize,
-    colors: (Color, Color),
-    labels: bool,
-) {
+/// How a keypad is drawn.
+#[derive(Clone, Copy)]
+pub struct PadStyle {
+    /// Other keys' colour, the current goal's colour.
+    pub colors: (Color, Color),
+    /// Each key's label at its centre.
+    pub labels: bool,
+    /// Outlines for every key; when keys are too small for both, labels win
+    /// and only the current goal keeps its outline.
+    pub outlines: bool,
+}
+
+/// Every key of the pad, the current goal's (both of them, for two hands)
+/// in the second colour with a doubled outline; with labels, the current
+/// goal's in reverse video, so that it stands out without colour too.
+pub fn keypad(ctx: &mut Context<'_>, goals: &crate::sim::goals::Keypad, current: usize, style: PadStyle) {
+    let PadStyle {
+        colors,
+        labels,
+        outlines,
+    } = style;
     let wanted: Vec<usize> = goals.keys(current).collect();
     for (g, region) in goals.regions().enumerate() {
-        if !wanted.contains(&g) {
+        if outlines && !wanted.contains(&g) {
             key(ctx, &region, colors.0);
         }
     }
     ctx.layer();
     for &g in &wanted {
-        key(ctx, &goals.region(g), colors.1);
+        let region = goals.region(g);
+        key(ctx, &region, colors.1);
+        let inner = crate::sim::goals::Region {
+            half: region.half * 0.8,
+            ..region
+        };
+        key(ctx, &inner, colors.1);
     }
     if labels {
         for (g, region) in goals.regions().enumerate() {
             let style = if wanted.contains(&g) {
-                ratatui::style::Style::new().fg(colors.1)
+                Style::new().fg(colors.1).add_modifier(Modifier::REVERSED)
             } else {
-                ratatui::style::Style::new().fg(colors.0)
+                Style::new().fg(colors.0)
             };
             ctx.print(
                 region.center.0,
@@ -109,12 +178,30 @@ mod tests {
     #[test]
     fn bounds_keep_dots_square() {
         // 42 x 12 cells inside borders: 40 x 10, so 80 x 40 dots.
-        let (x, y) = bounds((0.0, 0.0), 1.0, Rect::new(0, 0, 42, 12));
+        let (x, y) = fit([-1.0, 1.0], [-1.0, 1.0], Rect::new(0, 0, 42, 12));
         assert_eq!(y, [-1.0, 1.0]);
         assert!(((x[1] - x[0]) / (y[1] - y[0]) - 2.0).abs() < 1e-12);
         // A tall pane widens y instead.
-        let (x, y) = bounds((1.0, 0.0), 1.0, Rect::new(0, 0, 12, 42));
+        let (x, y) = fit([0.0, 2.0], [-1.0, 1.0], Rect::new(0, 0, 12, 42));
         assert_eq!(x, [0.0, 2.0]);
         assert!(y[1] - y[0] > 2.0);
+    }
+
+    #[test]
+    fn the_whole_reach_is_in_view() {
+        let (preset, _) = crate::sim::preset::Preset::load("paper").unwrap();
+        let (x, y) = workspace(&preset.robot, &preset.goals, Rect::new(0, 0, 40, 20));
+        let mut rng = crate::sim::rng::SimRng::seed_from(5);
+        for _ in 0..5000 {
+            let theta = crate::sim::fk_train::random_angles(&preset.robot, &mut rng);
+            let arm = preset.robot.forward(&theta);
+            for i in 0..POINTS {
+                let (px, py) = Robot::point(&arm, i);
+                assert!(
+                    x[0] <= px && px <= x[1] && y[0] <= py && py <= y[1],
+                    "({px}, {py}) off the pane"
+                );
+            }
+        }
     }
 }

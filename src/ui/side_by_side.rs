@@ -6,13 +6,20 @@ use ratatui::Frame;
 use super::areas::CompareAreas;
 use super::theme::Theme;
 use super::{arm, time_per_goal};
-use crate::app::{AlvisView, View};
+use crate::app::{AlvisView, ChartView, View};
 
 /// Draw the two runs into their areas.
-pub fn render(frame: &mut Frame<'_>, areas: CompareAreas, runs: [(&View, &AlvisView); 2], theme: Theme) {
+pub fn render(
+    frame: &mut Frame<'_>,
+    areas: CompareAreas,
+    runs: [(&View, &AlvisView); 2],
+    chart: ChartView,
+    theme: Theme,
+) {
     for (run, pane) in runs.iter().zip([areas.left, areas.right]) {
         let who = run.1.policy.name().to_uppercase();
         arm::render(frame, pane, *run, theme, Some(&who));
     }
-    time_per_goal::render_runs(frame, areas.chart, &[runs[0].1, runs[1].1], theme);
+    let goals = &runs[0].0.goals;
+    time_per_goal::render(frame, areas.chart, (goals, &[runs[0].1, runs[1].1]), chart, theme);
 }

@@ -1,13 +1,14 @@
 //! The status line, the message line (or the load prompt) and the key footer.
 
 use ratatui::Frame;
+use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
 use super::areas::Areas;
 use super::notice;
 use super::theme::Theme;
-use crate::app::{AlvisView, App, Message, Mode, ReachView, SceneView, Tone, View, bindings};
+use crate::app::{AlvisView, App, Mode, ReachView, SceneView, Tone, View, bindings};
 use crate::sim::reaching::Errors;
 
 /// The status line of the ALVIS run, in a shorter form on narrow screens.
@@ -122,21 +123,27 @@ fn idle_line(view: &View, theme: Theme) -> Line<'static> {
     Line::styled(text, theme.dim())
 }
 
-/// A notice, in its tone; the second run's named as such.
-fn message_line(app: &App, message: &Message, theme: Theme) -> Line<'static> {
-    let mut text = notice::text(&message.notice);
-    if message.from_partner {
-        let who = app
-            .partner
-            .as_ref()
-            .and_then(View::alvis)
-            .map_or("second run", |p| p.policy.name());
-        text = format!("{who}: {text}");
+/// Each run's notice, in its tone; the second run's named as such.
+fn message_line(app: &App, theme: Theme) -> Line<'static> {
+    let mut spans = Vec::new();
+    for message in &app.messages {
+        let mut text = notice::text(&message.notice);
+        if message.from_partner {
+            let who = app
+                .partner
+                .as_ref()
+                .and_then(View::alvis)
+                .map_or("second run", |p| p.policy.name());
+            text = format!("{who}: {text}");
+        }
+        let style = match message.notice.tone() {
+            Tone::Error => theme.error(),
+            Tone::Info => Style::new(),
+        };
+        spans.push(Span::raw(if spans.is_empty() { " " } else { " · " }));
+        spans.push(Span::styled(text, style));
     }
-    match message.notice.tone() {
-        Tone::Error => Line::styled(format!(" {text}"), theme.error()),
-        Tone::Info => Line::raw(format!(" {text}")),
-    }
+    Line::from(spans)
 }
 
 /// Draw the three bottom lines.
@@ -146,16 +153,16 @@ pub fn render(frame: &mut Frame<'_>, areas: &Areas, app: &App, view: &View, them
         SceneView::Alvis(alvis) => status_line(view, alvis, theme, areas.status.width),
     };
     frame.render_widget(Paragraph::new(line), areas.status);
-    let message = match (&app.prompt, &app.message) {
-        (Some(text), _) => Line::from(vec![
+    let message = match (&app.prompt, app.messages.is_empty()) {
+        (Some(prompt), _) => Line::from(vec![
             Span::styled(
                 " load snapshot (Enter: newest in the snapshot directory; Esc: cancel): ",
                 theme.strong(),
             ),
-            Span::raw(format!("{text}▏")),
+            Span::raw(format!("{}▏", prompt.text)),
         ]),
-        (None, Some(message)) => message_line(app, message, theme),
-        (None, None) => match app.partner.as_ref().and_then(|p| Some((p, p.alvis()?))) {
+        (None, false) => message_line(app, theme),
+        (None, true) => match app.partner.as_ref().and_then(|p| Some((p, p.alvis()?))) {
             Some((partner, alvis)) => partner_line(partner, alvis, theme),
             None => idle_line(view, theme),
         },

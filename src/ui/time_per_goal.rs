@@ -1,141 +1,242 @@
-//! The live time-per-goal pane (Figure 7, as it happens): iterations per
-//! ended goal for the recent goals, the run's mean, and the random baseline's
-//! level for the preset. Side by side, one line and one mean per run.
+//! The live time-per-goal pane (Figure 7, as it happens). Three views: the
+//! recent goals (each goal's time faintly, a moving average boldly), the
+//! whole run in bins (as Figure 7 bins by ten), and each key's first and
+//! later times drawn on the keypad (the paper's "peripheral targets"); each
+//! against the run's mean and the random baseline, on a linear or log axis.
+//! Side by side both runs share the axis, aligned by goal number. Every
+//! line has its own marker, named in the legend, so no colour is needed.
 
 use ratatui::Frame;
-use ratatui::layout::Rect;
+use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::{Color, Style};
 use ratatui::symbols::Marker;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Axis, Block, Chart, Dataset, GraphType};
+use ratatui::widgets::{Axis, Block, Chart, Dataset, GraphType, Paragraph};
 
 use super::theme::Theme;
-use crate::app::AlvisView;
+use crate::app::{AlvisView, ChartMode, ChartView};
+use crate::sim::goals::Keypad;
 
-/// Draw the time-per-goal pane for one run.
-pub fn render(frame: &mut Frame<'_>, area: Rect, view: &AlvisView, theme: Theme) {
-    render_runs(frame, area, &[view], theme);
+/// The moving average's window, in goals.
+pub const AVERAGE: usize = 20;
+
+/// One run's lines, in goal numbers and iterations.
+struct Lines {
+    faint: Vec<(f64, f64)>,
+    bold: Vec<(f64, f64)>,
 }
 
-/// The colours of run `i`: its goal times and its mean.
-fn colors(i: usize, theme: Theme) -> (Color, Color) {
-    if i == 0 {
-        (theme.goal(), theme.arm())
-    } else {
-        (theme.dont_be(), theme.dont_be())
+/// Draw the pane for one run or, side by side, several on the same goals.
+pub fn render(
+    frame: &mut Frame<'_>,
+    area: Rect,
+    (goals, views): (&Keypad, &[&AlvisView]),
+    chart: ChartView,
+    theme: Theme,
+) {
+    let Some(first) = views.first() else { return };
+    if chart.mode == ChartMode::Keys {
+        keys(frame, area, (goals, first), theme);
+        return;
+    }
+    let lines: Vec<Lines> = views.iter().map(|v| lines_of(v, chart.mode)).collect();
+    let all = lines.iter().flat_map(|l| l.faint.iter().chain(&l.bold));
+    let (lo, hi) = all.fold((f64::MAX, 0.0_f64), |(lo, hi), p| (lo.min(p.0), hi.max(p.0)));
+    let x = if hi > 0.0 { [lo, hi.max(lo + 1.0)] } else { [0.0, 1.0] };
+    // The axis follows the averages, the mean and the baseline, not single
+    // long searches, which run off the top.
+    let top = lines
+        .iter()
+        .flat_map(|l| l.bold.iter().map(|p| p.1))
+        .chain(views.iter().filter_map(|v| v.mean_time))
+        .fold(first.random_baseline, f64::max)
+        .max(1.0)
+        * 1.3;
+    let scale = Scale { log: chart.log, top };
+    let level = |v: f64| vec![(x[0], scale.y(v)), (x[1], scale.y(v))];
+    let baseline = level(first.random_baseline);
+    let mean = first.mean_time.map(level).unwrap_or_default();
+    let lines: Vec<Lines> = lines.into_iter().map(|l| scale.lines(l)).collect();
+    let mut datasets = vec![dataset(&baseline, Marker::HalfBlock, theme.baseline(), GraphType::Line)];
+    if views.len() == 1 {
+        datasets.push(dataset(&mean, Marker::Dot, theme.arm(), GraphType::Line));
+    }
+    for (i, l) in lines.iter().enumerate() {
+        let (faint, bold) = colors(i, theme);
+        datasets.push(dataset(&l.faint, Marker::Braille, faint, GraphType::Scatter));
+        let marker = if i == 0 { Marker::Braille } else { Marker::Dot };
+        datasets.push(dataset(&l.bold, marker, bold, GraphType::Line));
+    }
+    let block = Block::bordered()
+        .title(title(views, chart.mode, theme))
+        .title_bottom(legend(views, chart, theme));
+    let chart = Chart::new(datasets)
+        .block(block)
+        .legend_position(None)
+        .x_axis(Axis::default().bounds(x).labels([
+            Line::from(format!("{:.0}", x[0])),
+            Line::from(format!("goal {:.0}", x[1])).right_aligned(),
+        ]))
+        .y_axis(Axis::default().bounds([0.0, scale.y(top)]).labels(scale.labels()));
+    frame.render_widget(chart, area);
+}
+
+/// The faint and bold points of a run in `mode`.
+fn lines_of(view: &AlvisView, mode: ChartMode) -> Lines {
+    let ended = view.achieved + view.capped;
+    if mode == ChartMode::Whole {
+        return Lines {
+            faint: Vec::new(),
+            bold: view.curve.iter().map(|(g, t)| (*g as f64, *t)).collect(),
+        };
+    }
+    let first = ended + 1 - view.recent_times.len() as u64;
+    let at = |i: usize| (first + i as u64) as f64;
+    let faint = view
+        .recent_times
+        .iter()
+        .enumerate()
+        .map(|(i, t)| (at(i), *t as f64))
+        .collect();
+    let bold = view
+        .recent_times
+        .windows(AVERAGE.min(view.recent_times.len()).max(1))
+        .enumerate()
+        .map(|(i, w)| (at(i + w.len() - 1), w.iter().sum::<u64>() as f64 / w.len() as f64))
+        .collect();
+    Lines { faint, bold }
+}
+
+/// Linear or log10 iterations on the y axis.
+#[derive(Clone, Copy)]
+struct Scale {
+    log: bool,
+    top: f64,
+}
+
+impl Scale {
+    fn y(self, v: f64) -> f64 {
+        if self.log { v.max(1.0).log10() } else { v }
+    }
+
+    fn lines(self, l: Lines) -> Lines {
+        let map = |pts: Vec<(f64, f64)>| pts.into_iter().map(|(x, y)| (x, self.y(y))).collect();
+        Lines {
+            faint: map(l.faint),
+            bold: map(l.bold),
+        }
+    }
+
+    fn labels(self) -> Vec<Line<'static>> {
+        if self.log {
+            vec![
+                Line::from("1"),
+                Line::from(format!("{:.0}", self.top)),
+                Line::from("log"),
+            ]
+        } else {
+            vec![Line::from("0"), Line::from(format!("{:.0}", self.top))]
+        }
     }
 }
 
-fn line(data: &[(f64, f64)], color: Color) -> Dataset<'_> {
+fn dataset(data: &[(f64, f64)], marker: Marker, color: Color, kind: GraphType) -> Dataset<'_> {
     Dataset::default()
-        .marker(Marker::Braille)
-        .graph_type(GraphType::Line)
+        .marker(marker)
+        .graph_type(kind)
         .style(Style::new().fg(color))
         .data(data)
 }
 
-/// One run's goal times and its mean level, as chart points.
-type Series = (Vec<(f64, f64)>, Vec<(f64, f64)>);
-
-/// Goals achieved or capped.
-fn ended(v: &AlvisView) -> u64 {
-    v.achieved + v.capped
+/// The colours of run `i`: its goal times and its average.
+fn colors(i: usize, theme: Theme) -> (Color, Color) {
+    if i == 0 {
+        (theme.key(), theme.goal())
+    } else {
+        (theme.key(), theme.dont_be())
+    }
 }
 
-/// The goals on the x axis: how many are shown, and the x bounds. With one
-/// run the axis counts goals; with several, it counts back from each run's
-/// latest.
-fn window(views: &[&AlvisView], area: Rect) -> (usize, u64, [f64; 2]) {
-    let width = area.width.saturating_sub(10) as usize * 2;
-    let shown = views.iter().map(|v| v.recent_times.len()).max().unwrap_or(0).min(width);
-    let first = match views {
-        [one] => ended(one) - shown as u64,
-        _ => 0,
-    };
-    let x = [
-        first as f64 + 1.0,
-        (first as f64 + shown as f64).max(first as f64 + 2.0),
-    ];
-    (shown, first, x)
-}
-
-/// Each run's last `shown` goal times, right-aligned on the axis, and its
-/// mean level.
-fn series(views: &[&AlvisView], shown: usize, first: u64, x: [f64; 2]) -> Vec<Series> {
-    let level = |v: f64| vec![(x[0], v), (x[1], v)];
-    views
-        .iter()
-        .map(|v| {
-            let own = v.recent_times.len().min(shown);
-            let recent = &v.recent_times[v.recent_times.len() - own..];
-            let offset = first + (shown - own) as u64;
-            let points = recent
-                .iter()
-                .enumerate()
-                .map(|(i, t)| ((offset + i as u64 + 1) as f64, *t as f64))
-                .collect();
-            (points, v.mean_time.map(level).unwrap_or_default())
-        })
-        .collect()
-}
-
-/// The title: each run's mean, the baseline, and which goals are shown.
-fn title(views: &[&AlvisView], shown: usize, theme: Theme) -> Line<'static> {
-    let mut title = vec![Span::raw(" Time per goal · ")];
+/// The numbers first, so that they survive a narrow pane.
+fn title(views: &[&AlvisView], mode: ChartMode, theme: Theme) -> Line<'static> {
+    let mut spans = vec![Span::raw(" Time per goal · ")];
     for (i, v) in views.iter().enumerate() {
         let mean = v.mean_time.map_or("-".to_string(), |m| format!("{m:.0}"));
-        let name = if views.len() > 1 {
-            format!("{} mean", v.policy.name().to_uppercase())
+        let who = if views.len() > 1 {
+            format!("{} ", v.policy.name().to_uppercase())
         } else {
-            "mean".into()
+            String::new()
         };
-        title.push(Span::styled(
-            format!("{name} {mean}"),
+        spans.push(Span::styled(
+            format!("{who}mean {mean}"),
             Style::new().fg(colors(i, theme).1),
         ));
-        title.push(Span::raw(" · "));
+        spans.push(Span::raw(" · "));
     }
-    title.push(Span::styled(
-        format!("random baseline {:.0}", views[0].random_baseline),
+    spans.push(Span::styled(
+        format!("random {:.0}", views[0].random_baseline),
         Style::new().fg(theme.baseline()),
     ));
-    let last = views.iter().map(|v| ended(v)).max().unwrap_or(0);
-    let window = if views.len() == 1 {
-        format!(" · last {shown} of {last} goals ")
-    } else {
-        format!(" · each run's last {shown} goals ")
+    let ended = views.iter().map(|v| v.achieved + v.capped).max().unwrap_or(0);
+    let what = match mode {
+        ChartMode::Whole => format!(" · whole run, {} goals in bins of {} ", ended, views[0].bin_width),
+        _ => format!(" · last {} of {ended} goals ", views[0].recent_times.len()),
     };
-    title.push(Span::raw(window));
-    Line::from(title)
+    spans.push(Span::raw(what));
+    Line::from(spans)
 }
 
-/// Draw the pane for one or more runs of the same preset. One run is drawn
-/// against goal numbers; several, which progress at their own pace, each
-/// over its own most recent goals.
-pub fn render_runs(frame: &mut Frame<'_>, area: Rect, views: &[&AlvisView], theme: Theme) {
-    let Some(first_view) = views.first() else { return };
-    let (shown, first, x) = window(views, area);
-    let baseline = vec![(x[0], first_view.random_baseline), (x[1], first_view.random_baseline)];
-    let series = series(views, shown, first, x);
-    let top = series
-        .iter()
-        .flat_map(|(p, _)| p.iter().map(|q| q.1))
-        .fold(0.0, f64::max);
-    let y_max = top.max(first_view.random_baseline * 1.2).max(1.0);
-    let mut datasets = vec![line(&baseline, theme.baseline())];
-    for (i, (points, mean)) in series.iter().enumerate() {
-        let (point_color, mean_color) = colors(i, theme);
-        datasets.push(line(mean, mean_color));
-        datasets.push(line(points, point_color));
+/// What each marker is.
+fn legend(views: &[&AlvisView], chart: ChartView, theme: Theme) -> Line<'static> {
+    let bold = match chart.mode {
+        ChartMode::Whole => "⠤ bins".to_string(),
+        _ => format!("⠂ each goal ⠤ avg of {AVERAGE}"),
+    };
+    let mut spans = vec![Span::raw(format!(" {bold}"))];
+    if views.len() > 1 {
+        spans.push(Span::styled(
+            format!(" • {}", views[1].policy.name()),
+            Style::new().fg(theme.dont_be()),
+        ));
+    } else {
+        spans.push(Span::styled(" • mean", Style::new().fg(theme.arm())));
     }
-    let chart = Chart::new(datasets)
-        .block(Block::bordered().title(title(views, shown, theme)))
-        .legend_position(None)
-        .x_axis(Axis::default().bounds(x))
-        .y_axis(
-            Axis::default()
-                .bounds([0.0, y_max])
-                .labels([Line::from("0"), Line::from(format!("{y_max:.0}"))]),
-        );
-    frame.render_widget(chart, area);
+    spans.push(Span::styled(" ▀ random", Style::new().fg(theme.baseline())));
+    spans.push(Span::raw(if chart.log { " · log " } else { " " }));
+    Line::from(spans)
+}
+
+/// Each key's first visit and later visits, on the keypad's own grid.
+fn keys(frame: &mut Frame<'_>, area: Rect, (goals, view): (&Keypad, &AlvisView), theme: Theme) {
+    let block = Block::bordered()
+        .title(" Time per goal by key: first visit → later visits' mean (how many) ")
+        .title_bottom(Line::from(format!(" against random {:.0} ", view.random_baseline)));
+    let inner = block.inner(area);
+    frame.render_widget(block, area);
+    let columns = view.keys.len().min(goals.columns.max(1) as usize).max(1);
+    let rows = view.keys.len().div_ceil(columns);
+    let row_areas = Layout::vertical(vec![Constraint::Length(1); rows]).split(inner);
+    for (r, row_area) in row_areas.iter().enumerate() {
+        let cells = Layout::horizontal(vec![Constraint::Ratio(1, columns as u32); columns]).split(*row_area);
+        for (c, cell) in cells.iter().enumerate() {
+            let g = r * columns + c;
+            let Some(times) = view.keys.get(g) else { continue };
+            let first = times.first.map_or("-".to_string(), |t| t.to_string());
+            let later = times
+                .later_mean()
+                .map_or("-".to_string(), |m| format!("{m:.0} ({})", times.later));
+            let ratio = times
+                .later_mean()
+                .or(times.first.map(|t| t as f64))
+                .map(|t| t / view.random_baseline);
+            let style = match ratio {
+                Some(r) if r < 0.65 => Style::new().fg(theme.do_be()),
+                Some(r) if r >= 1.0 => Style::new().fg(theme.winner()),
+                _ => Style::new(),
+            };
+            let label = goals.labels.get(g).cloned().unwrap_or_default();
+            let text = format!("{label}: {first} → {later}");
+            frame.render_widget(Paragraph::new(Line::styled(text, style)), *cell);
+        }
+    }
 }

@@ -5,6 +5,7 @@
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Margin, Rect};
 use ratatui::symbols::Marker;
+use ratatui::text::Line;
 use ratatui::widgets::Block;
 use ratatui::widgets::canvas::{Canvas, Context};
 
@@ -17,12 +18,14 @@ use crate::app::View;
 pub fn render(
     frame: &mut Frame<'_>,
     area: Rect,
-    (title, text_rows): (String, u16),
+    ((title, note), text_rows): ((String, &str), u16),
     (view, goal): (&View, usize),
     theme: Theme,
     ghosts: impl Fn(&mut Context<'_>),
 ) -> Rect {
-    let block = Block::bordered().title(title);
+    let block = Block::bordered()
+        .title(title)
+        .title_bottom(Line::from(note.to_string()).right_aligned());
     let inner = block.inner(area);
     frame.render_widget(block, area);
     let [canvas_area, text_area] = inner.layout(&Layout::vertical([Constraint::Min(1), Constraint::Length(text_rows)]));
@@ -32,7 +35,12 @@ pub fn render(
         .x_bounds(x)
         .y_bounds(y)
         .paint(|ctx| {
-            shapes::keypad(ctx, &view.goals, goal, (theme.key(), theme.goal()), false);
+            let pad = shapes::PadStyle {
+                colors: (theme.key(), theme.goal()),
+                labels: false,
+                outlines: true,
+            };
+            shapes::keypad(ctx, &view.goals, goal, pad);
             ctx.layer();
             ghosts(ctx);
         });

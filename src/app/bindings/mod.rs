@@ -24,6 +24,14 @@ pub enum Action {
     Load,
     /// Pose the goal whose key bears this label.
     Pose(char),
+    /// The next view of the time per goal.
+    Chart,
+    /// Linear or log scale for the time per goal.
+    LogScale,
+    /// The time per goal over the panes, or back.
+    Zoom,
+    /// Close the help or the zoomed chart.
+    Close,
     /// Leave.
     Quit,
 }
@@ -76,9 +84,6 @@ pub struct Binding {
     pub acts: &'static [(Key, Action)],
 }
 
-/// Width from which the footer has room for its long form.
-pub const WIDE_FOOTER: u16 = 110;
-
 /// What a key press means on a screen.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Lookup {
@@ -108,13 +113,20 @@ pub fn lookup(key: &KeyEvent, screen: Screen) -> Lookup {
     }
 }
 
-/// The footer of `screen`, in its long form on wide screens.
+/// The footer of `screen` in `width` columns: the long form when it fits,
+/// else the short one, dropping entries before the last two (help, quit)
+/// until it fits.
 pub fn footer(screen: Screen, width: u16) -> String {
-    let wide = width >= WIDE_FOOTER;
-    let entries: Vec<&str> = rows(screen)
-        .filter_map(|b| if wide { b.footer } else { b.short })
-        .collect();
-    format!(" {}", entries.join(if wide { " · " } else { " " }))
+    let join = |entries: &[&str], sep: &str| format!(" {}", entries.join(sep));
+    let long: Vec<&str> = rows(screen).filter_map(|b| b.footer).collect();
+    if join(&long, " · ").chars().count() <= width as usize {
+        return join(&long, " · ");
+    }
+    let mut short: Vec<&str> = rows(screen).filter_map(|b| b.short).collect();
+    while join(&short, " ").chars().count() > width as usize && short.len() > 2 {
+        short.remove(short.len() - 3);
+    }
+    join(&short, " ")
 }
 
 /// The keys of `screen` as a Markdown table, as the README shows them.
@@ -205,11 +217,11 @@ mod tests {
             " ␣:pause →←:step g:goal +-:speed s:save l:load r:reset p:policy ?:help q:quit"
         );
         assert_eq!(
-            footer(Screen::Reach, WIDE_FOOTER),
+            footer(Screen::Reach, 120),
             " arrows: head · shift+arrows: tail · e errors · b strobe · space pause · . step · r restart · m ALVIS · ? help · q quit"
         );
         assert_eq!(
-            footer(Screen::Compare, WIDE_FOOTER),
+            footer(Screen::Compare, 120),
             " space pause · → step · ← back · g to goal · +/- speed · s save both · r reset · ? help · q quit"
         );
     }

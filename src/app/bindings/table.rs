@@ -119,7 +119,7 @@ pub static BINDINGS: &[Binding] = &[
     Binding {
         screens: RUNS,
         keys: "+ or =",
-        help: "faster (1, 10, 100, 1000 /s, max)",
+        help: "faster (1, 10, 100, 1k, 10k, 100k /s, max)",
         footer: Some("+/- speed"),
         short: Some("+-:speed"),
         acts: &[
@@ -209,6 +209,30 @@ pub static BINDINGS: &[Binding] = &[
         ],
     },
     Binding {
+        screens: RUNS,
+        keys: "c",
+        help: "time per goal: recent goals / whole run / by key",
+        footer: Some("c chart"),
+        short: Some("c:chart"),
+        acts: &[(Key::Char('c'), Action::Chart)],
+    },
+    Binding {
+        screens: RUNS,
+        keys: "L",
+        help: "time per goal on a log / linear scale",
+        footer: None,
+        short: None,
+        acts: &[(Key::Char('L'), Action::LogScale)],
+    },
+    Binding {
+        screens: ALVIS,
+        keys: "z",
+        help: "zoom: the time per goal over the whole screen, or back",
+        footer: None,
+        short: None,
+        acts: &[(Key::Char('z'), Action::Zoom)],
+    },
+    Binding {
         screens: ALVIS,
         keys: "p",
         help: "switch policy ALVIS / random",
@@ -245,8 +269,16 @@ pub static BINDINGS: &[Binding] = &[
         ],
     },
     Binding {
+        screens: ALL,
+        keys: "Esc",
+        help: "close the help, the zoomed chart or the prompt (never quits)",
+        footer: None,
+        short: None,
+        acts: &[(Key::Code(KeyCode::Esc), Action::Close)],
+    },
+    Binding {
         screens: RUNS,
-        keys: "q Esc ^C",
+        keys: "q ^C",
         help: "quit",
         footer: Some("q quit"),
         short: Some("q:quit"),
@@ -255,7 +287,7 @@ pub static BINDINGS: &[Binding] = &[
     // Reaching's narrow footer has no room for quitting.
     Binding {
         screens: REACH,
-        keys: "q Esc ^C",
+        keys: "q ^C",
         help: "quit",
         footer: Some("q quit"),
         short: None,
@@ -263,8 +295,4 @@ pub static BINDINGS: &[Binding] = &[
     },
 ];
 
-const QUIT: &[(Key, Action)] = &[
-    (Key::Char('q'), Action::Quit),
-    (Key::Code(KeyCode::Esc), Action::Quit),
-    (Key::Ctrl('c'), Action::Quit),
-];
+const QUIT: &[(Key, Action)] = &[(Key::Char('q'), Action::Quit), (Key::Ctrl('c'), Action::Quit)];

@@ -99,6 +99,7 @@ impl Scene for AlvisScene {
             Command::StepBack => Effect::notice(self.step_back()).paused(),
             Command::Save => Effect::notice(self.files.save(&self.run)),
             Command::Load(path) => self.load(path.as_deref()),
+            Command::ListSnapshots => Effect::notice(Notice::Snapshots(self.files.list())),
             Command::Reset => {
                 self.restart(Some(self.run.restarted()));
                 let preset = &self.run.preset;
@@ -141,7 +142,7 @@ impl Scene for AlvisScene {
         SceneView::Alvis(Box::new(AlvisView::of(
             &self.run,
             self.trail.points(),
-            self.tally,
+            &self.tally,
             back,
         )))
     }

@@ -34,6 +34,11 @@ impl SnapshotPlace {
         }
     }
 
+    /// The directory's snapshots, newest first (none when it cannot be read).
+    pub fn list(&self) -> Vec<PathBuf> {
+        by_age(&self.dir).unwrap_or_default()
+    }
+
     /// The run in `path`, or in the newest snapshot of the directory.
     pub fn load(&self, path: Option<&Path>) -> Result<(PathBuf, Run), Notice> {
         let path = match path {
@@ -47,12 +52,20 @@ impl SnapshotPlace {
 
 /// The most recently modified `.ron` file in `dir`.
 fn newest_snapshot(dir: &Path) -> Result<PathBuf, String> {
-    let entries = std::fs::read_dir(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    entries
+    let newest = by_age(dir)
+        .map_err(|e| format!("{}: {e}", dir.display()))?
+        .into_iter()
+        .next();
+    newest.ok_or_else(|| format!("no snapshots in {}", dir.display()))
+}
+
+/// The `.ron` files of `dir`, newest first.
+fn by_age(dir: &Path) -> std::io::Result<Vec<PathBuf>> {
+    let mut files: Vec<_> = std::fs::read_dir(dir)?
         .filter_map(Result::ok)
         .filter(|e| e.path().extension().is_some_and(|x| x == "ron"))
         .filter_map(|e| Some((e.metadata().ok()?.modified().ok()?, e.path())))
-        .max()
-        .map(|(_, p)| p)
-        .ok_or_else(|| format!("no snapshots in {}", dir.display()))
+        .collect();
+    files.sort_by(|a, b| b.cmp(a));
+    Ok(files.into_iter().map(|(_, p)| p).collect())
 }

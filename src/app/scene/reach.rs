@@ -6,8 +6,9 @@ use super::{Advanced, Effect, Scene};
 use crate::app::protocol::{Command, Notice, SceneKind};
 use crate::app::view::{ReachView, SceneView, View};
 use crate::sim::fk_net::FkNet;
+use crate::sim::inverse;
 use crate::sim::preset::Preset;
-use crate::sim::reaching::{Errors, Reacher, Target};
+use crate::sim::reaching::{Errors, ReachSettings, Reacher, Target};
 use crate::sim::run::body;
 
 /// How far one key press moves an end of the target arrow.
@@ -52,15 +53,28 @@ impl ReachScene {
         }
     }
 
+    /// The other error mode, from the preset's start: on an arrow, errors
+    /// on every joint aim at a pose that puts `a` and `b` on it.
     fn toggle_errors(&mut self) -> Notice {
-        if !matches!(self.reacher.settings.target, Target::Pose { .. }) {
-            return Notice::ErrorsNeedPose;
-        }
-        let errors = match self.reacher.settings.errors {
+        let settings = &self.reacher.settings;
+        let errors = match settings.errors {
             Errors::Arrow => Errors::AllJoints,
             Errors::AllJoints => Errors::Arrow,
         };
-        self.retarget(self.reacher.settings.target.clone(), errors);
+        let target = if errors == Errors::AllJoints {
+            match inverse::as_pose(&self.preset.robot, settings) {
+                Some(pose) => pose,
+                None => return Notice::NoPoseForArrow,
+            }
+        } else {
+            settings.target.clone()
+        };
+        let settings = ReachSettings {
+            target,
+            errors,
+            ..settings.clone()
+        };
+        self.reacher = Reacher::new(&body(&self.preset, &self.net), settings);
         Notice::Errors(errors)
     }
 

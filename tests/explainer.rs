@@ -1,0 +1,120 @@
+//! The explorer's explanations: the forces on the arm, the per-joint panel,
+//! the help's explanation page, the whole-run and per-key curves, side by
+//! side aligned by goal, at the sizes users run, without colour.
+
+mod common;
+
+use alvis_tui::app::{AlvisView, App, ChartMode, View};
+use alvis_tui::sim::forces::Forces;
+use alvis_tui::sim::policy::Policy;
+use alvis_tui::sim::run::{Run, body};
+use alvis_tui::ui::render_to_string;
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use ratatui::style::Modifier;
+
+const SIZES: [(u16, u16); 3] = [(80, 24), (120, 40), (200, 60)];
+
+/// The paper run after `goals` goals and `steps` more iterations.
+fn grown(goals: usize, steps: u32) -> Run {
+    let mut run = common::run("paper");
+    run.run_goals(goals);
+    for _ in 0..steps {
+        run.step();
+    }
+    run
+}
+
+fn app(view: View) -> App {
+    let mut app = App::new(false);
+    app.view = Some(view);
+    app
+}
+
+/// A grown run at an iteration where the do-be pulls and a don't-be pushes.
+fn pulled_and_pushed() -> Run {
+    let mut run = grown(120, 0);
+    loop {
+        run.step();
+        let t = run.goal as usize;
+        let f = Forces::of(&run.alvis, &run.preset.alvis, &body(&run.preset, &run.net), &run.arm, t);
+        let strong = |v: &alvis_tui::sim::robot::Config| v.norm() > 0.05;
+        if run.iterations_this_goal > 2 && strong(&f.pull) && strong(&f.push) {
+            return run;
+        }
+    }
+}
+
+#[test]
+fn a_single_step_shows_the_pull_the_push_and_the_joints() {
+    let run = pulled_and_pushed();
+    for (w, h) in SIZES {
+        let screen = render_to_string(&app(AlvisView::still(&run, Vec::new())), w, h);
+        assert!(screen.contains("─ pull") && screen.contains("┄ push"), "{screen}");
+        insta::assert_snapshot!(format!("forces_{w}x{h}"), screen);
+    }
+}
+
+#[test]
+fn the_help_explains_the_panes_and_the_preset() {
+    let run = grown(20, 10);
+    for (w, h) in SIZES {
+        let mut a = app(AlvisView::still(&run, Vec::new()));
+        a.help = true;
+        a.help_page = 1;
+        let screen = render_to_string(&a, w, h);
+        assert!(screen.contains("what am I looking at") && screen.contains("Don't-be"), "{screen}");
+        insta::assert_snapshot!(format!("help_explained_{w}x{h}"), screen);
+    }
+}
+
+#[test]
+fn the_whole_run_and_each_key_on_the_chart() {
+    let run = grown(300, 0);
+    for (w, h) in SIZES {
+        for (mode, name) in [(ChartMode::Whole, "whole_run"), (ChartMode::Keys, "by_key")] {
+            let mut a = app(AlvisView::still(&run, Vec::new()));
+            a.chart.mode = mode;
+            a.chart.zoom = name == "by_key" && w == 80;
+            insta::assert_snapshot!(format!("{name}_{w}x{h}"), render_to_string(&a, w, h));
+        }
+    }
+}
+
+#[test]
+fn side_by_side_the_runs_are_aligned_by_goal() {
+    let paired = |policy| {
+        let (mut preset, net) = common::preset("paper");
+        preset.policy = policy;
+        let mut run = Run::paired(preset, net);
+        run.run_goals(60);
+        run
+    };
+    let (alvis, random) = (paired(Policy::Alvis), paired(Policy::Random));
+    for (w, h) in SIZES {
+        let mut a = app(AlvisView::still(&alvis, Vec::new()));
+        a.partner = Some(AlvisView::still(&random, Vec::new()));
+        a.side_by_side = true;
+        let screen = render_to_string(&a, w, h);
+        assert!(screen.contains("ALVIS mean") && screen.contains("RANDOM mean") && screen.contains("random 493"));
+        insta::assert_snapshot!(format!("compare_{w}x{h}"), screen);
+    }
+}
+
+#[test]
+fn without_colour_the_goal_key_and_the_forces_still_stand_out() {
+    let run = pulled_and_pushed();
+    let a = app(AlvisView::still(&run, Vec::new()));
+    let mut terminal = Terminal::new(TestBackend::new(120, 40)).unwrap();
+    terminal.draw(|f| alvis_tui::ui::render(f, &a)).unwrap();
+    let buffer = terminal.backend().buffer();
+    let label = &run.preset.goals.labels[run.goal as usize];
+    let reversed = (0..40).flat_map(|y| (0..60).map(move |x| (x, y))).any(|(x, y)| {
+        let cell = &buffer[(x, y)];
+        cell.symbol() == label && cell.modifier.contains(Modifier::REVERSED)
+    });
+    assert!(reversed, "the current goal's label is in reverse video");
+    // The push is dotted: its arrows leave gaps a solid line would not.
+    let screen = render_to_string(&a, 120, 40);
+    assert!(screen.contains("┄ push"));
+}

@@ -98,3 +98,32 @@ fn start_pause_step_back_help_and_a_goal() {
     assert!(s.app.quit && quit.is_some());
     assert!(s.link.stop(), "the worker stops cleanly");
 }
+
+#[test]
+fn posing_a_goal_interrupts_the_one_searched_for_and_notices_expire() {
+    let mut s = Session::start();
+    s.press(KeyCode::Right, |v| iteration(v) == 1);
+    s.press(KeyCode::Right, |v| iteration(v) == 2);
+    // The run starts on "touch 5"; "3" poses goal "touch 3" now, and the
+    // interrupted goal is recorded as such.
+    assert_eq!(s.app.view.as_ref().map(|v| v.label(v.alvis().unwrap().goal).to_string()), Some("5".into()));
+    s.press(KeyCode::Char('3'), |v| v.alvis().is_some_and(|a| a.iterations_this_goal == 0));
+    let view = s.app.view.clone().unwrap();
+    let alvis = view.alvis().unwrap();
+    assert_eq!(view.label(alvis.goal), "3");
+    assert_eq!((alvis.achieved, alvis.capped), (0, 0), "an interrupted goal is neither");
+    assert!(alvis.recent_times.is_empty(), "and takes no time per goal");
+    assert!(s.screen().contains("goal posed: \"touch 3\""), "{}", s.screen());
+    // The notice goes after its time.
+    let later = s.app.messages[0].since + alvis_tui::app::MESSAGE_TIME;
+    assert!(s.app.expire(later));
+    assert!(!s.screen().contains("goal posed"));
+    // + climbs the ladder to 100k and then unthrottled.
+    for _ in 0..5 {
+        s.press(KeyCode::Char('+'), |_| true);
+    }
+    assert_eq!(s.app.view.as_ref().unwrap().speed, Speed::PerSecond(100_000));
+    s.press(KeyCode::Char('+'), |v| v.speed == Speed::Unthrottled);
+    let quit = s.app.on_key(KeyEvent::new(KeyCode::Char('q'), KeyModifiers::NONE));
+    assert!(quit.is_some() && s.link.stop());
+}

@@ -25,7 +25,7 @@ pub use pace::Speed;
 pub use prompt::Prompt;
 pub use protocol::{Command, Mode, Notice, SceneKind, Screen, Tone, Update};
 pub use scene::reach::ReachScene;
-pub use state::{App, ChartMode, ChartView, Message, Pointer};
+pub use state::{App, ChartMode, ChartView, MESSAGE_TIME, Message, Pointer};
 pub use trail::{TRAIL, Trail};
 pub use view::{AlvisView, ReachView, SceneView, UnitView, View};
 pub use worker::{Options, Worker};

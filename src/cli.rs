@@ -35,6 +35,14 @@ pub struct Cli {
     pub(crate) snapshot: SnapshotArgs,
 }
 
+/// `--preset`'s help, naming every shipped preset.
+fn preset_help() -> String {
+    format!(
+        "A shipped preset ({}) or a preset file",
+        crate::sim::preset::builtin_names()
+    )
+}
+
 /// The values of a named enum, with their descriptions, as clap offers
 /// them: the same spelling as `--set` and preset files take.
 fn choice<T: Choice + Send + Sync + Clone>() -> impl TypedValueParser<Value = T> {
@@ -47,8 +55,7 @@ fn choice<T: Choice + Send + Sync + Clone>() -> impl TypedValueParser<Value = T>
 /// Choosing the preset and changing it for one run.
 #[derive(Debug, Args)]
 pub struct SetupArgs {
-    /// A shipped preset (paper, figure4-literal, fast, figure2, figure3) or a preset file.
-    #[arg(long, global = true, value_name = "NAME|FILE", default_value = "paper")]
+    #[arg(long, global = true, value_name = "NAME|FILE", default_value = "paper", help = preset_help())]
     pub preset: String,
     /// Seed of the run (overrides the preset's); the base seed of an experiment.
     #[arg(long, global = true, value_name = "N")]

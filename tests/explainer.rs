@@ -63,7 +63,10 @@ fn the_help_explains_the_panes_and_the_preset() {
         a.help = true;
         a.help_page = 1;
         let screen = render_to_string(&a, w, h);
-        assert!(screen.contains("what am I looking at") && screen.contains("Don't-be"), "{screen}");
+        assert!(
+            screen.contains("what am I looking at") && screen.contains("Don't-be"),
+            "{screen}"
+        );
         insta::assert_snapshot!(format!("help_explained_{w}x{h}"), screen);
     }
 }

@@ -106,8 +106,16 @@ fn posing_a_goal_interrupts_the_one_searched_for_and_notices_expire() {
     s.press(KeyCode::Right, |v| iteration(v) == 2);
     // The run starts on "touch 5"; "3" poses goal "touch 3" now, and the
     // interrupted goal is recorded as such.
-    assert_eq!(s.app.view.as_ref().map(|v| v.label(v.alvis().unwrap().goal).to_string()), Some("5".into()));
-    s.press(KeyCode::Char('3'), |v| v.alvis().is_some_and(|a| a.iterations_this_goal == 0));
+    assert_eq!(
+        s.app
+            .view
+            .as_ref()
+            .map(|v| v.label(v.alvis().unwrap().goal).to_string()),
+        Some("5".into())
+    );
+    s.press(KeyCode::Char('3'), |v| {
+        v.alvis().is_some_and(|a| a.iterations_this_goal == 0)
+    });
     let view = s.app.view.clone().unwrap();
     let alvis = view.alvis().unwrap();
     assert_eq!(view.label(alvis.goal), "3");

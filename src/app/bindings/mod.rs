@@ -214,7 +214,7 @@ mod tests {
     fn footers_come_from_the_table() {
         assert_eq!(
             footer(Screen::Alvis, 80),
-            " ␣:pause →←:step g:goal +-:speed s:save l:load r:reset p:policy ?:help q:quit"
+            " ␣:pause →←:step g:goal +-:speed s:save l:load r:reset c:chart ?:help q:quit"
         );
         assert_eq!(
             footer(Screen::Reach, 120),

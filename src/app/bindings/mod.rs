@@ -222,7 +222,7 @@ mod tests {
         );
         assert_eq!(
             footer(Screen::Compare, 120),
-            " space pause · → step · ← back · g to goal · +/- speed · s save both · r reset · ? help · q quit"
+            " space pause · → step · ← back · g to goal · +/- speed · s save both · r reset · c chart · ? help · q quit"
         );
     }
 

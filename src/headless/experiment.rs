@@ -97,8 +97,11 @@ pub(crate) fn compare(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
             .zip(&binned)
             .map(|(r, points)| svg::Series { label: r.name, points })
             .collect();
-        let title = format!("Average time per goal over {} runs: ALVIS and its ablations", plan.reps);
-        atomic::write(path, svg::figure7(&title, plan.goals, &series, &[]).as_bytes())?;
+        let title = format!(
+            "Average time per goal over {} runs: ALVIS and its ablations (log scale)",
+            plan.reps
+        );
+        atomic::write(path, svg::figure7_log(&title, plan.goals, &series, &[]).as_bytes())?;
     }
     if args.json {
         let summaries: Vec<Named<'_>> = rows

@@ -29,6 +29,34 @@ const TOP: f64 = 40.0;
 const BOTTOM: f64 = 60.0;
 const COLOURS: [&str; 6] = ["#1f4e9c", "#b8461b", "#2c7f3f", "#7a3c99", "#8a6d1a", "#444444"];
 
+/// 0, a nice step, ... up to `y_max`.
+fn linear_ticks(y_max: f64) -> Vec<f64> {
+    let step = tick_step(y_max);
+    let mut ticks = Vec::new();
+    let mut y = 0.0;
+    while y <= y_max {
+        ticks.push(y);
+        y += step;
+    }
+    ticks
+}
+
+/// 1, 2 and 5 times each power of ten between `lo` and `hi`.
+fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
+    let mut ticks = Vec::new();
+    let mut decade = 10f64.powf(lo.log10().floor());
+    while decade <= hi {
+        for m in [1.0, 2.0, 5.0] {
+            let y = m * decade;
+            if (lo..=hi).contains(&y) {
+                ticks.push(y);
+            }
+        }
+        decade *= 10.0;
+    }
+    ticks
+}
+
 /// A "nice" step near `range / 5`.
 fn tick_step(range: f64) -> f64 {
     let raw = range / 5.0;
@@ -40,18 +68,43 @@ fn tick_step(range: f64) -> f64 {
         .unwrap_or(10.0 * mag)
 }
 
-/// Draw the figure.
+/// Draw the figure on a linear axis from zero, as the paper does.
 pub fn figure7(title: &str, goals: u32, series: &[Series<'_>], levels: &[Level<'_>]) -> String {
-    let y_max = series
-        .iter()
-        .flat_map(|s| s.points.iter().map(|(_, e)| e.mean + e.ci95))
-        .chain(levels.iter().map(|l| l.value))
-        .filter(|v| v.is_finite())
-        .fold(1.0, f64::max)
-        * 1.08;
+    plot(title, goals, (series, levels), false)
+}
+
+/// Draw the figure on a log axis, so that curves an order of magnitude
+/// apart can all be read (the comparison of ablations).
+pub fn figure7_log(title: &str, goals: u32, series: &[Series<'_>], levels: &[Level<'_>]) -> String {
+    plot(title, goals, (series, levels), true)
+}
+
+fn plot(title: &str, goals: u32, (series, levels): (&[Series<'_>], &[Level<'_>]), log: bool) -> String {
+    let values = || {
+        series
+            .iter()
+            .flat_map(|s| s.points.iter().map(|(_, e)| e.mean + e.ci95))
+            .chain(levels.iter().map(|l| l.value))
+            .filter(|v| v.is_finite())
+    };
+    let y_max = values().fold(1.0, f64::max) * 1.08;
+    let y_min = values().filter(|v| *v > 0.0).fold(y_max, f64::min) / 1.5;
     let x_max = f64::from(goals.max(1));
     let px = |x: f64| LEFT + x / x_max * (W - LEFT - RIGHT);
-    let py = |y: f64| H - BOTTOM - y / y_max * (H - TOP - BOTTOM);
+    let height = H - TOP - BOTTOM;
+    let py = |y: f64| {
+        if log {
+            let (lo, hi) = (y_min.log10(), y_max.log10());
+            H - BOTTOM - (y.max(y_min).log10() - lo) / (hi - lo) * height
+        } else {
+            H - BOTTOM - y / y_max * height
+        }
+    };
+    let ticks = if log {
+        log_ticks(y_min, y_max)
+    } else {
+        linear_ticks(y_max)
+    };
     let mut s = String::new();
     let _ = writeln!(
         s,
@@ -63,7 +116,7 @@ pub fn figure7(title: &str, goals: u32, series: &[Series<'_>], levels: &[Level<'
         r#"<text x="{}" y="22" text-anchor="middle" font-size="14">{title}</text>"#,
         W / 2.0
     );
-    axes(&mut s, x_max, y_max, &px, &py);
+    axes(&mut s, x_max, &ticks, &px, &py);
     for (i, series) in series.iter().enumerate() {
         let colour = COLOURS[i % COLOURS.len()];
         curve(&mut s, series, colour, (&px, &py));
@@ -108,7 +161,7 @@ fn curve(s: &mut String, series: &Series<'_>, colour: &str, (px, py): (&dyn Fn(f
     );
 }
 
-fn axes(s: &mut String, x_max: f64, y_max: f64, px: &dyn Fn(f64) -> f64, py: &dyn Fn(f64) -> f64) {
+fn axes(s: &mut String, x_max: f64, ticks: &[f64], px: &dyn Fn(f64) -> f64, py: &dyn Fn(f64) -> f64) {
     let (x0, y0) = (px(0.0), py(0.0));
     let _ = writeln!(
         s,
@@ -117,8 +170,7 @@ fn axes(s: &mut String, x_max: f64, y_max: f64, px: &dyn Fn(f64) -> f64, py: &dy
     );
     let _ = writeln!(
         s,
-        r#"<line x1="{x0}" y1="{y0}" x2="{x0}" y2="{}" stroke="black"/>"#,
-        py(y_max)
+        r#"<line x1="{x0}" y1="{y0}" x2="{x0}" y2="{TOP}" stroke="black"/>"#
     );
     let xs = tick_step(x_max);
     let mut x = 0.0;
@@ -131,9 +183,7 @@ fn axes(s: &mut String, x_max: f64, y_max: f64, px: &dyn Fn(f64) -> f64, py: &dy
         );
         x += xs;
     }
-    let ys = tick_step(y_max);
-    let mut y = 0.0;
-    while y <= y_max {
+    for &y in ticks {
         let _ = writeln!(
             s,
             r##"<line x1="{x0}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="#dddddd"/>"##,
@@ -147,7 +197,6 @@ fn axes(s: &mut String, x_max: f64, y_max: f64, px: &dyn Fn(f64) -> f64, py: &dy
             x0 - 6.0,
             py(y) + 4.0
         );
-        y += ys;
     }
     let _ = writeln!(
         s,

@@ -168,10 +168,7 @@ fn axes(s: &mut String, x_max: f64, ticks: &[f64], px: &dyn Fn(f64) -> f64, py: 
         r#"<line x1="{x0}" y1="{y0}" x2="{}" y2="{y0}" stroke="black"/>"#,
         px(x_max)
     );
-    let _ = writeln!(
-        s,
-        r#"<line x1="{x0}" y1="{y0}" x2="{x0}" y2="{TOP}" stroke="black"/>"#
-    );
+    let _ = writeln!(s, r#"<line x1="{x0}" y1="{y0}" x2="{x0}" y2="{TOP}" stroke="black"/>"#);
     let xs = tick_step(x_max);
     let mut x = 0.0;
     while x <= x_max + 1e-9 {

@@ -36,7 +36,7 @@ pub fn render(frame: &mut Frame<'_>, area: Rect, (view, alvis): (&View, &AlvisVi
         ]),
         None => Line::from(" ◆ anchor · trail "),
     };
-    let count = Line::from(format!(" {} it on goal ", alvis.iterations_this_goal)).right_aligned();
+    let count = Line::from(format!(" {} it ", alvis.iterations_this_goal)).right_aligned();
     let canvas = Canvas::default()
         .block(Block::bordered().title(title).title_bottom(legend).title_bottom(count))
         .marker(Marker::Braille)

@@ -156,7 +156,7 @@ pub fn render(frame: &mut Frame<'_>, areas: &Areas, app: &App, view: &View, them
     let message = match (&app.prompt, app.messages.is_empty()) {
         (Some(prompt), _) => Line::from(vec![
             Span::styled(
-                " load snapshot (Enter: newest in the snapshot directory; Esc: cancel): ",
+                " load snapshot (type a path, or Enter for the picked file; Esc: cancel): ",
                 theme.strong(),
             ),
             Span::raw(format!("{}▏", prompt.text)),

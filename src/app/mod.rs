@@ -7,6 +7,7 @@
 //! The crate exports what drives the explorer without a terminal (tests,
 //! benches): the app state, the protocol, the views and the worker.
 pub(crate) mod bindings;
+pub(crate) mod chart;
 pub(crate) mod history;
 pub(crate) mod link;
 pub(crate) mod pace;
@@ -19,13 +20,14 @@ pub(crate) mod trail;
 pub(crate) mod view;
 pub(crate) mod worker;
 
+pub use chart::{ChartMode, ChartView};
 pub use history::REACH as STEP_BACK_REACH;
 pub use link::Link;
 pub use pace::Speed;
 pub use prompt::Prompt;
 pub use protocol::{Command, Mode, Notice, SceneKind, Screen, Tone, Update};
 pub use scene::reach::ReachScene;
-pub use state::{App, ChartMode, ChartView, MESSAGE_TIME, Message, Pointer};
+pub use state::{App, MESSAGE_TIME, Message, Pointer};
 pub use trail::{TRAIL, Trail};
 pub use view::{AlvisView, ReachView, SceneView, UnitView, View};
 pub use worker::{Options, Worker};

@@ -8,6 +8,7 @@ use std::time::{Duration, Instant};
 use crossterm::event::{KeyCode, KeyEvent};
 
 use super::bindings::{Action, Lookup, lookup};
+use super::chart::ChartView;
 use super::prompt::{Outcome, Prompt};
 use super::protocol::{Command, Notice, SceneKind, Screen, Update};
 use super::view::View;
@@ -42,41 +43,6 @@ pub struct App {
     pub dragging: Option<bool>,
     /// How the time-per-goal pane shows the run.
     pub chart: ChartView,
-}
-
-/// Which view of the time per goal, on which scale, how large.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct ChartView {
-    /// Recent goals, the whole run, or each key.
-    pub mode: ChartMode,
-    /// A log10 axis.
-    pub log: bool,
-    /// The chart takes the panes' whole area.
-    pub zoom: bool,
-}
-
-/// The views of the time-per-goal pane, in the order `c` cycles them.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum ChartMode {
-    /// The last goals: each goal's time and a moving average.
-    #[default]
-    Recent,
-    /// The whole run in bins, as Figure 7.
-    Whole,
-    /// Each key's first and later times, on the keypad.
-    Keys,
-}
-
-impl ChartMode {
-    /// The next view.
-    #[must_use]
-    pub fn next(self) -> Self {
-        match self {
-            ChartMode::Recent => ChartMode::Whole,
-            ChartMode::Whole => ChartMode::Keys,
-            ChartMode::Keys => ChartMode::Recent,
-        }
-    }
 }
 
 /// How long a notice stays on the message line.

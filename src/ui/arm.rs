@@ -7,10 +7,9 @@
 use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::style::{Modifier, Style};
-use ratatui::symbols::Marker;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Block;
-use ratatui::widgets::canvas::{Canvas, Context, Points};
+use ratatui::widgets::canvas::{Context, Points};
 
 use super::shapes;
 use super::theme::Theme;
@@ -37,31 +36,23 @@ pub fn render(frame: &mut Frame<'_>, area: Rect, (view, alvis): (&View, &AlvisVi
         None => Line::from(" ◆ anchor · trail "),
     };
     let count = Line::from(format!(" {} it ", alvis.iterations_this_goal)).right_aligned();
-    let canvas = Canvas::default()
-        .block(Block::bordered().title(title).title_bottom(legend).title_bottom(count))
-        .marker(Marker::Braille)
-        .x_bounds(x)
-        .y_bounds(y)
-        .paint(|ctx| {
-            let pad = shapes::PadStyle {
-                colors: (theme.key(), theme.goal()),
-                labels: true,
-                outlines: cells_per_key >= 3.0,
-            };
-            shapes::keypad(ctx, &view.goals, alvis.goal, pad);
+    let canvas = shapes::canvas((x, y), |ctx| {
+        let pad = shapes::PadStyle::of(theme, true, cells_per_key >= 3.0);
+        shapes::keypad(ctx, &view.goals, alvis.goal, pad);
+        ctx.layer();
+        trail(ctx, &alvis.trail, theme);
+        ctx.layer();
+        shapes::arm(ctx, &alvis.arm, theme.arm());
+        shapes::joints(ctx, &alvis.arm, theme.arm());
+        if let (Some(forces), Some(s)) = (&alvis.forces, scale) {
             ctx.layer();
-            trail(ctx, &alvis.trail, theme);
-            ctx.layer();
-            shapes::arm(ctx, &alvis.arm, theme.arm());
-            shapes::joints(ctx, &alvis.arm, theme.arm());
-            if let (Some(forces), Some(s)) = (&alvis.forces, scale) {
-                ctx.layer();
-                arrows(ctx, alvis, forces, (s, 0.025 * view.trunk.total_length()), theme);
-            }
-            let anchor = view.trunk.anchor;
-            let style = Style::new().fg(theme.arm()).add_modifier(Modifier::BOLD);
-            ctx.print(anchor.0, anchor.1, Span::styled("◆", style));
-        });
+            arrows(ctx, alvis, forces, (s, 0.025 * view.trunk.total_length()), theme);
+        }
+        let anchor = view.trunk.anchor;
+        let style = Style::new().fg(theme.arm()).add_modifier(Modifier::BOLD);
+        ctx.print(anchor.0, anchor.1, Span::styled("◆", style));
+    })
+    .block(Block::bordered().title(title).title_bottom(legend).title_bottom(count));
     frame.render_widget(canvas, area);
 }
 

@@ -43,7 +43,12 @@ pub fn render(frame: &mut Frame<'_>, area: Rect, (view, alvis): (&View, &AlvisVi
             label(ctx, &w.ghost, format!("[{}]", alvis.winner + 1), bold);
         }
     });
-    let wide = area.width >= 32;
+    frame.render_widget(Paragraph::new(list(alvis, rows, area.width >= 32, theme)), list_area);
+}
+
+/// A header and one row per unit: strength, radius, activation, the winner
+/// marked; in words where the pane is wide enough.
+fn list(alvis: &AlvisView, rows: u16, wide: bool, theme: Theme) -> Vec<Line<'static>> {
     let header = if wide {
         " #  strength radius activation"
     } else {
@@ -80,7 +85,7 @@ pub fn render(frame: &mut Frame<'_>, area: Rect, (view, alvis): (&View, &AlvisVi
                 Line::styled(text, style)
             }),
     );
-    frame.render_widget(Paragraph::new(lines), list_area);
+    lines
 }
 
 fn label(

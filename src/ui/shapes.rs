@@ -4,7 +4,8 @@
 
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
-use ratatui::widgets::canvas::{Context, Line, Points, Rectangle};
+use ratatui::symbols::Marker;
+use ratatui::widgets::canvas::{Canvas, Context, Line, Points, Rectangle};
 
 use crate::sim::goals::Region;
 use crate::sim::robot::{Config, Kind, POINTS, Robot};
@@ -118,6 +119,15 @@ pub fn key(ctx: &mut Context<'_>, region: &Region, color: Color) {
     ));
 }
 
+/// A braille canvas over the plane's box `(x, y)`.
+pub fn canvas<F: Fn(&mut Context<'_>)>((x, y): ([f64; 2], [f64; 2]), paint: F) -> Canvas<'static, F> {
+    Canvas::default()
+        .marker(Marker::Braille)
+        .x_bounds(x)
+        .y_bounds(y)
+        .paint(paint)
+}
+
 /// How a keypad is drawn.
 #[derive(Clone, Copy)]
 pub struct PadStyle {
@@ -128,6 +138,17 @@ pub struct PadStyle {
     /// Outlines for every key; when keys are too small for both, labels win
     /// and only the current goal keeps its outline.
     pub outlines: bool,
+}
+
+impl PadStyle {
+    /// The theme's key colours, with or without labels and outlines.
+    pub fn of(theme: super::theme::Theme, labels: bool, outlines: bool) -> Self {
+        Self {
+            colors: (theme.key(), theme.goal()),
+            labels,
+            outlines,
+        }
+    }
 }
 
 /// Every key of the pad, the current goal's (both of them, for two hands)

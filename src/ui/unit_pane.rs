@@ -4,10 +4,9 @@
 
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Margin, Rect};
-use ratatui::symbols::Marker;
 use ratatui::text::Line;
 use ratatui::widgets::Block;
-use ratatui::widgets::canvas::{Canvas, Context};
+use ratatui::widgets::canvas::Context;
 
 use super::shapes;
 use super::theme::Theme;
@@ -30,20 +29,11 @@ pub fn render(
     frame.render_widget(block, area);
     let [canvas_area, text_area] = inner.layout(&Layout::vertical([Constraint::Min(1), Constraint::Length(text_rows)]));
     let (x, y) = shapes::workspace(&view.trunk, &view.goals, canvas_area.outer(Margin::new(1, 1)));
-    let canvas = Canvas::default()
-        .marker(Marker::Braille)
-        .x_bounds(x)
-        .y_bounds(y)
-        .paint(|ctx| {
-            let pad = shapes::PadStyle {
-                colors: (theme.key(), theme.goal()),
-                labels: false,
-                outlines: true,
-            };
-            shapes::keypad(ctx, &view.goals, goal, pad);
-            ctx.layer();
-            ghosts(ctx);
-        });
+    let canvas = shapes::canvas((x, y), |ctx| {
+        shapes::keypad(ctx, &view.goals, goal, shapes::PadStyle::of(theme, false, true));
+        ctx.layer();
+        ghosts(ctx);
+    });
     frame.render_widget(canvas, canvas_area);
     text_area
 }

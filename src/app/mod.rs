@@ -7,10 +7,12 @@
 //! The crate exports what drives the explorer without a terminal (tests,
 //! benches): the app state, the protocol, the views and the worker.
 pub(crate) mod bindings;
+pub(crate) mod chart;
 pub(crate) mod link;
 pub(crate) mod live_view;
 pub(crate) mod pace;
 pub(crate) mod panel;
+pub(crate) mod prompt;
 pub(crate) mod protocol;
 pub(crate) mod scene;
 pub(crate) mod state;
@@ -20,13 +22,15 @@ pub(crate) mod trail;
 pub(crate) mod view;
 pub(crate) mod worker;
 
+pub use chart::{ChartMode, ChartView};
 pub use link::Link;
 pub use live_view::{ParamView, TimelineView};
 pub use pace::Speed;
 pub use panel::Panel;
+pub use prompt::Prompt;
 pub use protocol::{Command, Mode, Notice, SceneKind, Screen, Seek, Tone, Update};
 pub use scene::reach::ReachScene;
-pub use state::{App, Message, Pointer};
+pub use state::{App, MESSAGE_TIME, Message, Pointer};
 pub use timeline::Timeline;
 pub use trail::{TRAIL, Trail};
 pub use view::{AlvisView, ReachView, SceneView, UnitView, View};

@@ -5,14 +5,15 @@
 use super::live_view::{ParamView, TimelineView};
 use super::pace::Speed;
 use super::protocol::{Mode, SceneKind};
-use super::tally::Tally;
+use super::tally::{KeyTimes, Tally};
 use crate::sim::alvis::Variant;
+use crate::sim::forces::Forces;
 use crate::sim::goals::Keypad;
 use crate::sim::policy::Policy;
 use crate::sim::preset::Preset;
 use crate::sim::reaching::Errors;
 use crate::sim::robot::{Config, Robot};
-use crate::sim::run::{GoalRecord, Run};
+use crate::sim::run::{GoalRecord, Run, body};
 use crate::sim::units::SphericalUnit;
 
 /// How many recent goal times the time-per-goal pane keeps.
@@ -159,12 +160,20 @@ pub struct AlvisView {
     pub timeline: TimelineView,
     /// The live parameters, now and in the preset.
     pub params: Vec<ParamView>,
+    /// What moves the arm next (none under the random policy).
+    pub forces: Option<Forces>,
+    /// The whole run's time per goal: (last goal of a bin, its mean).
+    pub curve: Vec<(u64, f64)>,
+    /// Goals per bin of `curve`.
+    pub bin_width: u64,
+    /// Each goal's first and later times.
+    pub keys: Vec<KeyTimes>,
 }
 
 impl AlvisView {
     /// The view of `run`, with its tip trail, its goal totals and how far
     /// back stepping can go.
-    pub fn of(run: &Run, trail: Vec<(f64, f64)>, tally: Tally, back_available: u64) -> Self {
+    pub fn of(run: &Run, trail: Vec<(f64, f64)>, tally: &Tally, back_available: u64) -> Self {
         let t = run.goal as usize;
         let x = &run.arm.x;
         Self {
@@ -186,12 +195,17 @@ impl AlvisView {
             back_available,
             timeline: TimelineView::default(),
             params: ParamView::rows(&run.preset, &run.preset),
+            curve: tally.curve(),
+            bin_width: tally.bin_width(),
+            keys: tally.keys(run.preset.goals.len()),
+            forces: (run.policy == Policy::Alvis)
+                .then(|| Forces::of(&run.alvis, &run.preset.alvis, &body(&run.preset, &run.net), &run.arm, t)),
         }
     }
 
     /// A paused run outside the explorer, with the given tip trail.
     pub fn still(run: &Run, trail: Vec<(f64, f64)>) -> View {
-        let alvis = Self::of(run, trail, Tally::of(&run.history), 0);
+        let alvis = Self::of(run, trail, &Tally::of(&run.history), 0);
         View::still(&run.preset, SceneView::Alvis(Box::new(alvis)))
     }
 }

@@ -10,6 +10,7 @@ mod help;
 mod hit;
 mod notice;
 mod params;
+mod prompt;
 mod reach;
 mod screen;
 mod shapes;
@@ -20,6 +21,7 @@ mod time_per_goal;
 mod timeline;
 mod too_small;
 mod unit_pane;
+mod why;
 
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;

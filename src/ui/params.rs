@@ -35,7 +35,7 @@ pub fn render(frame: &mut Frame<'_>, area: Rect, app: &App, panel: &Panel, param
         " ↑↓ pick · +/- change · Enter type · d preset's · Esc close",
         theme.dim(),
     ));
-    if let Some(Notice::Refused(reason)) = app.message.as_ref().map(|m| &m.notice) {
+    if let Some(Notice::Refused(reason)) = app.messages.last().map(|m| &m.notice) {
         lines.push(Line::styled(
             format!(" {}", notice::text(&Notice::Refused(reason.clone()))),
             theme.error(),

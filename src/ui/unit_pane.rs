@@ -4,9 +4,9 @@
 
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Margin, Rect};
-use ratatui::symbols::Marker;
+use ratatui::text::Line;
 use ratatui::widgets::Block;
-use ratatui::widgets::canvas::{Canvas, Context};
+use ratatui::widgets::canvas::Context;
 
 use super::shapes;
 use super::theme::Theme;
@@ -17,25 +17,23 @@ use crate::app::View;
 pub fn render(
     frame: &mut Frame<'_>,
     area: Rect,
-    (title, text_rows): (String, u16),
+    ((title, note), text_rows): ((String, &str), u16),
     (view, goal): (&View, usize),
     theme: Theme,
     ghosts: impl Fn(&mut Context<'_>),
 ) -> Rect {
-    let block = Block::bordered().title(title);
+    let block = Block::bordered()
+        .title(title)
+        .title_bottom(Line::from(note.to_string()).right_aligned());
     let inner = block.inner(area);
     frame.render_widget(block, area);
     let [canvas_area, text_area] = inner.layout(&Layout::vertical([Constraint::Min(1), Constraint::Length(text_rows)]));
     let (x, y) = shapes::workspace(&view.trunk, &view.goals, canvas_area.outer(Margin::new(1, 1)));
-    let canvas = Canvas::default()
-        .marker(Marker::Braille)
-        .x_bounds(x)
-        .y_bounds(y)
-        .paint(|ctx| {
-            shapes::keypad(ctx, &view.goals, goal, (theme.key(), theme.goal()), false);
-            ctx.layer();
-            ghosts(ctx);
-        });
+    let canvas = shapes::canvas((x, y), |ctx| {
+        shapes::keypad(ctx, &view.goals, goal, shapes::PadStyle::of(theme, false, true));
+        ctx.layer();
+        ghosts(ctx);
+    });
     frame.render_widget(canvas, canvas_area);
     text_area
 }

@@ -195,6 +195,7 @@ impl Scene for AlvisScene {
             Command::Seek(to) => Effect::notice(self.seek(*to)).paused(),
             Command::Save => Effect::notice(self.files.save(self.run(), self.timeline.journal())),
             Command::Load(path) => self.load(path.as_deref()),
+            Command::ListSnapshots => Effect::notice(Notice::Snapshots(self.files.list())),
             Command::Reset => Effect::notice(self.reset()),
             Command::PoseGoal(goal) => Effect::notice(self.pose(*goal)),
             Command::TogglePolicy => {
@@ -233,7 +234,7 @@ impl Scene for AlvisScene {
     fn view(&self) -> SceneView {
         let run = self.run();
         let back = run.total_iterations - self.timeline.base();
-        let mut view = AlvisView::of(run, self.trail.points(), self.tally, back);
+        let mut view = AlvisView::of(run, self.trail.points(), &self.tally, back);
         view.timeline = TimelineView::of(&self.timeline);
         view.params = ParamView::rows(&run.preset, &self.timeline.journal().start);
         SceneView::Alvis(Box::new(view))
@@ -298,7 +299,10 @@ mod tests {
         s.advance(100, false);
         s.handle(&Command::Seek(Seek::Iteration(350)));
         let then = Box::new(Notice::Restored(1));
-        assert_eq!(notice(s.handle(&Command::RestoreParams)), Notice::Branched { at: 350, then });
+        assert_eq!(
+            notice(s.handle(&Command::RestoreParams)),
+            Notice::Branched { at: 350, then }
+        );
         assert_eq!(s.run().preset.alvis.k_r, 1.0);
     }
 

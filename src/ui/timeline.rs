@@ -1,6 +1,6 @@
 //! The timeline bar, drawn over the bottom edge of the time-per-goal pane
 //! while an earlier iteration is shown: the whole run from iteration 0 to
-//! now, a tick where goals were achieved, ◆ where the screen is; and the
+//! now, a tick where goals were achieved, ● where the screen is; and the
 //! go-to prompt on the message line.
 
 use ratatui::Frame;
@@ -27,7 +27,7 @@ pub fn render(frame: &mut Frame<'_>, area: Rect, timeline: &TimelineView, theme:
                 .map(|b| timeline.achieved[b.min(BINS - 1)])
                 .sum();
             match (c == here, achieved) {
-                (true, _) => '◆',
+                (true, _) => '●',
                 (false, 0) => '─',
                 (false, _) => '┼',
             }

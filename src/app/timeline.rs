@@ -19,6 +19,7 @@
 
 use std::collections::BTreeMap;
 
+use super::protocol::Seek;
 use super::trail::{TRAIL, Trail};
 use crate::sim::error::FieldError;
 use crate::sim::journal::{Change, Entry, Journal, apply};
@@ -245,6 +246,21 @@ impl Timeline {
             *at += g.iterations;
             Some((*at, g))
         })
+    }
+
+    /// The iteration `to` names from the one on screen; `None` when it
+    /// names a goal's end and there is no such goal.
+    pub fn target(&self, to: Seek) -> Option<u64> {
+        let position = self.run.total_iterations;
+        let mut ends = self.ends().map(|(at, _)| at);
+        match to {
+            Seek::First => Some(0),
+            Seek::Now => Some(self.frontier),
+            Seek::Iteration(at) => Some(at),
+            Seek::PreviousGoal => ends.take_while(|at| *at < position).last(),
+            Seek::NextGoal => ends.find(|at| *at > position),
+            Seek::Goal(n) => ends.nth(n.checked_sub(1)?),
+        }
     }
 
     /// Checkpoints held (the memory bound's count).

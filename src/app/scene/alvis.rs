@@ -66,31 +66,10 @@ impl AlvisScene {
     }
 
     fn seek(&mut self, to: Seek) -> Notice {
-        let position = self.run().total_iterations;
-        let target = match to {
-            Seek::First => 0,
-            Seek::Now => self.timeline.frontier(),
-            Seek::Iteration(at) => at,
-            Seek::PreviousGoal => match self
-                .timeline
-                .ends()
-                .map(|(at, _)| at)
-                .take_while(|at| *at < position)
-                .last()
-            {
-                Some(at) => at,
-                None => return Notice::NoGoalThere,
-            },
-            Seek::NextGoal => match self.timeline.ends().map(|(at, _)| at).find(|at| *at > position) {
-                Some(at) => at,
-                None => return Notice::NoGoalThere,
-            },
-            Seek::Goal(n) => match n.checked_sub(1).and_then(|i| self.timeline.ends().nth(i)) {
-                Some((at, _)) => at,
-                None => return Notice::NoGoalThere,
-            },
-        };
-        self.go_to(target)
+        match self.timeline.target(to) {
+            Some(target) => self.go_to(target),
+            None => Notice::NoGoalThere,
+        }
     }
 
     fn go_to(&mut self, target: u64) -> Notice {
@@ -176,8 +155,14 @@ impl AlvisScene {
         }
     }
 
+    /// The run again from the preset it started from (live edits undone),
+    /// under the policy now in force, with an empty journal.
     fn reset(&mut self) -> Notice {
-        let run = self.run().restarted();
+        let mut start = self.timeline.journal().clone();
+        start.start.policy = self.run().policy;
+        start.entries.clear();
+        start.begins = 0;
+        let run = start.origin(self.run().net.clone());
         let journal = Journal::of(&run);
         let (preset, seed) = (run.preset.name.clone(), run.preset.seed);
         self.restart(run, journal).unwrap_or(Notice::Reset { preset, seed })
@@ -304,6 +289,16 @@ mod tests {
             Notice::Branched { at: 350, then }
         );
         assert_eq!(s.run().preset.alvis.k_r, 1.0);
+    }
+
+    #[test]
+    fn a_reset_undoes_the_live_edits() {
+        let mut s = scene(&temp_dir("reset-edits"));
+        s.advance(20, false);
+        s.handle(&Command::SetParam("alvis.q=0.2".into()));
+        s.handle(&Command::Reset);
+        let fresh = scene(&temp_dir("reset-fresh"));
+        assert!(s.run() == fresh.run(), "the preset's values and iteration 0 again");
     }
 
     #[test]

@@ -12,7 +12,7 @@ use crate::app::state::App;
 use crate::app::view::{ReachView, View, push_trail};
 use crate::cli::{HeadlessArgs, SnapshotArgs};
 use crate::error::Result;
-use crate::report::{compare as comparison, csv, summary::Summary, svg, sweep};
+use crate::report::{compare as comparison, csv, outputs::Outputs, summary::Summary, svg, sweep};
 use crate::setup::Setup;
 use crate::sim::experiment::{self, Outcome, Plan};
 use crate::sim::fk_train::{self, TrainConfig};
@@ -21,7 +21,7 @@ use crate::sim::policy::Policy;
 use crate::sim::preset::Preset;
 use crate::sim::reaching::{self, Reacher};
 use crate::sim::run::{Run, body};
-use crate::sim::{atomic, snapshot};
+use crate::sim::snapshot;
 use crate::ui;
 
 /// Worker threads: `--threads`, or every core.
@@ -55,6 +55,7 @@ fn run_with_bar(setup: &Setup, plan: Plan, what: &str) -> Outcome {
 
 /// `--headless` without `--steps`: the experiment, its summary, CSV and plot.
 pub fn experiment(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
+    let outputs = Outputs::check(&[args.out.as_deref(), args.plot.as_deref()])?;
     let plan = Plan {
         reps: args.reps,
         goals: args.goals,
@@ -63,23 +64,23 @@ pub fn experiment(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
     };
     let outcome = run_with_bar(setup, plan, setup.preset.policy.name());
     let summary = Summary::new(&setup.preset, &outcome);
-    if let Some(path) = &args.out {
-        atomic::write(path, csv::curve(&outcome).as_bytes())?;
-    }
-    if let Some(path) = &args.plot {
-        plot(setup, &outcome, path)?;
-    }
-    if args.json {
-        println!("{}", summary.to_json());
+    let curve = outputs.wanted(0).then(|| csv::curve(&outcome));
+    let figure = outputs.wanted(1).then(|| plot(setup, &outcome));
+    let text = if args.json {
+        format!("{}\n", summary.to_json())
     } else {
-        print!("{}", summary.to_text());
-    }
-    Ok(())
+        summary.to_text()
+    };
+    let contents = [
+        curve.as_deref().map(str::as_bytes),
+        figure.as_deref().map(str::as_bytes),
+    ];
+    Ok(outputs.finish(&text, &contents)?)
 }
 
 /// Figure 7: the run's curve, binned by ten goals, against the random
-/// baseline run on the same plan.
-fn plot(setup: &Setup, outcome: &Outcome, path: &Path) -> Result<()> {
+/// baseline run on the same plan, as SVG.
+fn plot(setup: &Setup, outcome: &Outcome) -> String {
     let mut random = setup.clone();
     random.preset.policy = Policy::Random;
     let baseline = if setup.preset.policy == Policy::Random {
@@ -100,7 +101,7 @@ fn plot(setup: &Setup, outcome: &Outcome, path: &Path) -> Result<()> {
         "Average time per goal over {} runs (Ackley 1988, Figure 7)",
         outcome.plan.reps
     );
-    let svg = svg::figure7(
+    svg::figure7(
         &title,
         outcome.plan.goals,
         &[svg::Series {
@@ -111,26 +112,12 @@ fn plot(setup: &Setup, outcome: &Outcome, path: &Path) -> Result<()> {
             label: &level,
             value: baseline,
         }],
-    );
-    Ok(atomic::write(path, svg.as_bytes())?)
+    )
 }
 
 /// `train`: fit a network to the preset's trunk and write it.
 pub fn train(preset: &Preset, out: &Path, steps: u64) -> Result<()> {
-    // Fail before the training, not after it, when the output cannot be written.
-    let dir = out
-        .parent()
-        .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    if !dir.is_dir() {
-        let source = std::io::Error::new(std::io::ErrorKind::NotFound, "its directory does not exist");
-        return Err(crate::sim::error::LoadError::Io {
-            path: out.to_path_buf(),
-            action: "cannot write",
-            source,
-        }
-        .into());
-    }
+    let outputs = Outputs::check(&[Some(out)])?;
     let config = TrainConfig {
         steps,
         ..TrainConfig::default()
@@ -147,15 +134,19 @@ pub fn train(preset: &Preset, out: &Path, steps: u64) -> Result<()> {
         holdout,
         net,
     };
-    atomic::write(out, file.to_ron().as_bytes())?;
-    println!(
-        "trained {steps} steps in {:.1} s; held-out mean tip error {:.5} ({:.3}% of the arm's length); wrote {}",
+    let written = outputs.finish("", &[Some(file.to_ron().as_bytes())]);
+    let wrote = if written.is_ok() {
+        format!("; wrote {}", out.display())
+    } else {
+        String::new()
+    };
+    outputs.print(&format!(
+        "trained {steps} steps in {:.1} s; held-out mean tip error {:.5} ({:.3}% of the arm's length){wrote}\n",
         start.elapsed().as_secs_f64(),
         holdout.mean_tip_error,
         100.0 * holdout.mean_tip_error_fraction,
-        out.display()
-    );
-    Ok(())
+    ))?;
+    Ok(written?)
 }
 
 /// `sweep`: the experiment over a grid, as a Markdown table.
@@ -169,13 +160,13 @@ pub fn sweep(setup: &Setup, grid: &[sweep::Axis], reps: u32, goals: u32, threads
     };
     eprintln!("{} grid points x {reps} repetitions x {goals} goals", points.len());
     let table = sweep::run(&points, &setup.net, plan, grid, &mut |row| eprint!("{row}"));
-    print!("{table}");
-    Ok(())
+    Ok(Outputs::default().print(&table)?)
 }
 
 /// `--headless --steps N`: one run (fresh, or from `--load`), N iterations,
 /// then `--save`, and the screen (`--render`) or a one-line summary.
 pub fn steps(setup: &Setup, args: &HeadlessArgs, snapshots: &SnapshotArgs) -> Result<()> {
+    let outputs = Outputs::check(&[snapshots.save.as_deref()])?;
     let mut run = match &snapshots.load {
         Some(path) => snapshot::load(path, snapshots.allow_edited)?,
         None => Run::new(setup.preset.clone(), setup.net.clone()),
@@ -188,17 +179,15 @@ pub fn steps(setup: &Setup, args: &HeadlessArgs, snapshots: &SnapshotArgs) -> Re
         push_trail(&mut trail, run.tip());
     }
     let wall = start.elapsed().as_secs_f64();
-    if let Some(path) = &snapshots.save {
-        snapshot::save(&run, path)?;
-    }
+    let saved = outputs.wanted(0).then(|| snapshot::to_ron(&run));
     let view = View::still(&run, trail.into());
-    if args.render {
+    let text = if args.render {
         let mut app = App::new(false);
         app.view = Some(view);
-        print!("{}", ui::render_to_string(&app, args.size.0, args.size.1));
+        ui::render_to_string(&app, args.size.0, args.size.1)
     } else {
-        println!(
-            "{} on preset '{}': iteration {}, goals achieved {} ({} capped), mean time per goal {}, current goal \"touch {}\" for {} iterations ({:.2} M iterations/s)",
+        format!(
+            "{} on preset '{}': iteration {}, goals achieved {} ({} capped), mean time per goal {}, current goal \"touch {}\" for {} iterations ({:.2} M iterations/s)\n",
             run.policy,
             run.preset.name,
             run.total_iterations,
@@ -208,9 +197,9 @@ pub fn steps(setup: &Setup, args: &HeadlessArgs, snapshots: &SnapshotArgs) -> Re
             view.goal_label(),
             run.iterations_this_goal,
             n as f64 / wall.max(1e-9) / 1e6,
-        );
-    }
-    Ok(())
+        )
+    };
+    Ok(outputs.finish(&text, &[saved.as_deref().map(str::as_bytes)])?)
 }
 
 /// What `--headless` prints for a reach.
@@ -241,8 +230,7 @@ pub fn reach(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
         let mut view = View::still(&Run::new(preset.clone(), setup.net.clone()), Vec::new());
         view.reach = Some(ReachView::of(&reacher, &preset.robot, true));
         app.view = Some(view);
-        print!("{}", ui::render_to_string(&app, args.size.0, args.size.1));
-        return Ok(());
+        return Ok(Outputs::default().print(&ui::render_to_string(&app, args.size.0, args.size.1))?);
     }
     let summary = ReachSummary {
         preset: &preset.name,
@@ -252,15 +240,15 @@ pub fn reach(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
         max_iterations: reacher.settings.max_iterations,
         outcome: reacher.outcome(&preset.robot),
     };
-    if args.json {
-        println!(
-            "{}",
+    let text = if args.json {
+        format!(
+            "{}\n",
             serde_json::to_string_pretty(&summary).expect("a summary always serialises")
-        );
+        )
     } else {
         let o = &summary.outcome;
-        println!(
-            "reach on preset '{}' with errors on {:?}: {} after {} iterations; head error {:.4}, tail error {:.4}, worst {:.4} (tolerance {})",
+        format!(
+            "reach on preset '{}' with errors on {:?}: {} after {} iterations; head error {:.4}, tail error {:.4}, worst {:.4} (tolerance {})\n",
             summary.preset,
             reacher.settings.errors,
             if o.converged {
@@ -273,13 +261,14 @@ pub fn reach(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
             o.tail_error,
             o.worst_error,
             summary.tolerance,
-        );
-    }
-    Ok(())
+        )
+    };
+    Ok(Outputs::default().print(&text)?)
 }
 
 /// `--headless --compare`: every contender on the same plan, as a table.
 pub fn compare(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
+    let outputs = Outputs::check(&[args.out.as_deref(), args.plot.as_deref()])?;
     let plan = Plan {
         reps: args.reps,
         goals: args.goals,
@@ -293,16 +282,15 @@ pub fn compare(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
     });
     progress.finish_and_clear();
     let table = comparison::markdown(&rows);
-    if let Some(path) = &args.out {
+    let written_table = args.out.as_ref().map(|path| {
         let is_markdown = path.extension().is_some_and(|e| e == "md");
-        let text = if is_markdown {
+        if is_markdown {
             table.clone()
         } else {
             comparison::csv(&rows)
-        };
-        atomic::write(path, text.as_bytes())?;
-    }
-    if let Some(path) = &args.plot {
+        }
+    });
+    let figure = args.plot.as_ref().map(|_| {
         let binned: Vec<_> = rows.iter().map(|r| r.outcome.binned(10)).collect();
         let series: Vec<svg::Series<'_>> = rows
             .iter()
@@ -310,20 +298,23 @@ pub fn compare(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
             .map(|(r, points)| svg::Series { label: r.name, points })
             .collect();
         let title = format!("Average time per goal over {} runs: ALVIS and its ablations", plan.reps);
-        atomic::write(path, svg::figure7(&title, plan.goals, &series, &[]).as_bytes())?;
-    }
-    if args.json {
+        svg::figure7(&title, plan.goals, &series, &[])
+    });
+    let text = if args.json {
         let summaries: Vec<&Summary> = rows.iter().map(|r| &r.summary).collect();
-        println!(
-            "{}",
+        format!(
+            "{}\n",
             serde_json::to_string_pretty(&summaries).expect("summaries always serialise")
-        );
+        )
     } else {
-        println!(
-            "{} repetitions x {} goals, seed {}, preset '{}'\n",
+        format!(
+            "{} repetitions x {} goals, seed {}, preset '{}'\n\n{table}",
             plan.reps, plan.goals, plan.seed, setup.preset.name
-        );
-        print!("{table}");
-    }
-    Ok(())
+        )
+    };
+    let contents = [
+        written_table.as_deref().map(str::as_bytes),
+        figure.as_deref().map(str::as_bytes),
+    ];
+    Ok(outputs.finish(&text, &contents)?)
 }

@@ -34,7 +34,8 @@ fn main() -> ExitCode {
     match run(&cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("alvis-tui: {e}");
+            // Paths and parser messages quote files: no byte of them may drive the terminal.
+            eprintln!("alvis-tui: {}", alvis_tui::report::printable::line(&e.to_string()));
             ExitCode::from(2)
         }
     }

@@ -154,11 +154,8 @@ fn headless_render_prints_the_explorer_screen() {
     );
 }
 
-/// Every refusal: exit code 2, one line on stderr naming the file and the
-/// problem, nothing on stdout, and no file clobbered.
-#[test]
-fn bad_input_is_refused_in_one_line() {
-    let dir = temp_dir("bad");
+/// Damaged presets, FIFOs, links and a socket for the refusals below.
+fn bad_files(dir: &std::path::Path) -> std::os::unix::net::UnixListener {
     let (preset, _) = common::preset("paper");
     let good = ron::ser::to_string_pretty(&preset, ron::ser::PrettyConfig::new()).unwrap();
     fs::write(dir.join("trunk-net.ron"), alvis_tui::sim::preset::BUILTIN_NETWORKS[0].1).unwrap();
@@ -190,7 +187,31 @@ fn bad_input_is_refused_in_one_line() {
     )
     .unwrap();
     fs::write(dir.join("keep.csv"), "precious").unwrap();
-    let cases: Vec<(&str, Vec<&str>)> = vec![
+    common::fifo(&dir.join("fifo.ron"));
+    // Sparse: 300 MiB long, next to nothing on disk.
+    fs::File::create(dir.join("big.ron"))
+        .unwrap()
+        .set_len(300 << 20)
+        .unwrap();
+    for (sub, network) in [
+        ("netfifo", None),
+        ("dangling", Some("missing.ron")),
+        ("looped", Some("trunk-net.ron")),
+    ] {
+        fs::create_dir(dir.join(sub)).unwrap();
+        fs::write(dir.join(sub).join("p.ron"), &good).unwrap();
+        let net = dir.join(sub).join("trunk-net.ron");
+        match network {
+            Some(target) => std::os::unix::fs::symlink(target, net).unwrap(),
+            None => common::fifo(&net),
+        }
+    }
+    std::os::unix::net::UnixListener::bind(dir.join("s.sock")).unwrap()
+}
+
+/// Each refusal, named, with its arguments.
+fn bad_cases() -> Vec<(&'static str, Vec<&'static str>)> {
+    vec![
         ("missing preset file", vec!["--headless", "--preset", "nowhere/p.ron"]),
         ("unknown preset name", vec!["--headless", "--preset", "papr"]),
         ("truncated preset", vec!["--headless", "--preset", "truncated.ron"]),
@@ -233,13 +254,64 @@ fn bad_input_is_refused_in_one_line() {
             "bad preset, existing output",
             vec!["--headless", "--preset", "nan.ron", "--out", "keep.csv"],
         ),
-    ];
+        ("FIFO as preset", vec!["--headless", "--preset", "fifo.ron"]),
+        ("device as preset", vec!["--headless", "--preset", "/dev/zero"]),
+        ("directory as preset", vec!["--headless", "--preset", "."]),
+        ("preset above the size limit", vec!["--headless", "--preset", "big.ron"]),
+        (
+            "FIFO as snapshot",
+            vec!["--headless", "--steps", "1", "--load", "fifo.ron"],
+        ),
+        ("FIFO as network", vec!["--headless", "--preset", "netfifo/p.ron"]),
+        (
+            "dangling link as network",
+            vec!["--headless", "--preset", "dangling/p.ron"],
+        ),
+        ("link loop as network", vec!["--headless", "--preset", "looped/p.ron"]),
+        (
+            "control characters in a file name",
+            vec!["--headless", "--preset", "\u{1b}]0;owned\u{7}\u{1b}[2J.ron"],
+        ),
+        ("count too large", vec!["--headless", "--set", "alvis.m=4294967296"]),
+        ("huge number", vec!["--headless", "--set", "alvis.q=1e308"]),
+        ("infinite centre", vec!["--headless", "--set", "goals.center.x=inf"]),
+        (
+            "socket as output",
+            vec!["--headless", "--reps", "1", "--goals", "1", "--out", "s.sock"],
+        ),
+        (
+            "two outputs on standard output",
+            vec!["--headless", "--out", "-", "--plot", "-"],
+        ),
+        (
+            "plot into a missing directory",
+            vec!["--headless", "--plot", "no/f.svg"],
+        ),
+        (
+            "snapshot into a missing directory",
+            vec!["--headless", "--steps", "100000", "--save", "no/s.ron"],
+        ),
+        ("network into a missing directory", vec!["train", "--out", "no/n.ron"]),
+    ]
+}
+
+/// Every refusal: exit code 2, one line on stderr naming the file and the
+/// problem, nothing on stdout, and no file clobbered.
+#[test]
+fn bad_input_is_refused_in_one_line() {
+    let dir = temp_dir("bad");
+    let _socket = bad_files(&dir);
+    let cases = bad_cases();
     let mut report = String::new();
     for (name, args) in cases {
-        let out = alvis(&args, &dir);
+        // A FIFO or a device once hung the loaders; every refusal is at once.
+        let out = common::alvis_within(&args, &dir, std::time::Duration::from_secs(30));
         let err = stderr(&out);
         assert_eq!(out.status.code(), Some(2), "{name}: {err}");
         assert_eq!(err.lines().count(), 1, "{name}: {err}");
+        assert!(!err.trim_end().contains(char::is_control), "{name}: {err:?}");
+        // The summary is printed whenever the work ran, so an empty stdout
+        // shows the refusal came before it.
         assert!(out.stdout.is_empty(), "{name}");
         let _ = write!(report, "{name}:\n  {err}");
     }

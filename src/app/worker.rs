@@ -402,8 +402,8 @@ impl Worker {
 
     fn save(&self) -> (String, Tone) {
         let dir = &self.options.snapshot_dir;
-        if let Err(e) = std::fs::create_dir_all(dir) {
-            return (format!("save failed: {}: {e}", dir.display()), Tone::Error);
+        if let Err(e) = crate::sim::destination::ensure_directory(dir) {
+            return (format!("save failed: {e}"), Tone::Error);
         }
         let run = &self.run;
         let name = format!(
@@ -599,6 +599,7 @@ mod tests {
         let mut w = worker(&dir);
         let (msg, tone) = w.handle(Command::Save).unwrap();
         assert_eq!(tone, Tone::Error, "{msg}");
+        assert!(msg.ends_with("is not a directory"), "{msg}");
         w.advance(10);
         assert_eq!(w.run().total_iterations, 10);
         std::fs::remove_file(&dir).unwrap();

@@ -177,8 +177,12 @@ fn legend(s: &mut String, i: usize, label: &str, colour: &str, dashed: bool) {
     let _ = writeln!(s, r#"<text x="{}" y="{}">{}</text>"#, x + 34.0, y + 4.0, escape(label));
 }
 
+/// XML text, with control characters (which XML cannot hold) escaped first.
 fn escape(text: &str) -> String {
-    text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+    super::printable::line(text)
+        .replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }
 
 #[cfg(test)]

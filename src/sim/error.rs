@@ -56,6 +56,15 @@ pub enum LoadError {
         /// The field and its problem.
         error: FieldError,
     },
+    /// A file that is not read or written as it stands: a FIFO, a link loop,
+    /// a file too large, a directory in the way.
+    #[error("{path}: {problem}")]
+    File {
+        /// The file, as given.
+        path: PathBuf,
+        /// What is wrong with it.
+        problem: FileProblem,
+    },
     /// A preset name that is neither built in nor a file.
     #[error("no preset named '{name}' (built in: {known}), and no file of that name")]
     UnknownPreset {
@@ -66,7 +75,54 @@ pub enum LoadError {
     },
 }
 
+/// Why a file is refused before any byte of it is read or written.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum FileProblem {
+    /// Reading anything but a regular file could block (a FIFO) or never end
+    /// (`/dev/zero`).
+    #[error("cannot read: it is {0}, not a regular file")]
+    NotRegular(&'static str),
+    /// Writing: only regular files are replaced and only character devices
+    /// and FIFOs written in place.
+    #[error("cannot write: it is {0} (only a regular file, a character device or a FIFO can be written)")]
+    NotWritable(&'static str),
+    /// Larger than a loader reads.
+    #[error("cannot read: it is {size} bytes, above the limit of {limit} bytes ({} MiB)", limit >> 20)]
+    TooLarge {
+        /// The file's size.
+        size: u64,
+        /// The limit.
+        limit: u64,
+    },
+    /// A symbolic link whose target is missing.
+    #[error("is a symbolic link to '{}', which does not exist", .0.display())]
+    DanglingLink(PathBuf),
+    /// Symbolic links that lead back to themselves (or too many of them).
+    #[error("is a loop of symbolic links")]
+    LinkLoop,
+    /// The directory a new file would go into is missing.
+    #[error("cannot write: its directory '{}' does not exist", .0.display())]
+    NoDirectory(PathBuf),
+    /// The directory a new file would go into is not one.
+    #[error("cannot write: '{}' is not a directory", .0.display())]
+    NotADirectory(PathBuf),
+    /// The text is not UTF-8.
+    #[error("cannot read: it is not UTF-8 text")]
+    NotText,
+    /// Two outputs cannot share standard output.
+    #[error("only one output can be standard output ('-')")]
+    TwoStdouts,
+}
+
 impl LoadError {
+    /// A refused file.
+    pub fn file(path: impl Into<PathBuf>, problem: FileProblem) -> Self {
+        Self::File {
+            path: path.into(),
+            problem,
+        }
+    }
+
     /// Attach a file to a field error.
     pub fn invalid(path: impl Into<PathBuf>, error: FieldError) -> Self {
         Self::Invalid {

@@ -12,10 +12,10 @@ use serde::{Deserialize, Serialize};
 
 use super::alvis::{AlvisParams, Variant};
 use super::arm::PositionSource;
-use super::atomic;
 use super::error::{FieldError, LoadError};
 use super::fk_net::FkNet;
 use super::goals::Keypad;
+use super::input;
 use super::net_file::NetworkFile;
 use super::policy::Policy;
 use super::reaching::{Errors, ReachSettings};
@@ -129,24 +129,27 @@ impl Preset {
             return Ok((Self::parse(text, &origin.path())?, origin));
         }
         let path = PathBuf::from(spec);
-        if !path.exists() && !spec.contains(['/', '.']) {
+        if std::fs::symlink_metadata(&path).is_err() && !spec.contains(['/', '.']) {
             return Err(LoadError::UnknownPreset {
                 name: spec.to_string(),
                 known: builtin_names(),
             });
         }
-        let preset = Self::parse(&atomic::read(&path)?, &path)?;
+        let preset = Self::parse(&input::read_text(&path)?, &path)?;
         Ok((preset, Origin::File(path)))
     }
 
     /// Load this preset's network and check it was trained for this trunk.
     pub fn load_network(&self, origin: &Origin) -> Result<FkNet, LoadError> {
+        // Any entry beside the preset counts, a dangling link too: the reader
+        // then says what is wrong with it instead of "no network file".
         let beside = match origin {
-            Origin::File(p) => Some(p.parent().unwrap_or(Path::new(".")).join(&self.network)).filter(|p| p.exists()),
+            Origin::File(p) => Some(p.parent().unwrap_or(Path::new(".")).join(&self.network))
+                .filter(|p| std::fs::symlink_metadata(p).is_ok()),
             Origin::Builtin(_) => None,
         };
         let (path, text) = if let Some(path) = beside {
-            let text = atomic::read(&path)?;
+            let text = input::read_text(&path)?;
             (path, text)
         } else {
             let (_, text) = BUILTIN_NETWORKS
@@ -209,7 +212,9 @@ fn validate_robot(robot: &Robot) -> Result<(), FieldError> {
 fn validate_goals(goals: &Keypad) -> Result<(), FieldError> {
     count("goals.labels", goals.labels.len() as u64, 1, 64)?;
     count("goals.columns", u64::from(goals.columns), 1, 64)?;
-    super::validate::all_finite("goals.center", [&goals.center.0, &goals.center.1])?;
+    // Named as `--set` names them.
+    super::validate::finite("goals.center.x", goals.center.0)?;
+    super::validate::finite("goals.center.y", goals.center.1)?;
     positive("goals.pitch", goals.pitch)?;
     in_range("goals.key_size", goals.key_size, f64::MIN_POSITIVE, goals.pitch)
 }
@@ -240,8 +245,16 @@ fn number(v: &str) -> Result<f64, String> {
     v.parse::<f64>().map_err(|_| format!("'{v}' is not a number"))
 }
 
+/// A whole number of type `T` (at most `max`), told apart from one too large.
+fn integer<T: std::str::FromStr<Err = std::num::ParseIntError>>(v: &str, max: u64) -> Result<T, String> {
+    v.parse::<T>().map_err(|e| match e.kind() {
+        std::num::IntErrorKind::PosOverflow => format!("'{v}' is too large (at most {max})"),
+        _ => format!("'{v}' is not a whole number"),
+    })
+}
+
 fn whole(v: &str) -> Result<u64, String> {
-    v.parse::<u64>().map_err(|_| format!("'{v}' is not a whole number"))
+    integer(v, u64::MAX)
 }
 
 fn flag(v: &str) -> Result<bool, String> {
@@ -249,7 +262,7 @@ fn flag(v: &str) -> Result<bool, String> {
 }
 
 fn small(v: &str) -> Result<u32, String> {
-    v.parse::<u32>().map_err(|_| format!("'{v}' is not a whole number"))
+    integer(v, u64::from(u32::MAX))
 }
 
 /// Every overridable parameter. Dotted names mirror the preset file.

@@ -69,7 +69,7 @@ pub fn save(run: &Run, path: &Path) -> Result<(), LoadError> {
 
 /// Load and validate a snapshot file.
 pub fn load(path: &Path, allow_edited: bool) -> Result<Run, LoadError> {
-    parse(&atomic::read(path)?, path, allow_edited)
+    parse(&super::input::read_text(path)?, path, allow_edited)
 }
 
 /// Parse and validate snapshot text; `path` names it in errors.

@@ -3,12 +3,31 @@
 
 use super::error::FieldError;
 
+/// A number as a message shows it: plainly when that is short, otherwise in
+/// scientific notation (`1e308`, not 309 digits; `2.2250738585072014e-308`,
+/// not 308 zeros).
+pub struct Short(pub f64);
+
+impl std::fmt::Display for Short {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let v = self.0;
+        if v == 0.0 || !v.is_finite() || (1e-4..1e16).contains(&v.abs()) {
+            write!(f, "{v}")
+        } else {
+            write!(f, "{v:e}")
+        }
+    }
+}
+
 /// A finite number.
 pub fn finite(field: &str, v: f64) -> Result<(), FieldError> {
     if v.is_finite() {
         Ok(())
     } else {
-        Err(FieldError::new(field, format!("must be a finite number, got {v}")))
+        Err(FieldError::new(
+            field,
+            format!("must be a finite number, got {}", Short(v)),
+        ))
     }
 }
 
@@ -20,7 +39,7 @@ pub fn in_range(field: &str, v: f64, lo: f64, hi: f64) -> Result<(), FieldError>
     } else {
         Err(FieldError::new(
             field,
-            format!("must be between {lo} and {hi}, got {v}"),
+            format!("must be between {} and {}, got {}", Short(lo), Short(hi), Short(v)),
         ))
     }
 }
@@ -31,7 +50,10 @@ pub fn positive(field: &str, v: f64) -> Result<(), FieldError> {
     if v > 0.0 {
         Ok(())
     } else {
-        Err(FieldError::new(field, format!("must be greater than 0, got {v}")))
+        Err(FieldError::new(
+            field,
+            format!("must be greater than 0, got {}", Short(v)),
+        ))
     }
 }
 
@@ -41,7 +63,7 @@ pub fn all_finite<'a>(field: &str, values: impl IntoIterator<Item = &'a f64>) ->
         if !v.is_finite() {
             return Err(FieldError::new(
                 format!("{field}[{i}]"),
-                format!("must be a finite number, got {v}"),
+                format!("must be a finite number, got {}", Short(*v)),
             ));
         }
     }
@@ -57,5 +79,25 @@ pub fn count(field: &str, v: u64, lo: u64, hi: u64) -> Result<(), FieldError> {
             field,
             format!("must be between {lo} and {hi}, got {v}"),
         ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn extreme_numbers_are_printed_short() {
+        assert_eq!(Short(f64::MIN_POSITIVE).to_string(), "2.2250738585072014e-308");
+        assert_eq!(Short(1e308).to_string(), "1e308");
+        assert_eq!(Short(-5e-324).to_string(), "-5e-324");
+        assert_eq!(Short(0.01).to_string(), "0.01");
+        assert_eq!(Short(176.0).to_string(), "176");
+        assert_eq!(Short(f64::NAN).to_string(), "NaN");
+        let err = in_range("alvis.q", 4.0, f64::MIN_POSITIVE, std::f64::consts::PI).unwrap_err();
+        assert_eq!(
+            err.problem,
+            "must be between 2.2250738585072014e-308 and 3.141592653589793, got 4"
+        );
     }
 }

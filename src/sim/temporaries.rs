@@ -1,0 +1,216 @@
+//! The temporary files of writes in progress. Each is created beside its
+//! destination with a random part in its name and `O_EXCL` (so no planted
+//! file or link is ever followed), named short enough that any destination
+//! name fits (`.` + at most 24 bytes of the destination's name + `.` + six
+//! random characters + `.alvis-tmp`), and locked while in use.
+//!
+//! One is removed on every error path (dropping it), on SIGINT, SIGTERM,
+//! SIGHUP and SIGQUIT (through [`while_removed`], called by the signal
+//! handler), and, when SIGKILL or a power cut left one behind, by the next
+//! write to the same destination: a leftover is recognised by its name, its
+//! owner and its lock, which no live writer has released.
+
+use std::ffi::OsStr;
+use std::fs::{self, File, OpenOptions, Permissions};
+use std::io;
+use std::os::unix::fs::{MetadataExt, OpenOptionsExt, PermissionsExt};
+use std::path::{Path, PathBuf};
+use std::sync::{Mutex, MutexGuard, PoisonError};
+
+use rustix::fs::{FlockOperation, OFlags, flock};
+use tempfile::NamedTempFile;
+
+/// Every temporary name ends so.
+const SUFFIX: &str = ".alvis-tmp";
+/// Bytes of the destination's name kept in the temporary's name.
+const NAME_PART: usize = 24;
+/// Random characters in the name.
+const RANDOM: usize = 6;
+
+/// The temporaries of this process that are open now.
+static LIVE: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+fn live() -> MutexGuard<'static, Vec<PathBuf>> {
+    LIVE.lock().unwrap_or_else(PoisonError::into_inner)
+}
+
+/// The start of every temporary name for a destination called `name`.
+fn prefix(name: &OsStr) -> String {
+    let name = name.to_string_lossy();
+    let mut end = name.len().min(NAME_PART);
+    while !name.is_char_boundary(end) {
+        end -= 1;
+    }
+    format!(".{}.", &name[..end])
+}
+
+/// True when `entry` is named as a temporary of a destination with `prefix`.
+fn is_named_for(entry: &OsStr, prefix: &str) -> bool {
+    entry.to_str().is_some_and(|e| {
+        e.len() == prefix.len() + RANDOM + SUFFIX.len()
+            && e.starts_with(prefix)
+            && e.ends_with(SUFFIX)
+            && e[prefix.len()..prefix.len() + RANDOM]
+                .bytes()
+                .all(|b| b.is_ascii_alphanumeric())
+    })
+}
+
+/// An open, locked temporary file, removed when dropped unless persisted.
+pub struct Temporary {
+    file: Option<NamedTempFile>,
+}
+
+impl Temporary {
+    /// A new temporary in `dir` for the destination `name`, readable and
+    /// writable as a new file made by `File::create` would be (the umask
+    /// applies).
+    pub fn create(dir: &Path, name: &OsStr) -> io::Result<Self> {
+        let prefix = prefix(name);
+        let file = tempfile::Builder::new()
+            .prefix(&prefix)
+            .suffix(SUFFIX)
+            .rand_bytes(RANDOM)
+            .permissions(Permissions::from_mode(0o666))
+            .tempfile_in(dir)?;
+        flock(file.as_file(), FlockOperation::NonBlockingLockExclusive)?;
+        live().push(file.path().to_path_buf());
+        Ok(Self { file: Some(file) })
+    }
+
+    /// The open file.
+    pub fn file(&self) -> &File {
+        self.file.as_ref().expect("present until persisted").as_file()
+    }
+
+    /// Rename the temporary over `target`. The list of live temporaries stays
+    /// locked meanwhile, so a signal handler that is removing them cannot
+    /// race the rename.
+    pub fn persist(mut self, target: &Path) -> io::Result<()> {
+        let mut live = live();
+        let file = self.file.take().expect("present until persisted");
+        let path = file.path().to_path_buf();
+        let result = file.persist(target).map(drop).map_err(|e| e.error);
+        live.retain(|p| p != &path);
+        result
+    }
+}
+
+impl Drop for Temporary {
+    fn drop(&mut self) {
+        if let Some(file) = self.file.take() {
+            let path = file.path().to_path_buf();
+            drop(file);
+            live().retain(|p| p != &path);
+        }
+    }
+}
+
+/// A leftover temporary: named as ours for this destination, a regular file
+/// with this owner, and not locked by any writer.
+fn is_stale(path: &Path, owner: u32) -> bool {
+    let flags = (OFlags::NOFOLLOW | OFlags::NONBLOCK).bits() as i32;
+    let Ok(file) = OpenOptions::new().read(true).custom_flags(flags).open(path) else {
+        return false;
+    };
+    let ours = file.metadata().is_ok_and(|m| m.is_file() && m.uid() == owner);
+    ours && flock(&file, FlockOperation::NonBlockingLockExclusive).is_ok()
+}
+
+/// Remove the leftover temporaries of the destination `name` in `dir`, those
+/// owned by `owner` that no live writer holds.
+pub fn remove_stale(dir: &Path, name: &OsStr, owner: u32) {
+    let prefix = prefix(name);
+    let Ok(entries) = fs::read_dir(dir) else {
+        return;
+    };
+    for entry in entries.filter_map(Result::ok) {
+        let path = entry.path();
+        if is_named_for(&entry.file_name(), &prefix) && is_stale(&path, owner) {
+            let _ = fs::remove_file(&path);
+        }
+    }
+}
+
+/// Remove every live temporary of this process, then run `then` while no
+/// write can complete: the signal handler ends the process in `then`.
+pub fn while_removed<T>(then: impl FnOnce() -> T) -> T {
+    let live = live();
+    for path in live.iter() {
+        let _ = fs::remove_file(path);
+    }
+    let result = then();
+    drop(live);
+    result
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn names(dir: &Path) -> Vec<String> {
+        let mut names: Vec<String> = fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort();
+        names
+    }
+
+    #[test]
+    fn names_are_short_and_recognised() {
+        let long = "x".repeat(250);
+        assert_eq!(prefix(OsStr::new(&long)).len(), 1 + NAME_PART + 1);
+        // A multi-byte character is never cut in half.
+        assert_eq!(prefix(OsStr::new(&"é".repeat(20))), format!(".{}.", "é".repeat(12)));
+        let p = prefix(OsStr::new("fig7.csv"));
+        assert!(is_named_for(OsStr::new(".fig7.csv.a1B2c3.alvis-tmp"), &p));
+        assert!(!is_named_for(OsStr::new(".fig7.csv.a1B2c.alvis-tmp"), &p));
+        assert!(!is_named_for(OsStr::new(".fig7.csv.a1B2c3.tmp"), &p));
+        assert!(!is_named_for(OsStr::new(".other.a1B2c3.alvis-tmp"), &p));
+    }
+
+    #[test]
+    fn a_dropped_temporary_is_removed_and_a_persisted_one_renamed() {
+        let dir = tempfile::tempdir().unwrap();
+        let temp = Temporary::create(dir.path(), OsStr::new("a.txt")).unwrap();
+        assert_eq!(names(dir.path()).len(), 1);
+        assert!(live().contains(&temp.file.as_ref().unwrap().path().to_path_buf()));
+        drop(temp);
+        assert!(names(dir.path()).is_empty());
+        let temp = Temporary::create(dir.path(), OsStr::new("a.txt")).unwrap();
+        let path = temp.file.as_ref().unwrap().path().to_path_buf();
+        temp.persist(&dir.path().join("a.txt")).unwrap();
+        assert_eq!(names(dir.path()), ["a.txt"]);
+        assert!(!live().contains(&path));
+    }
+
+    #[test]
+    fn only_unlocked_leftovers_of_the_same_destination_are_removed() {
+        let dir = tempfile::tempdir().unwrap();
+        let leftover = dir.path().join(".a.txt.Zz9Yy8.alvis-tmp");
+        fs::write(&leftover, "half").unwrap();
+        let other = dir.path().join(".b.txt.Zz9Yy8.alvis-tmp");
+        fs::write(&other, "someone else's").unwrap();
+        let held = Temporary::create(dir.path(), OsStr::new("a.txt")).unwrap();
+        let owner = held.file().metadata().unwrap().uid();
+        remove_stale(dir.path(), OsStr::new("a.txt"), owner);
+        let left = names(dir.path());
+        assert!(!left.contains(&".a.txt.Zz9Yy8.alvis-tmp".to_string()), "{left:?}");
+        assert!(left.contains(&".b.txt.Zz9Yy8.alvis-tmp".to_string()), "{left:?}");
+        assert_eq!(left.len(), 2, "the live temporary stays: {left:?}");
+        assert!(held.file.as_ref().unwrap().path().exists());
+    }
+
+    #[test]
+    fn a_planted_link_named_as_a_leftover_is_neither_followed_nor_removed() {
+        let dir = tempfile::tempdir().unwrap();
+        let victim = dir.path().join("victim");
+        fs::write(&victim, "keep").unwrap();
+        let planted = dir.path().join(".a.txt.Zz9Yy8.alvis-tmp");
+        std::os::unix::fs::symlink(&victim, &planted).unwrap();
+        remove_stale(dir.path(), OsStr::new("a.txt"), fs::metadata(&victim).unwrap().uid());
+        assert!(fs::symlink_metadata(&planted).is_ok());
+        assert_eq!(fs::read_to_string(&victim).unwrap(), "keep");
+    }
+}

@@ -87,6 +87,7 @@ pub fn run(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) -> Result
         .map(|run| spawn(run, options.clone()))
         .collect::<Result<Vec<_>>>()?;
     let mut terminal = ratatui::try_init()?;
+    let _signals = crate::signals::guard_terminal();
     exit_on_panic();
     // Mouse reports let the target arrow be dragged in reaching mode.
     let _ = crossterm::execute!(std::io::stdout(), EnableMouseCapture);

@@ -15,6 +15,9 @@
 //!   touches crossterm.
 //! - [`headless`] and [`report`]: the same simulation written to stdout and
 //!   files.
+//! - [`signals`]: SIGINT, SIGTERM, SIGHUP and SIGQUIT end the program
+//!   cleanly, leaving no temporary file and the terminal as it was (the one
+//!   other module that touches crossterm, to give the terminal back).
 pub mod app;
 pub mod cli;
 pub mod error;
@@ -22,5 +25,6 @@ pub mod explorer;
 pub mod headless;
 pub mod report;
 pub mod setup;
+pub mod signals;
 pub mod sim;
 pub mod ui;

@@ -30,6 +30,10 @@ fn run(cli: &Cli) -> Result<()> {
 }
 
 fn main() -> ExitCode {
+    if let Err(e) = alvis_tui::signals::install() {
+        eprintln!("alvis-tui: cannot watch for signals: {e}");
+        return ExitCode::from(2);
+    }
     let cli = Cli::parse_args();
     match run(&cli) {
         Ok(()) => ExitCode::SUCCESS,

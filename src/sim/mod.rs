@@ -2,6 +2,7 @@
 pub mod alvis;
 pub mod arm;
 pub mod atomic;
+pub mod choice;
 pub mod destination;
 pub mod error;
 pub mod experiment;
@@ -11,6 +12,8 @@ pub mod fk_train;
 pub mod goals;
 pub mod input;
 pub mod net_file;
+pub mod overrides;
+pub mod params;
 pub mod policy;
 pub mod preset;
 pub mod random_walk;

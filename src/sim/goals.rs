@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 
 use super::error::FieldError;
 use super::robot::{Config, POINTS};
-use super::validate::{all_finite, count, in_range, positive};
+use super::validate::{count, finite, in_range, positive};
 
 /// The keypad's labels in reading order.
 pub const KEYPAD_LABELS: [&str; 12] = ["1", "2", "3", "4", "5", "6", "7", "8", "9", "*", "0", "#"];
@@ -54,7 +54,9 @@ impl Keypad {
     pub fn validate(&self) -> Result<(), FieldError> {
         count("labels", self.labels.len() as u64, 1, 64)?;
         count("columns", u64::from(self.columns), 1, 64)?;
-        all_finite("center", [&self.center.0, &self.center.1])?;
+        // Named as `--set` names them.
+        finite("center.x", self.center.0)?;
+        finite("center.y", self.center.1)?;
         positive("pitch", self.pitch)?;
         in_range("key_size", self.key_size, f64::MIN_POSITIVE, self.pitch)
     }

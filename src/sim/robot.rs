@@ -37,7 +37,7 @@ use serde::{Deserialize, Serialize};
 
 use super::choice::Choice;
 use super::error::FieldError;
-use super::validate::{all_finite, in_range, positive};
+use super::validate::{finite, in_range, positive};
 
 /// Number of joints (and network inputs).
 pub const JOINTS: usize = 5;
@@ -107,7 +107,8 @@ impl Robot {
         for (i, l) in self.segment_lengths.iter().enumerate() {
             positive(&format!("segment_lengths[{i}]"), *l)?;
         }
-        all_finite("anchor", [&self.anchor.0, &self.anchor.1])?;
+        finite("anchor.x", self.anchor.0)?;
+        finite("anchor.y", self.anchor.1)?;
         in_range("min_angle_deg", self.min_angle_deg, 0.0, 180.0)?;
         in_range("max_angle_deg", self.max_angle_deg, self.min_angle_deg, 180.0)
     }

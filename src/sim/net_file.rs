@@ -36,7 +36,9 @@ impl NetworkFile {
     pub fn parse(text: &str, path: &Path) -> Result<Self, LoadError> {
         let file: Self = ron::from_str(text).map_err(|e| LoadError::parse(path, &e))?;
         format_version(file.format_version, NETWORK_FORMAT).map_err(|e| LoadError::invalid(path, e))?;
-        file.net.validate().map_err(|e| LoadError::invalid(path, e.under("net")))?;
+        file.net
+            .validate()
+            .map_err(|e| LoadError::invalid(path, e.under("net")))?;
         Ok(file)
     }
 

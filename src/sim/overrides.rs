@@ -46,11 +46,19 @@ pub fn apply(preset: &Preset, assignment: &str) -> Result<Preset, FieldError> {
 /// default, such as `robot.kind`, is not written).
 pub fn names(preset: &Preset) -> Vec<String> {
     let mut out = Vec::new();
-    leaves(&serde_json::to_value(preset).expect("a preset always serialises"), "", &mut out);
+    leaves(
+        &serde_json::to_value(preset).expect("a preset always serialises"),
+        "",
+        &mut out,
+    );
     for (_, text) in BUILTIN_PRESETS {
         if let Ok(other) = ron::from_str::<Preset>(text) {
             let mut theirs = Vec::new();
-            leaves(&serde_json::to_value(&other).expect("a preset always serialises"), "", &mut theirs);
+            leaves(
+                &serde_json::to_value(&other).expect("a preset always serialises"),
+                "",
+                &mut theirs,
+            );
             out.extend(theirs.into_iter().filter(|n| !out.contains(n)).collect::<Vec<_>>());
         }
     }
@@ -216,7 +224,10 @@ mod tests {
         );
         let lengths = set(&p, "robot.segment_lengths=0.1,0.2,0.3,0.4,0.5").unwrap();
         assert_eq!(lengths.robot.segment_lengths, [0.1, 0.2, 0.3, 0.4, 0.5]);
-        assert_eq!(set(&p, "robot.segment_lengths.2=0.25").unwrap().robot.segment_lengths[2], 0.25);
+        assert_eq!(
+            set(&p, "robot.segment_lengths.2=0.25").unwrap().robot.segment_lengths[2],
+            0.25
+        );
         assert_eq!(set(&p, "robot.anchor=(0.5, -0.25)").unwrap().robot.anchor, (0.5, -0.25));
         assert_eq!(set(&p, "goals.center.y=0.625").unwrap().goals.center.1, 0.625);
         assert_eq!(set(&p, "robot.kind=pincer").unwrap().robot.kind, Kind::Pincer);
@@ -237,7 +248,10 @@ mod tests {
     fn refusals_name_the_field_and_the_problem() {
         let p = paper();
         let err = set(&p, "alvis.kr=2").unwrap_err();
-        assert!(err.starts_with("alvis.kr: unknown parameter; known: ") && err.contains("alvis.k_r"), "{err}");
+        assert!(
+            err.starts_with("alvis.kr: unknown parameter; known: ") && err.contains("alvis.k_r"),
+            "{err}"
+        );
         assert!(err.contains("robot.kind") && err.contains("goals.both_hands"), "{err}");
         assert_eq!(
             set(&p, "alvis.m=4294967296").unwrap_err(),
@@ -247,10 +261,21 @@ mod tests {
             set(&p, "policy=greedy").unwrap_err(),
             "policy: unknown variant `greedy`, expected `alvis` or `random`"
         );
-        assert_eq!(set(&p, "alvis.q=inf").unwrap_err(), "alvis.q: must be a finite number, got inf");
-        assert!(set(&p, "alvis.k_r=-1").unwrap_err().starts_with("alvis.k_r: must be greater than 0"));
+        assert_eq!(
+            set(&p, "alvis.q=inf").unwrap_err(),
+            "alvis.q: must be a finite number, got inf"
+        );
+        assert!(
+            set(&p, "alvis.k_r=-1")
+                .unwrap_err()
+                .starts_with("alvis.k_r: must be greater than 0")
+        );
         assert!(set(&p, "alvis.k_r").unwrap_err().contains("expected name=value"));
-        assert!(set(&p, "robot.segment_lengths=1,2").unwrap_err().starts_with("robot.segment_lengths: "));
+        assert!(
+            set(&p, "robot.segment_lengths=1,2")
+                .unwrap_err()
+                .starts_with("robot.segment_lengths: ")
+        );
     }
 
     #[test]
@@ -260,7 +285,9 @@ mod tests {
             let tree = serde_json::to_value(&preset).unwrap();
             for field in names(&preset) {
                 // Fields another preset writes and this one leaves at their default.
-                let Some(current) = node(&mut tree.clone(), &field).map(|v| v.clone()).filter(|v| !v.is_null())
+                let Some(current) = node(&mut tree.clone(), &field)
+                    .map(|v| v.clone())
+                    .filter(|v| !v.is_null())
                 else {
                     continue;
                 };

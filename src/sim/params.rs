@@ -26,7 +26,11 @@ pub enum Variant {
 
 impl Choice for Variant {
     const NAMES: &'static [(Self, &'static str, &'static str)] = &[
-        (Variant::Figure4Literal, "figure4-literal", "Figure 4 exactly as printed"),
+        (
+            Variant::Figure4Literal,
+            "figure4-literal",
+            "Figure 4 exactly as printed",
+        ),
         (
             Variant::DontBeOutputNoise,
             "dont-be-output-noise",

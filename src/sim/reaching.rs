@@ -49,7 +49,11 @@ pub enum Errors {
 impl Choice for Errors {
     const NAMES: &'static [(Self, &'static str, &'static str)] = &[
         (Errors::Arrow, "arrow", "errors on a and b towards the arrow (Figure 2)"),
-        (Errors::AllJoints, "all-joints", "errors on every joint point of the target pose"),
+        (
+            Errors::AllJoints,
+            "all-joints",
+            "errors on every joint point of the target pose",
+        ),
     ];
 }
 

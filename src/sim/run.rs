@@ -228,8 +228,12 @@ impl Run {
         preset.validate().map_err(|e| e.under("preset"))?;
         self.net.validate().map_err(|e| e.under("net"))?;
         let goals = preset.goals.len();
-        self.alvis.validate(goals, &preset.alvis).map_err(|e| e.under("alvis"))?;
-        self.arm.validate(&body(preset, &self.net)).map_err(|e| e.under("arm"))?;
+        self.alvis
+            .validate(goals, &preset.alvis)
+            .map_err(|e| e.under("alvis"))?;
+        self.arm
+            .validate(&body(preset, &self.net))
+            .map_err(|e| e.under("arm"))?;
         if self.goal as usize >= goals {
             return Err(FieldError::new(
                 "goal",

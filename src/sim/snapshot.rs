@@ -77,7 +77,10 @@ pub fn parse(text: &str, path: &Path, allow_edited: bool) -> Result<Run, LoadErr
     let probe: VersionProbe = ron::from_str(text).map_err(|e| LoadError::parse(path, &e))?;
     format_version(probe.format_version, SNAPSHOT_FORMAT).map_err(|e| LoadError::invalid(path, e))?;
     let snapshot: Snapshot = ron::from_str(text).map_err(|e| LoadError::parse(path, &e))?;
-    snapshot.run.validate().map_err(|e| LoadError::invalid(path, e.under("run")))?;
+    snapshot
+        .run
+        .validate()
+        .map_err(|e| LoadError::invalid(path, e.under("run")))?;
     if !allow_edited && checksum(&snapshot.run) != snapshot.checksum {
         return Err(LoadError::invalid(
             path,

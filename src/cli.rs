@@ -99,54 +99,58 @@ pub struct HeadlessArgs {
     #[arg(long)]
     pub headless: bool,
     /// Repetitions of the experiment.
-    #[arg(long, default_value_t = 75, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    #[arg(long, default_value_t = 75, value_name = "N", value_parser = clap::value_parser!(u32).range(1..),
+          requires = "headless", conflicts_with_all = ["steps", "load"])]
     pub reps: u32,
     /// Goals per repetition.
-    #[arg(long, default_value_t = 500, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    #[arg(long, default_value_t = 500, value_name = "N", value_parser = clap::value_parser!(u32).range(1..),
+          requires = "headless", conflicts_with_all = ["steps", "load"])]
     pub goals: u32,
     /// Worker threads (default: all cores).
     #[arg(long, global = true, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
     pub threads: Option<u32>,
     /// Print the summary as one JSON object (with --compare: an array).
-    #[arg(long)]
+    #[arg(long, requires = "headless", conflicts_with = "render")]
     pub json: bool,
     /// Headless: the random baseline, ALVIS and each ablation on the same
     /// seeds as a table (--out FILE.md or FILE.csv writes it; --plot draws
     /// all). Explorer: ALVIS and the random baseline side by side on the same
     /// goals.
-    #[arg(long, conflicts_with = "load")]
+    #[arg(long, conflicts_with_all = ["load", "steps", "render"])]
     pub compare: bool,
     /// Write the time-per-goal curve (goal, mean, 95% band) as CSV; with --compare, the table (.md or .csv).
-    #[arg(long, value_name = "FILE.csv")]
+    #[arg(long, value_name = "FILE.csv", requires = "headless", conflicts_with_all = ["steps", "load", "render"])]
     pub out: Option<PathBuf>,
     /// Draw Figure 7 (with the random baseline run on the same seeds) as SVG.
-    #[arg(long, value_name = "FILE.svg")]
+    #[arg(long, value_name = "FILE.svg", requires = "headless", conflicts_with_all = ["steps", "load", "render"])]
     pub plot: Option<PathBuf>,
     /// One run of N iterations instead of the experiment (reaching: the bound).
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", requires = "headless")]
     pub steps: Option<u64>,
     /// Print the explorer's screen as text (after --steps, or the reach).
-    #[arg(long)]
+    #[arg(long, requires = "headless")]
     pub render: bool,
     /// Screen size for --render, WIDTHxHEIGHT.
-    #[arg(long, default_value = "120x40", value_name = "WxH", value_parser = parse_size)]
+    #[arg(long, default_value = "120x40", value_name = "WxH", value_parser = parse_size, requires = "render")]
     pub size: (u16, u16),
 }
 
 /// Saving and loading runs.
 #[derive(Debug, Args)]
 pub struct SnapshotArgs {
-    /// Start from a saved snapshot (explorer, or headless with --steps).
-    #[arg(long, value_name = "SNAPSHOT")]
+    /// Start from a saved snapshot (explorer; headless: one run of --steps N
+    /// more iterations, none by default).
+    #[arg(long, value_name = "SNAPSHOT", conflicts_with_all = ["preset", "seed", "policy", "mode", "set"])]
     pub load: Option<PathBuf>,
     /// Headless with --steps: save the final state to FILE.
     #[arg(long, value_name = "FILE", requires = "steps")]
     pub save: Option<PathBuf>,
     /// Where the explorer's `s` key saves snapshots.
-    #[arg(long, value_name = "DIR", default_value = "snapshots")]
+    #[arg(long, value_name = "DIR", default_value = "snapshots", conflicts_with = "headless")]
     pub snapshot_dir: PathBuf,
-    /// Load a snapshot whose checksum does not match (one edited by hand).
-    #[arg(long)]
+    /// Load a snapshot whose checksum does not match (one edited by hand);
+    /// every other check still applies.
+    #[arg(long, requires = "load")]
     pub allow_edited: bool,
 }
 

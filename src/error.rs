@@ -14,6 +14,12 @@ pub enum Error {
     /// The terminal could not be driven.
     #[error("terminal: {0}")]
     Terminal(#[from] std::io::Error),
+    /// A run's state went bad.
+    #[error(transparent)]
+    NonFinite(#[from] crate::sim::finite::NonFinite),
+    /// Options given together that would not all take effect.
+    #[error("{0}")]
+    Options(String),
     /// The simulation thread stopped unexpectedly.
     #[error("simulation thread: {0}")]
     Worker(String),

@@ -12,7 +12,7 @@ use crate::app::state::App;
 use crate::app::view::{ReachView, View, push_trail};
 use crate::cli::{HeadlessArgs, SnapshotArgs};
 use crate::error::Result;
-use crate::report::{compare as comparison, csv, outputs::Outputs, summary::Summary, svg, sweep};
+use crate::report::{compare as comparison, csv, outputs::Outputs, steps::StepsSummary, summary::Summary, svg, sweep};
 use crate::setup::Setup;
 use crate::sim::experiment::{self, Outcome, Plan};
 use crate::sim::fk_train::{self, TrainConfig};
@@ -127,6 +127,15 @@ pub fn train(preset: &Preset, out: &Path, steps: u64) -> Result<()> {
     let net = fk_train::train(&preset.robot, &config, &mut |s| progress.set_position(s));
     progress.finish_and_clear();
     let holdout = fk_train::evaluate(&net, &preset.robot, fk_train::holdout_seed(&config), config.holdout);
+    // Never write a network this program would refuse to load.
+    let accuracy = [
+        holdout.mean_tip_error,
+        holdout.mean_tip_error_fraction,
+        holdout.mean_point_error,
+    ];
+    net.validate()
+        .and_then(|()| crate::sim::validate::all_finite("holdout", accuracy.iter()))
+        .map_err(|e| crate::sim::error::LoadError::invalid(out, e.under("net")))?;
     let file = NetworkFile {
         format_version: NETWORK_FORMAT,
         robot: preset.robot.clone(),
@@ -175,29 +184,23 @@ pub fn steps(setup: &Setup, args: &HeadlessArgs, snapshots: &SnapshotArgs) -> Re
     let mut trail = VecDeque::new();
     let start = std::time::Instant::now();
     for _ in 0..n {
-        run.step();
+        let event = run.step();
+        run.check_after(&event)?;
         push_trail(&mut trail, run.tip());
     }
     let wall = start.elapsed().as_secs_f64();
-    let saved = outputs.wanted(0).then(|| snapshot::to_ron(&run));
-    let view = View::still(&run, trail.into());
+    let saved = match outputs.path(0) {
+        Some(path) => Some(snapshot::checked_text(&run, path)?),
+        None => None,
+    };
     let text = if args.render {
         let mut app = App::new(false);
-        app.view = Some(view);
+        app.view = Some(View::still(&run, trail.into()));
         ui::render_to_string(&app, args.size.0, args.size.1)
+    } else if args.json {
+        StepsSummary::new(&run, n, wall).to_json()
     } else {
-        format!(
-            "{} on preset '{}': iteration {}, goals achieved {} ({} capped), mean time per goal {}, current goal \"touch {}\" for {} iterations ({:.2} M iterations/s)\n",
-            run.policy,
-            run.preset.name,
-            run.total_iterations,
-            view.achieved,
-            view.capped,
-            view.mean_time.map_or("-".into(), |m| format!("{m:.1}")),
-            view.goal_label(),
-            run.iterations_this_goal,
-            n as f64 / wall.max(1e-9) / 1e6,
-        )
+        StepsSummary::new(&run, n, wall).to_text()
     };
     Ok(outputs.finish(&text, &[saved.as_deref().map(str::as_bytes)])?)
 }

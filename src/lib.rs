@@ -20,6 +20,7 @@
 //!   other module that touches crossterm, to give the terminal back).
 pub mod app;
 pub mod cli;
+pub mod combinations;
 pub mod error;
 pub mod explorer;
 pub mod headless;

@@ -6,10 +6,11 @@ use alvis_tui::cli::{Cli, Command};
 use alvis_tui::error::Result;
 use alvis_tui::setup::Setup;
 use alvis_tui::sim::preset::RunMode;
-use alvis_tui::{explorer, headless};
+use alvis_tui::{combinations, explorer, headless};
 
 fn run(cli: &Cli) -> Result<()> {
     let h = &cli.headless;
+    combinations::check_command(cli)?;
     match &cli.command {
         // Training makes the network, so it must not need one.
         Some(Command::Train { out, steps }) => headless::train(&Setup::preset_from_args(&cli.setup)?.0, out, *steps),
@@ -18,10 +19,13 @@ fn run(cli: &Cli) -> Result<()> {
         }
         None => {
             let setup = Setup::from_args(&cli.setup)?;
+            combinations::check_run(cli, setup.preset.mode)?;
             match setup.preset.mode {
                 _ if !h.headless => explorer::run(setup, &cli.snapshot, h.compare),
                 RunMode::Reach => headless::reach(&setup, h),
-                RunMode::Alvis if h.steps.is_some() || h.render => headless::steps(&setup, h, &cli.snapshot),
+                RunMode::Alvis if h.steps.is_some() || h.render || cli.snapshot.load.is_some() => {
+                    headless::steps(&setup, h, &cli.snapshot)
+                }
                 RunMode::Alvis if h.compare => headless::compare(&setup, h),
                 RunMode::Alvis => headless::experiment(&setup, h),
             }

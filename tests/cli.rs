@@ -398,3 +398,79 @@ fn compare_writes_its_table_and_plot() {
     assert!(csv.status.success());
     assert!(fs::read_to_string(dir.join("t.csv")).unwrap().starts_with("run,mean,"));
 }
+
+/// Options that would be silently ignored together are refused by clap
+/// (usage on stderr, exit code 2) or, where the preset decides, in one line;
+/// the combinations that can work do.
+#[test]
+fn ignored_option_combinations_are_refused() {
+    let dir = temp_dir("combinations");
+    let refused: &[&[&str]] = &[
+        &["--headless", "--load", "missing.ron", "--reps", "2"],
+        &["--headless", "--steps", "5", "--out", "c.csv"],
+        &["--headless", "--steps", "5", "--plot", "f.svg"],
+        &["--headless", "--steps", "5", "--compare"],
+        &["--headless", "--steps", "5", "--render", "--json"],
+        &["--headless", "--load", "s.ron", "--seed", "3"],
+        &["--headless", "--load", "s.ron", "--set", "alvis.k_r=2"],
+        &["--headless", "--load", "s.ron", "--policy", "random"],
+        &["--steps", "5"],
+        &["--json"],
+        &["--allow-edited"],
+        &["--headless", "--snapshot-dir", "d"],
+        &["--headless", "--size", "80x24"],
+        &["train", "--seed", "3"],
+        &["--headless", "--preset", "figure2", "--out", "c.csv"],
+        &["sweep", "--grid", "alvis.k_r=1", "--mode", "reach"],
+    ];
+    for args in refused {
+        let out = alvis(args, &dir);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
+        assert!(out.stdout.is_empty(), "{args:?}");
+    }
+    let missing = alvis(&["--headless", "--load", "missing.ron"], &dir);
+    assert_eq!(missing.status.code(), Some(2), "a --load is never ignored");
+    assert!(stderr(&missing).starts_with("alvis-tui: missing.ron: cannot read"));
+    let json = alvis(&["--headless", "--steps", "50", "--json"], &dir);
+    assert!(json.status.success(), "{}", stderr(&json));
+    let value: serde_json::Value = serde_json::from_str(&stdout(&json)).unwrap();
+    assert_eq!(value["total_iterations"], 50);
+}
+
+/// Counters from a file cannot wrap, and records a run could not have made
+/// are refused, with or without --allow-edited.
+#[test]
+fn impossible_counters_are_refused() {
+    let dir = temp_dir("counters");
+    assert!(
+        alvis(&["--headless", "--steps", "3000", "--save", "s.ron"], &dir)
+            .status
+            .success()
+    );
+    let good = fs::read_to_string(dir.join("s.ron")).unwrap();
+    let run = alvis_tui::sim::snapshot::parse(&good, std::path::Path::new("s.ron"), false).unwrap();
+    let total = format!("total_iterations: {}", run.total_iterations);
+    let first = run.history[0];
+    let record = format!("iterations: {},\n            capped: false", first.iterations);
+    assert!(good.contains(&record), "{good}");
+    let edits = [
+        (
+            "wrapping.ron",
+            good.replace(&total, &format!("total_iterations: {}", u64::MAX)),
+        ),
+        (
+            "over-cap.ron",
+            good.replacen(&record, &record.replace(&first.iterations.to_string(), "20000"), 1),
+        ),
+    ];
+    for (name, text) in edits {
+        fs::write(dir.join(name), text).unwrap();
+        let out = alvis(&["--headless", "--steps", "1", "--load", name, "--allow-edited"], &dir);
+        assert_eq!(out.status.code(), Some(2), "{name}: {}", stderr(&out));
+        assert!(
+            stderr(&out).starts_with(&format!("alvis-tui: {name}: run.")),
+            "{}",
+            stderr(&out)
+        );
+    }
+}

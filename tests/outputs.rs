@@ -113,11 +113,16 @@ fn control_characters_from_a_preset_are_escaped_on_stdout() {
     let text = ron::ser::to_string_pretty(&preset, ron::ser::PrettyConfig::new()).unwrap();
     fs::write(dir.join("evil.ron"), text).unwrap();
     fs::write(dir.join("trunk-net.ron"), alvis_tui::sim::preset::BUILTIN_NETWORKS[0].1).unwrap();
-    for extra in [&[][..], &["--json"], &["--steps", "5"][..]] {
-        let out = run(&with(&[&["--preset", "evil.ron"][..], extra].concat()), &dir);
+    let experiment = with(&["--preset", "evil.ron"]);
+    let json = with(&["--preset", "evil.ron", "--json"]);
+    let steps: Vec<String> = ["--headless", "--preset", "evil.ron", "--steps", "5"]
+        .map(String::from)
+        .into();
+    for args in [experiment, json, steps] {
+        let out = run(&args, &dir);
         assert!(out.status.success(), "{}", stderr(&out));
         let printed = stdout(&out);
-        assert!(!printed.contains(['\u{1b}', '\u{7}']), "{extra:?}: {printed:?}");
+        assert!(!printed.contains(['\u{1b}', '\u{7}']), "{args:?}: {printed:?}");
         assert!(
             printed.contains("evil\\u{1b}[2J") || printed.contains("evil\\u001b[2J"),
             "{printed}"

@@ -115,6 +115,8 @@ pub struct Worker {
     options: Options,
     rate: RateMeter,
     budget: f64,
+    /// Why the run was stopped, to tell the UI once.
+    fault: Option<String>,
     last_tick: Instant,
 }
 
@@ -161,6 +163,7 @@ impl Worker {
                 rate: 0.0,
             },
             budget: 0.0,
+            fault: None,
             last_tick: Instant::now(),
         }
     }
@@ -227,7 +230,13 @@ impl Worker {
             return done;
         }
         for done in 0..n {
-            let ended = self.step_once().ended().is_some();
+            let event = self.step_once();
+            if let Err(e) = self.run.check_after(&event) {
+                self.mode = Mode::Paused;
+                self.fault = Some(format!("stopped: {e}"));
+                return done + 1;
+            }
+            let ended = event.ended().is_some();
             if ended && self.mode == Mode::ToGoal {
                 self.mode = Mode::Paused;
                 return done + 1;
@@ -486,6 +495,11 @@ impl Worker {
             if self.mode != Mode::Paused {
                 let n = self.due();
                 let done = self.advance(n);
+                if let Some(text) = self.fault.take() {
+                    if updates.send(Update::Message(text, Tone::Error)).is_err() {
+                        return;
+                    }
+                }
                 self.rate.add(u64::from(done));
                 dirty |= done > 0;
                 if n == 0 {

@@ -5,6 +5,7 @@ pub mod compare;
 pub mod csv;
 pub mod outputs;
 pub mod printable;
+pub mod steps;
 pub mod summary;
 pub mod svg;
 pub mod sweep;

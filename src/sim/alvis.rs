@@ -177,7 +177,11 @@ impl Alvis {
             if let Some(i) = units.iter().position(|u| !u.is_valid(cap)) {
                 return Err(FieldError::new(
                     format!("{name}[{i}]"),
-                    format!("needs finite weights, a strength in [0, {cap}] and a positive radius"),
+                    format!(
+                        "needs finite weights within ±{:e}, a strength in [0, {}] and a positive finite radius",
+                        super::limits::WEIGHT,
+                        super::validate::Short(cap)
+                    ),
                 ));
             }
         }

@@ -87,6 +87,14 @@ pub enum LoadError {
         /// What is wrong with it.
         problem: FileProblem,
     },
+    /// A run not saved because its state would not load again.
+    #[error("{path}: not saved: {error}")]
+    Unsaved {
+        /// The destination.
+        path: PathBuf,
+        /// What is wrong with the state.
+        error: super::finite::NonFinite,
+    },
     /// A preset name that is neither built in nor a file.
     #[error("no preset named '{name}' (built in: {known}), and no file of that name")]
     UnknownPreset {

@@ -112,13 +112,26 @@ impl FkNet {
             && self.b2.iter().all(|v| v.is_finite())
     }
 
-    /// The network's invariant: every weight finite.
+    /// The network's invariant: every weight finite, and within
+    /// [`super::limits::WEIGHT`] so that the error channel cannot overflow
+    /// (trained weights are a few units).
     pub fn validate(&self) -> Result<(), FieldError> {
-        if self.is_finite() {
-            Ok(())
-        } else {
-            Err(FieldError::whole("contains a NaN or infinite weight"))
+        if !self.is_finite() {
+            return Err(FieldError::whole("contains a NaN or infinite weight"));
         }
+        let blocks = [
+            self.w1.as_slice(),
+            self.b1.as_slice(),
+            self.w2.as_slice(),
+            self.b2.as_slice(),
+        ];
+        if blocks.iter().any(|b| b.iter().any(|v| v.abs() > super::limits::WEIGHT)) {
+            return Err(FieldError::whole(format!(
+                "contains a weight above {:e} in magnitude",
+                super::limits::WEIGHT
+            )));
+        }
+        Ok(())
     }
 }
 

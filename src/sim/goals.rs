@@ -7,8 +7,9 @@
 use serde::{Deserialize, Serialize};
 
 use super::error::FieldError;
+use super::limits;
 use super::robot::{Config, POINTS};
-use super::validate::{count, finite, in_range, positive};
+use super::validate::{at_most, count, in_range, within};
 
 /// The keypad's labels in reading order.
 pub const KEYPAD_LABELS: [&str; 12] = ["1", "2", "3", "4", "5", "6", "7", "8", "9", "*", "0", "#"];
@@ -55,9 +56,9 @@ impl Keypad {
         count("labels", self.labels.len() as u64, 1, 64)?;
         count("columns", u64::from(self.columns), 1, 64)?;
         // Named as `--set` names them.
-        finite("center.x", self.center.0)?;
-        finite("center.y", self.center.1)?;
-        positive("pitch", self.pitch)?;
+        within("center.x", self.center.0, limits::COORDINATE)?;
+        within("center.y", self.center.1, limits::COORDINATE)?;
+        at_most("pitch", self.pitch, limits::COORDINATE)?;
         in_range("key_size", self.key_size, f64::MIN_POSITIVE, self.pitch)
     }
 

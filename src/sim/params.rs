@@ -6,7 +6,8 @@ use serde::{Deserialize, Serialize};
 
 use super::choice::Choice;
 use super::error::FieldError;
-use super::validate::{count, in_range, positive};
+use super::limits;
+use super::validate::{at_most, count, in_range, positive};
 
 /// Which reading of Figure 4 runs.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -92,12 +93,13 @@ impl AlvisParams {
         count("m", u64::from(self.m), 1, 64)?;
         positive("k_r", self.k_r)?;
         in_range("q", self.q, f64::MIN_POSITIVE, std::f64::consts::PI)?;
-        positive("k_s", self.k_s)?;
+        // The bounds of what the arithmetic survives: see `limits`.
+        in_range("k_s", self.k_s, limits::K_S.0, limits::K_S.1)?;
         in_range("eta", self.eta, 0.0, 1.0)?;
-        positive("p_plus", self.p_plus)?;
-        positive("p_minus", self.p_minus)?;
+        at_most("p_plus", self.p_plus, limits::STRENGTH)?;
+        at_most("p_minus", self.p_minus, limits::STRENGTH)?;
         in_range("xi", self.xi, 0.0, 1.0)?;
-        positive("strength_cap", self.strength_cap)?;
+        at_most("strength_cap", self.strength_cap, limits::STRENGTH)?;
         in_range("init_weight_scale", self.init_weight_scale, 0.0, 100.0)
     }
 }

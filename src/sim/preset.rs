@@ -17,12 +17,13 @@ use super::error::{FieldError, LoadError};
 use super::fk_net::FkNet;
 use super::goals::Keypad;
 use super::input;
+use super::limits;
 use super::net_file::NetworkFile;
 use super::overrides;
 use super::policy::Policy;
 use super::reaching::ReachSettings;
 use super::robot::Robot;
-use super::validate::{count, format_version, positive};
+use super::validate::{count, format_version, in_range};
 
 /// The preset format this build reads.
 pub const PRESET_FORMAT: u32 = 1;
@@ -188,7 +189,12 @@ impl Preset {
         self.goals.validate().map_err(|e| e.under("goals"))?;
         self.alvis.validate().map_err(|e| e.under("alvis"))?;
         count("max_iterations_per_goal", self.max_iterations_per_goal, 1, 100_000_000)?;
-        positive("random_baseline", self.random_baseline)?;
+        in_range(
+            "random_baseline",
+            self.random_baseline,
+            limits::BASELINE.0,
+            limits::BASELINE.1,
+        )?;
         self.reach.validate(&self.robot)
     }
 

@@ -14,8 +14,9 @@ use serde::{Deserialize, Serialize};
 use super::arm::Body;
 use super::choice::Choice;
 use super::error::FieldError;
+use super::limits;
 use super::robot::{Angles, Config, JOINTS, POINTS, Robot};
-use super::validate::{all_finite, count, in_range, positive};
+use super::validate::{all_finite, at_most, count, in_range, within};
 
 /// Where the arm should go.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -146,7 +147,16 @@ impl ReachSettings {
     pub fn validate(&self, trunk: &Robot) -> Result<(), FieldError> {
         all_finite("reach.start_deg", self.start_deg.iter())?;
         match &self.target {
-            Target::Arrow { head, tail } => all_finite("reach.target", [&head.0, &head.1, &tail.0, &tail.1])?,
+            Target::Arrow { head, tail } => {
+                for (name, v) in [
+                    ("head.x", head.0),
+                    ("head.y", head.1),
+                    ("tail.x", tail.0),
+                    ("tail.y", tail.1),
+                ] {
+                    within(&format!("reach.target.{name}"), v, limits::COORDINATE)?;
+                }
+            }
             Target::Pose { angles_deg } => {
                 for (i, a) in angles_deg.iter().enumerate() {
                     in_range(
@@ -161,8 +171,8 @@ impl ReachSettings {
         if self.errors == Errors::AllJoints && matches!(self.target, Target::Arrow { .. }) {
             return Err(FieldError::new("reach.errors", "AllJoints needs a Pose target"));
         }
-        positive("reach.k", self.k)?;
-        positive("reach.tolerance", self.tolerance)?;
+        at_most("reach.k", self.k, limits::COORDINATE)?;
+        at_most("reach.tolerance", self.tolerance, limits::COORDINATE)?;
         count("reach.max_iterations", u64::from(self.max_iterations), 1, 1_000_000)
     }
 }

@@ -37,7 +37,8 @@ use serde::{Deserialize, Serialize};
 
 use super::choice::Choice;
 use super::error::FieldError;
-use super::validate::{finite, in_range, positive};
+use super::limits;
+use super::validate::{in_range, within};
 
 /// Number of joints (and network inputs).
 pub const JOINTS: usize = 5;
@@ -105,10 +106,15 @@ impl Robot {
     /// Check the geometry and the joint limits.
     pub fn validate(&self) -> Result<(), FieldError> {
         for (i, l) in self.segment_lengths.iter().enumerate() {
-            positive(&format!("segment_lengths[{i}]"), *l)?;
+            in_range(
+                &format!("segment_lengths[{i}]"),
+                *l,
+                limits::SEGMENT.0,
+                limits::SEGMENT.1,
+            )?;
         }
-        finite("anchor.x", self.anchor.0)?;
-        finite("anchor.y", self.anchor.1)?;
+        within("anchor.x", self.anchor.0, limits::COORDINATE)?;
+        within("anchor.y", self.anchor.1, limits::COORDINATE)?;
         in_range("min_angle_deg", self.min_angle_deg, 0.0, 180.0)?;
         in_range("max_angle_deg", self.max_angle_deg, self.min_angle_deg, 180.0)
     }

@@ -26,6 +26,19 @@ pub struct GoalRecord {
     pub capped: bool,
 }
 
+impl GoalRecord {
+    /// Whether a run with an iteration cap of `cap` could have made this
+    /// record: a goal ends after at least one iteration, achieved at the cap
+    /// at the latest, and is abandoned exactly at it.
+    pub fn is_possible(&self, cap: u64) -> bool {
+        if self.capped {
+            self.iterations == cap
+        } else {
+            (1..=cap).contains(&self.iterations)
+        }
+    }
+}
+
 /// What one iteration did.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Event {
@@ -209,10 +222,24 @@ impl Run {
     }
 
     /// Step until `goals` goals have ended (achieved or capped).
+    ///
+    /// # Panics
+    /// When the state stops being finite: the validated ranges rule that
+    /// out, so it is a bug, reported with the run's parameters.
     pub fn run_goals(&mut self, goals: usize) {
-        while self.history.len() < goals {
-            self.step();
+        if let Err(e) = self.run_goals_checked(goals) {
+            panic!("{e} (validation should have refused these parameters)");
         }
+    }
+
+    /// Step until `goals` goals have ended, checking the state as
+    /// [`Run::check_after`] does; stops at the first failed check.
+    pub fn run_goals_checked(&mut self, goals: usize) -> Result<(), super::finite::NonFinite> {
+        while self.history.len() < goals {
+            let event = self.step();
+            self.check_after(&event)?;
+        }
+        Ok(())
     }
 
     /// The real tip `a` of the arm now (no extra kinematics when X is read
@@ -259,6 +286,19 @@ impl Run {
     }
 
     fn validate_counters(&self) -> Result<(), FieldError> {
+        let cap = self.preset.max_iterations_per_goal;
+        if let Some(i) = self.history.iter().position(|g| !g.is_possible(cap)) {
+            return Err(FieldError::new(
+                format!("history[{i}]"),
+                format!("a goal takes 1 to {cap} iterations, and is capped exactly at {cap}"),
+            ));
+        }
+        if self.total_iterations > super::limits::ITERATIONS {
+            return Err(FieldError::new(
+                "total_iterations",
+                format!("must be at most 2^53 = {}", super::limits::ITERATIONS),
+            ));
+        }
         if self.iterations_this_goal >= self.preset.max_iterations_per_goal {
             return Err(FieldError::new(
                 "iterations_this_goal",

@@ -62,9 +62,20 @@ pub fn to_ron(run: &Run) -> String {
         .expect("a run always serialises")
 }
 
+/// The text to save of a run whose state passes every check a load makes
+/// (`path` names the destination in errors): nothing is written that the
+/// program would then refuse to load.
+pub fn checked_text(run: &Run, path: &Path) -> Result<String, LoadError> {
+    run.check_all().map_err(|error| LoadError::Unsaved {
+        path: path.to_path_buf(),
+        error,
+    })?;
+    Ok(to_ron(run))
+}
+
 /// Save a run to `path` atomically: an existing file survives any failure.
 pub fn save(run: &Run, path: &Path) -> Result<(), LoadError> {
-    atomic::write(path, to_ron(run).as_bytes())
+    atomic::write(path, checked_text(run, path)?.as_bytes())
 }
 
 /// Load and validate a snapshot file.

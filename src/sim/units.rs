@@ -86,9 +86,11 @@ impl SphericalUnit {
         self.w_in += xi + eta * (x - self.w_in);
     }
 
-    /// True when weights are finite, strength in [0, cap] and radius positive.
+    /// True when weights are finite and within [`super::limits::WEIGHT`],
+    /// strength in [0, cap] and radius positive.
     pub fn is_valid(&self, cap: f64) -> bool {
-        self.w_in.iter().chain(self.w_out.iter()).all(|v| v.is_finite())
+        let limit = super::limits::WEIGHT;
+        self.w_in.iter().chain(self.w_out.iter()).all(|v| v.abs() <= limit)
             && (0.0..=cap).contains(&self.strength)
             && self.radius.is_finite()
             && self.radius > 0.0

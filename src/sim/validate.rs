@@ -57,6 +57,17 @@ pub fn positive(field: &str, v: f64) -> Result<(), FieldError> {
     }
 }
 
+/// A finite number above zero and at most `max`.
+pub fn at_most(field: &str, v: f64, max: f64) -> Result<(), FieldError> {
+    positive(field, v)?;
+    in_range(field, v, 0.0, max)
+}
+
+/// A finite number of magnitude at most `max`.
+pub fn within(field: &str, v: f64, max: f64) -> Result<(), FieldError> {
+    in_range(field, v, -max, max)
+}
+
 /// Every number of a list finite.
 pub fn all_finite<'a>(field: &str, values: impl IntoIterator<Item = &'a f64>) -> Result<(), FieldError> {
     for (i, v) in values.into_iter().enumerate() {

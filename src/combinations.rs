@@ -1,0 +1,55 @@
+//! Option combinations that clap cannot refuse because they depend on the
+//! preset (a reaching preset ignores the experiment's outputs) or on a
+//! subcommand that takes no notice of a global option. Each is refused with
+//! one line and exit code 2 instead of being silently ignored.
+
+use crate::cli::{Cli, Command};
+use crate::error::{Error, Result};
+use crate::sim::preset::RunMode;
+
+fn refuse(option: &str, reason: &str) -> Result<()> {
+    Err(Error::Options(format!("{option} {reason}")))
+}
+
+/// Refuse global options that a subcommand would ignore.
+pub fn check_command(cli: &Cli) -> Result<()> {
+    let setup = &cli.setup;
+    match &cli.command {
+        Some(Command::Train { .. }) => {
+            for (given, option) in [
+                (setup.seed.is_some(), "--seed"),
+                (setup.policy.is_some(), "--policy"),
+                (setup.mode.is_some(), "--mode"),
+            ] {
+                if given {
+                    return refuse(option, "does nothing to `train`, which uses only the preset's robot");
+                }
+            }
+            Ok(())
+        }
+        Some(Command::Sweep { .. }) if setup.mode.is_some() => refuse(
+            "--mode",
+            "does nothing to `sweep`, which always runs the ALVIS experiment",
+        ),
+        _ => Ok(()),
+    }
+}
+
+/// Refuse headless outputs that a preset in reaching `mode` would ignore.
+pub fn check_run(cli: &Cli, mode: RunMode) -> Result<()> {
+    let h = &cli.headless;
+    if !h.headless || mode != RunMode::Reach {
+        return Ok(());
+    }
+    for (given, option) in [
+        (h.out.is_some(), "--out"),
+        (h.plot.is_some(), "--plot"),
+        (h.compare, "--compare"),
+        (cli.snapshot.save.is_some(), "--save"),
+    ] {
+        if given {
+            return refuse(option, "does nothing in reaching mode (use --json or --render)");
+        }
+    }
+    Ok(())
+}

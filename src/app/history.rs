@@ -12,6 +12,7 @@
 use std::collections::VecDeque;
 
 use super::view::{TRAIL, push_trail};
+use crate::sim::goal_bins::GoalBins;
 use crate::sim::run::{GoalRecord, Run};
 
 /// Iterations between checkpoints.
@@ -73,6 +74,18 @@ impl History {
                 self.checkpoints.pop_front();
             }
             self.checkpoints.push_back(Checkpoint::of(run));
+        }
+    }
+
+    /// The live run folded its `n` oldest records into `bins`: the
+    /// checkpoints' histories start `n` records later. (A checkpoint covers
+    /// the last few thousand iterations, far fewer goals than the records
+    /// kept, so none loses a record it needs.)
+    pub fn folded(&mut self, n: usize, bins: &GoalBins) {
+        self.checkpoints.retain(|c| c.goals >= n);
+        for checkpoint in &mut self.checkpoints {
+            checkpoint.goals -= n;
+            checkpoint.run.folded = bins.clone();
         }
     }
 
@@ -148,5 +161,47 @@ mod tests {
         }
         assert_eq!(history.checkpoints.len(), CHECKPOINTS);
         assert!(history.replay(10, &live.history).is_none());
+    }
+
+    #[test]
+    fn replay_survives_the_live_run_folding_its_oldest_records() {
+        use crate::app::view::Tally;
+        use crate::sim::goal_bins::{FOLD, KEEP};
+        let mut live = run();
+        // A long run's worth of records: the next goal to end makes it fold.
+        let record = GoalRecord {
+            goal: 0,
+            iterations: 1,
+            capped: false,
+        };
+        live.history = vec![record; KEEP + FOLD - 1];
+        live.total_iterations = (KEEP + FOLD - 1) as u64;
+        let mut history = History::default();
+        history.restart(&live);
+        let mut seen = Vec::new();
+        let mut folds = 0;
+        for _ in 0..3000 {
+            if live.step().ended().is_some() {
+                let n = live.fold_history();
+                if n > 0 {
+                    history.folded(n, &live.folded);
+                    folds += 1;
+                }
+            }
+            history.record(&live);
+            seen.push((live.arm.clone(), live.total_iterations, Tally::of_run(&live)));
+        }
+        assert_eq!(folds, 1);
+        for back in [1u64, 500, 2000] {
+            let target = live.total_iterations - back;
+            let replay = history.clone().replay(target, &live.history).unwrap();
+            let (arm, total, tally) = &seen[(target - (KEEP + FOLD - 1) as u64) as usize - 1];
+            assert_eq!(
+                (&replay.run.arm, replay.run.total_iterations),
+                (arm, *total),
+                "{back} back"
+            );
+            assert_eq!(&Tally::of_run(&replay.run), tally, "{back} back");
+        }
     }
 }

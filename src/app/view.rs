@@ -242,6 +242,17 @@ impl Tally {
         tally
     }
 
+    /// The totals of a whole run, its folded goals included.
+    pub fn of_run(run: &Run) -> Self {
+        let mut tally = Self::of(&run.history);
+        if let Some(folded) = run.folded.total() {
+            tally.achieved += folded.goals - folded.capped;
+            tally.capped += folded.capped;
+            tally.spent += folded.iterations;
+        }
+        tally
+    }
+
     /// Count one more ended goal.
     pub fn add(&mut self, record: &GoalRecord) {
         if record.capped {
@@ -330,7 +341,7 @@ impl View {
                 speed: Speed::PerSecond(100),
                 rate: 0.0,
                 back_available: 0,
-                tally: Tally::of(&run.history),
+                tally: Tally::of_run(run),
             },
         )
     }

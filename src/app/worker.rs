@@ -141,10 +141,11 @@ impl RateMeter {
 
 impl Worker {
     /// A worker for `run`.
-    pub fn new(run: Run, options: Options) -> Self {
+    pub fn new(mut run: Run, options: Options) -> Self {
+        run.fold_history();
         let mut history = History::default();
         history.restart(&run);
-        let tally = Tally::of(&run.history);
+        let tally = Tally::of_run(&run);
         let reach = (run.preset.mode == RunMode::Reach)
             .then(|| Reacher::new(&body(&run.preset, &run.net), run.preset.reach.clone()));
         Self {
@@ -208,6 +209,10 @@ impl Worker {
         let event = self.run.step();
         if let Some(record) = event.ended() {
             self.tally.add(&record);
+            let folded = self.run.fold_history();
+            if folded > 0 {
+                self.history.folded(folded, &self.run.folded);
+            }
         }
         self.history.record(&self.run);
         push_trail(&mut self.trail, self.run.tip());
@@ -247,9 +252,11 @@ impl Worker {
 
     fn restart(&mut self, run: Run) {
         self.run = run;
+        // A snapshot of a long run from an older build holds every record.
+        self.run.fold_history();
         self.history.restart(&self.run);
         self.trail.clear();
-        self.tally = Tally::of(&self.run.history);
+        self.tally = Tally::of_run(&self.run);
     }
 
     /// Carry out one command; the reply, if any, is a status message.
@@ -398,7 +405,7 @@ impl Worker {
             Some(replay) => {
                 self.run = replay.run;
                 self.trail = replay.trail;
-                self.tally = Tally::of(&self.run.history);
+                self.tally = Tally::of_run(&self.run);
                 (format!("back to iteration {target}"), Tone::Info)
             }
             None => (

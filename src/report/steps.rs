@@ -31,9 +31,10 @@ pub struct StepsSummary {
 impl StepsSummary {
     /// Summarise `run` after `steps` iterations in `wall` seconds.
     pub fn new(run: &Run, steps: u64, wall: f64) -> Self {
-        let capped = run.history.iter().filter(|g| g.capped).count() as u64;
-        let ended = run.history.len() as u64;
-        let spent: u64 = run.history.iter().map(|g| g.iterations).sum();
+        let folded = run.folded.total().unwrap_or_default();
+        let capped = folded.capped + run.history.iter().filter(|g| g.capped).count() as u64;
+        let ended = folded.goals + run.history.len() as u64;
+        let spent = folded.iterations + run.history.iter().map(|g| g.iterations).sum::<u64>();
         Self {
             policy: run.policy.name().to_string(),
             preset: run.preset.name.clone(),

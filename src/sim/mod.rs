@@ -10,6 +10,7 @@ pub mod file_kind;
 pub mod finite;
 pub mod fk_net;
 pub mod fk_train;
+pub mod goal_bins;
 pub mod goals;
 pub mod input;
 pub mod limits;

@@ -10,6 +10,7 @@ use super::arm::{Arm, Body};
 use super::error::FieldError;
 use super::fk_net::FkNet;
 use super::fk_train::random_angles;
+use super::goal_bins::GoalBins;
 use super::policy::Policy;
 use super::preset::Preset;
 use super::random_walk;
@@ -91,6 +92,10 @@ pub struct Run {
     /// they draw (the explorer's side-by-side comparison).
     #[serde(default)]
     pub goal_stream: Option<SimRng>,
+    /// The oldest goals, folded into bins once the explorer has kept
+    /// [`super::goal_bins::KEEP`] records; absent from files while empty.
+    #[serde(default, skip_serializing_if = "GoalBins::is_empty")]
+    pub folded: GoalBins,
 }
 
 /// The parts of a preset and network an iteration reads.
@@ -123,6 +128,7 @@ impl Run {
             history: Vec::new(),
             rng,
             goal_stream: None,
+            folded: GoalBins::default(),
         }
     }
 
@@ -218,6 +224,7 @@ impl Run {
             history: Vec::new(),
             rng: self.rng.clone(),
             goal_stream: self.goal_stream.clone(),
+            folded: self.folded.clone(),
         }
     }
 
@@ -305,10 +312,14 @@ impl Run {
                 "is past the preset's iteration cap",
             ));
         }
+        self.folded.validate(cap).map_err(|e| e.under("folded"))?;
+        let folded = self.folded.total().map(|t| t.iterations);
         let recorded = self
             .history
             .iter()
-            .try_fold(self.iterations_this_goal, |acc, g| acc.checked_add(g.iterations));
+            .try_fold(self.iterations_this_goal, |acc, g| acc.checked_add(g.iterations))
+            .zip(folded)
+            .and_then(|(kept, folded)| kept.checked_add(folded));
         if recorded != Some(self.total_iterations) {
             return Err(FieldError::new(
                 "total_iterations",

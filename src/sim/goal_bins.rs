@@ -1,0 +1,214 @@
+//! A long run's oldest goal records, folded into bins so that the explorer's
+//! memory stays bounded however long it runs. The run keeps the newest
+//! records in full, at most [`KEEP`] + [`FOLD`] − 1 of them (16 bytes each:
+//! about 1.6 MB); past that, each [`FOLD`] oldest records become one bin of
+//! their count, capped count and iterations, which is all the statistics
+//! (goals achieved and capped, the mean time per goal) read, while the
+//! time-per-goal chart draws only the newest records. At most [`BINS`] bins
+//! are kept: when they are full, neighbours merge in pairs, so a bin covers
+//! more goals the longer the run. A snapshot holds the bins as the run's
+//! `folded` field, oldest first, left out while there are none (every
+//! snapshot of a run under [`KEEP`] goals is as before).
+//!
+//! Only the explorer folds; the headless experiment keeps every record, which
+//! its per-goal curve needs.
+
+use serde::{Deserialize, Serialize};
+
+use super::error::FieldError;
+use super::run::{GoalRecord, Run};
+
+/// Records kept in full.
+pub const KEEP: usize = 100_000;
+/// Records folded into one new bin.
+pub const FOLD: usize = 1_000;
+/// Bins kept.
+pub const BINS: usize = 256;
+
+/// Consecutive goals folded into their totals.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GoalBin {
+    /// Goals in the bin.
+    pub goals: u64,
+    /// Of which abandoned at the cap.
+    pub capped: u64,
+    /// Iterations they took.
+    pub iterations: u64,
+}
+
+impl GoalBin {
+    fn of(records: &[GoalRecord]) -> Self {
+        Self {
+            goals: records.len() as u64,
+            capped: records.iter().filter(|r| r.capped).count() as u64,
+            iterations: records.iter().map(|r| r.iterations).sum(),
+        }
+    }
+
+    fn merged(a: Self, b: Self) -> Self {
+        Self {
+            goals: a.goals + b.goals,
+            capped: a.capped + b.capped,
+            iterations: a.iterations + b.iterations,
+        }
+    }
+
+    /// Whether a run with a cap of `cap` iterations per goal could have made
+    /// this bin: every goal takes 1 to `cap` iterations, capped ones `cap`.
+    fn is_possible(&self, cap: u64) -> bool {
+        let achieved = self.goals.saturating_sub(self.capped);
+        let least = self.capped.checked_mul(cap).and_then(|c| c.checked_add(achieved));
+        let most = self.goals.checked_mul(cap);
+        self.goals > 0
+            && self.capped <= self.goals
+            && least.is_some_and(|l| self.iterations >= l)
+            && most.is_some_and(|m| self.iterations <= m)
+    }
+}
+
+/// The folded goals of a run, oldest first.
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(transparent)]
+pub struct GoalBins(pub Vec<GoalBin>);
+
+impl GoalBins {
+    /// True when nothing is folded (the field is then left out of files).
+    pub fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+
+    /// The totals over every bin (checked: the bins may come from a file).
+    pub fn total(&self) -> Option<GoalBin> {
+        self.0.iter().try_fold(GoalBin::default(), |t, b| {
+            Some(GoalBin {
+                goals: t.goals.checked_add(b.goals)?,
+                capped: t.capped.checked_add(b.capped)?,
+                iterations: t.iterations.checked_add(b.iterations)?,
+            })
+        })
+    }
+
+    fn push(&mut self, bin: GoalBin) {
+        if self.0.len() == BINS {
+            self.0 = self
+                .0
+                .chunks(2)
+                .map(|p| p.iter().copied().fold(GoalBin::default(), GoalBin::merged))
+                .collect();
+        }
+        self.0.push(bin);
+    }
+
+    /// Every bin possible under a cap of `cap` iterations per goal, and at
+    /// most [`BINS`] of them.
+    pub fn validate(&self, cap: u64) -> Result<(), FieldError> {
+        if self.0.len() > BINS {
+            return Err(FieldError::new(
+                "",
+                format!("has {} bins, at most {BINS}", self.0.len()),
+            ));
+        }
+        match self.0.iter().position(|b| !b.is_possible(cap)) {
+            Some(i) => Err(FieldError::new(
+                format!("[{i}]"),
+                format!("is not a bin of goals taking 1 to {cap} iterations, capped ones {cap}"),
+            )),
+            None => Ok(()),
+        }
+    }
+}
+
+impl Run {
+    /// Fold the oldest records into bins while more than [`KEEP`] +
+    /// [`FOLD`] − 1 are kept; returns how many records were folded.
+    pub fn fold_history(&mut self) -> usize {
+        let excess = self.history.len().saturating_sub(KEEP);
+        let n = excess - excess % FOLD;
+        for chunk in self.history[..n].chunks(FOLD) {
+            self.folded.push(GoalBin::of(chunk));
+        }
+        self.history.drain(..n);
+        n
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn record(i: u64) -> GoalRecord {
+        GoalRecord {
+            goal: (i % 12) as u32,
+            iterations: 1 + i % 7,
+            capped: i % 5 == 0,
+        }
+    }
+
+    #[test]
+    fn bins_keep_the_totals_and_stay_bounded() {
+        let mut bins = GoalBins::default();
+        let records: Vec<GoalRecord> = (0..(BINS as u64 + 10) * 4).map(record).collect();
+        for chunk in records.chunks(4) {
+            bins.push(GoalBin::of(chunk));
+        }
+        assert!(bins.0.len() <= BINS);
+        assert_eq!(bins.total(), Some(GoalBin::of(&records)));
+        assert!(bins.0.iter().all(|b| b.goals == 8 || b.goals == 4));
+    }
+
+    #[test]
+    fn a_bin_a_run_could_not_make_is_named() {
+        let bins = GoalBins(vec![
+            GoalBin {
+                goals: 2,
+                capped: 0,
+                iterations: 3,
+            },
+            GoalBin {
+                goals: 2,
+                capped: 1,
+                iterations: 3,
+            },
+        ]);
+        // One capped goal at a cap of 10 takes 10 iterations: 3 is too few.
+        let err = bins.validate(10).unwrap_err();
+        assert_eq!(err.field, "[1]");
+        assert!(bins.validate(2).is_ok());
+        assert!(GoalBins(vec![GoalBin::default()]).validate(10).is_err());
+    }
+
+    #[test]
+    fn folding_keeps_the_newest_records_and_every_total_and_round_trips() {
+        let (preset, origin) = crate::sim::preset::Preset::load("paper").unwrap();
+        let net = preset.load_network(&origin).unwrap();
+        let mut run = Run::new(preset, net);
+        let cap = run.preset.max_iterations_per_goal;
+        let possible = |i| {
+            let r = record(i);
+            GoalRecord {
+                iterations: if r.capped { cap } else { r.iterations },
+                ..r
+            }
+        };
+        run.history = (0..(KEEP + 2 * FOLD + FOLD / 2) as u64).map(possible).collect();
+        run.total_iterations = run.history.iter().map(|r| r.iterations).sum();
+        let all = GoalBin::of(&run.history);
+        let newest = run.history[run.history.len() - KEEP..].to_vec();
+        assert_eq!(run.fold_history(), 2 * FOLD);
+        assert_eq!(run.history.len(), KEEP + FOLD / 2);
+        assert_eq!(run.history[FOLD / 2..], newest[..]);
+        assert_eq!(run.folded.0.len(), 2);
+        let total = run.folded.total().unwrap();
+        assert_eq!(GoalBin::merged(total, GoalBin::of(&run.history)), all);
+        assert_eq!(run.fold_history(), 0, "nothing more until another FOLD records end");
+        run.validate().unwrap();
+        let text = crate::sim::snapshot::to_ron(&run);
+        assert!(text.contains("folded: ["));
+        let loaded = crate::sim::snapshot::parse(&text, std::path::Path::new("s.ron"), false).unwrap();
+        assert!(loaded == run);
+        let mut short = run.clone();
+        short.folded.0[0].iterations -= 1;
+        assert_eq!(short.validate().unwrap_err().field, "total_iterations");
+    }
+}

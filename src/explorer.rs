@@ -91,6 +91,7 @@ pub(crate) fn run(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) ->
         .map(|run| Link::spawn(run, options.clone()))
         .collect::<std::io::Result<Vec<_>>>()?;
     let mut terminal = ratatui::try_init()?;
+    let _signals = crate::signals::guard_terminal();
     exit_on_panic();
     // Clicks pose goals and drag the target arrow; side by side they do
     // nothing, so the mouse is left to the terminal there (to select text).

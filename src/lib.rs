@@ -20,16 +20,25 @@
 //! explorer without a terminal; the front ends are the binary's.
 pub mod app;
 mod cli;
+mod combinations;
 mod error;
 mod explorer;
 mod headless;
 pub mod report;
 mod setup;
+mod signals;
 pub mod sim;
 pub mod ui;
 
 pub use cli::Cli;
 pub use error::Error;
+pub use signals::install as install_signal_handlers;
+
+/// The one line an error prints as: no byte of a quoted path or parser
+/// message may drive the terminal.
+pub fn error_line(error: &Error) -> String {
+    report::printable::line(&error.to_string()).into_owned()
+}
 
 use cli::Command;
 use setup::Setup;
@@ -38,6 +47,7 @@ use sim::preset::RunMode;
 /// Carry out what the command line asks.
 pub fn run(cli: &Cli) -> Result<(), Error> {
     let h = &cli.headless;
+    combinations::check_command(cli)?;
     match &cli.command {
         // Training makes the network, so it must not need one.
         Some(Command::Train { out, steps }) => {
@@ -50,25 +60,16 @@ pub fn run(cli: &Cli) -> Result<(), Error> {
         }
         None => {
             let setup = Setup::from_args(&cli.setup)?;
-            if h.compare && cli.setup.policy.is_some() {
-                return Err(Error::Usage(
-                    "--compare runs both policies (and, headless, every ablation); leave out --policy".into(),
-                ));
-            }
-            if h.compare && setup.preset.mode == RunMode::Reach {
-                return Err(Error::Usage(format!(
-                    "--compare compares ALVIS runs; preset '{}' is a reaching demonstration",
-                    setup.preset.name
-                )));
-            }
+            combinations::check_run(cli, &setup.preset)?;
             match setup.preset.mode {
                 _ if !h.headless => explorer::run(setup, &cli.snapshot, h.compare),
-                RunMode::Reach => {
-                    headless::reach(&setup, h);
-                    Ok(())
-                }
+                RunMode::Reach => headless::reach(&setup, h),
                 RunMode::Alvis
-                    if h.steps.is_some() || h.render || h.cast.is_some() || cli.snapshot.replay.is_some() =>
+                    if h.steps.is_some()
+                        || h.render
+                        || h.cast.is_some()
+                        || cli.snapshot.replay.is_some()
+                        || cli.snapshot.load.is_some() =>
                 {
                     headless::steps(&setup, h, &cli.snapshot)
                 }

@@ -142,6 +142,9 @@ pub enum Notice {
         /// The snapshot's preset, when it differs from the one running.
         own_preset: Option<String>,
     },
+    /// The run's state went bad (a non-finite or out-of-range value): it
+    /// stopped, paused, and says why.
+    Stopped(String),
     /// A snapshot could not be loaded; nothing changed.
     LoadFailed(String),
     /// The snapshot directory's files, newest first (for the load prompt,
@@ -210,7 +213,11 @@ impl Notice {
     /// Failures stand out; everything else is information.
     pub fn tone(&self) -> Tone {
         match self {
-            Notice::SaveFailed(_) | Notice::LoadFailed(_) | Notice::Refused(_) | Notice::RecordFailed(_) => Tone::Error,
+            Notice::SaveFailed(_)
+            | Notice::LoadFailed(_)
+            | Notice::Refused(_)
+            | Notice::RecordFailed(_)
+            | Notice::Stopped(_) => Tone::Error,
             _ => Tone::Info,
         }
     }

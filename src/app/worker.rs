@@ -44,6 +44,8 @@ pub struct Worker {
     speed: Speed,
     pacer: Pacer,
     rate: RateMeter,
+    /// Why the scene stopped, to tell the UI once.
+    fault: Option<Notice>,
 }
 
 impl Worker {
@@ -65,6 +67,7 @@ impl Worker {
             speed: options.speed,
             pacer: Pacer::default(),
             rate: RateMeter::default(),
+            fault: None,
         };
         if reach {
             worker.handle(Command::ToggleMode);
@@ -93,8 +96,11 @@ impl Worker {
         let to_goal = self.mode == Mode::ToGoal;
         let scene = self.scenes.last_mut().expect("the ALVIS scene is never closed");
         let advanced = scene.advance(n, to_goal);
-        if to_goal && advanced.ended {
+        if (to_goal && advanced.ended) || advanced.fault.is_some() {
             self.mode = Mode::Paused;
+        }
+        if advanced.fault.is_some() {
+            self.fault = advanced.fault;
         }
         advanced.done
     }
@@ -172,6 +178,11 @@ impl Worker {
                 };
                 let n = self.pacer.due(speed);
                 let done = self.advance(n);
+                if let Some(notice) = self.fault.take()
+                    && updates.send(Update::Notice(notice)).is_err()
+                {
+                    return;
+                }
                 self.rate.add(u64::from(done));
                 dirty |= done > 0;
                 if n == 0 {

@@ -2,40 +2,41 @@
 //! the random baseline on the same plan) and `--compare` (every contender
 //! on the same plan, as a table).
 
-use std::path::Path;
-
 use super::{bar, plan, run_with_bar};
 use crate::cli::HeadlessArgs;
 use crate::error::Result;
+use crate::report::outputs::Outputs;
 use crate::report::summary::{Summary, counted};
 use crate::report::{compare as comparison, csv, svg};
 use crate::setup::Setup;
-use crate::sim::atomic;
 use crate::sim::experiment::Outcome;
 use crate::sim::policy::Policy;
 
 /// `--headless` without `--steps`: the experiment, its summary, CSV and plot.
 pub(crate) fn experiment(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
+    // Every destination is checked before the work, and a failed write
+    // still prints the summary.
+    let outputs = Outputs::check(&[args.out.as_deref(), args.plot.as_deref()])?;
     let plan = plan(setup, args.reps, args.goals, args.threads);
     let outcome = run_with_bar(setup, plan, setup.preset.policy.name());
     let summary = Summary::new(&setup.preset, &outcome);
-    if let Some(path) = &args.out {
-        atomic::write(path, csv::curve(&outcome).as_bytes())?;
-    }
-    if let Some(path) = &args.plot {
-        plot(setup, &outcome, path)?;
-    }
-    if args.json {
-        println!("{}", summary.to_json());
+    let curve = outputs.wanted(0).then(|| csv::curve(&outcome));
+    let figure = outputs.wanted(1).then(|| plot(setup, &outcome));
+    let text = if args.json {
+        format!("{}\n", summary.to_json())
     } else {
-        print!("{}", summary.to_text());
-    }
-    Ok(())
+        summary.to_text()
+    };
+    let contents = [
+        curve.as_deref().map(str::as_bytes),
+        figure.as_deref().map(str::as_bytes),
+    ];
+    Ok(outputs.finish(&text, &contents)?)
 }
 
 /// Figure 7: the run's curve, binned by ten goals, against the random
-/// baseline run on the same plan.
-fn plot(setup: &Setup, outcome: &Outcome, path: &Path) -> Result<()> {
+/// baseline run on the same plan, as SVG.
+fn plot(setup: &Setup, outcome: &Outcome) -> String {
     let mut random = setup.clone();
     random.preset.policy = Policy::Random;
     let baseline = if setup.preset.policy == Policy::Random {
@@ -56,7 +57,7 @@ fn plot(setup: &Setup, outcome: &Outcome, path: &Path) -> Result<()> {
         "Average time per goal over {} runs (Ackley 1988, Figure 7)",
         outcome.plan.reps
     );
-    let svg = svg::figure7(
+    svg::figure7(
         &title,
         outcome.plan.goals,
         &[svg::Series {
@@ -67,12 +68,12 @@ fn plot(setup: &Setup, outcome: &Outcome, path: &Path) -> Result<()> {
             label: &level,
             value: baseline,
         }],
-    );
-    Ok(atomic::write(path, svg.as_bytes())?)
+    )
 }
 
 /// `--headless --compare`: every contender on the same plan, as a table.
 pub(crate) fn compare(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
+    let outputs = Outputs::check(&[args.out.as_deref(), args.plot.as_deref()])?;
     let plan = plan(setup, args.reps, args.goals, args.threads);
     let progress = bar(comparison::CONTENDERS.len() as u64, "comparing");
     let rows = comparison::run(&setup.preset, &setup.net, plan, &mut |name| {
@@ -81,29 +82,15 @@ pub(crate) fn compare(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
     });
     progress.finish_and_clear();
     let table = comparison::markdown(&rows);
-    if let Some(path) = &args.out {
-        let is_markdown = path.extension().is_some_and(|e| e == "md");
-        let text = if is_markdown {
+    let written_table = args.out.as_ref().map(|path| {
+        if path.extension().is_some_and(|e| e == "md") {
             table.clone()
         } else {
             comparison::csv(&rows)
-        };
-        atomic::write(path, text.as_bytes())?;
-    }
-    if let Some(path) = &args.plot {
-        let binned: Vec<_> = rows.iter().map(|r| r.outcome.binned(10)).collect();
-        let series: Vec<svg::Series<'_>> = rows
-            .iter()
-            .zip(&binned)
-            .map(|(r, points)| svg::Series { label: r.name, points })
-            .collect();
-        let title = format!(
-            "Average time per goal over {} runs: ALVIS and its ablations (log scale)",
-            plan.reps
-        );
-        atomic::write(path, svg::figure7_log(&title, plan.goals, &series, &[]).as_bytes())?;
-    }
-    if args.json {
+        }
+    });
+    let figure = args.plot.as_ref().map(|_| compare_plot(&rows, plan.reps, plan.goals));
+    let text = if args.json {
         let summaries: Vec<Named<'_>> = rows
             .iter()
             .map(|r| Named {
@@ -111,21 +98,36 @@ pub(crate) fn compare(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
                 summary: &r.summary,
             })
             .collect();
-        println!(
-            "{}",
+        format!(
+            "{}\n",
             serde_json::to_string_pretty(&summaries).expect("summaries always serialise")
-        );
+        )
     } else {
-        println!(
-            "{} x {}, seed {}, preset '{}'\n",
+        format!(
+            "{} x {}, seed {}, preset '{}'\n\n{table}",
             counted(u64::from(plan.reps), "repetition"),
             counted(u64::from(plan.goals), "goal"),
             plan.seed,
             setup.preset.name
-        );
-        print!("{table}");
-    }
-    Ok(())
+        )
+    };
+    let contents = [
+        written_table.as_deref().map(str::as_bytes),
+        figure.as_deref().map(str::as_bytes),
+    ];
+    Ok(outputs.finish(&text, &contents)?)
+}
+
+/// Every contender's curve on a log axis, binned by ten goals.
+fn compare_plot(rows: &[comparison::Row], reps: u32, goals: u32) -> String {
+    let binned: Vec<_> = rows.iter().map(|r| r.outcome.binned(10)).collect();
+    let series: Vec<svg::Series<'_>> = rows
+        .iter()
+        .zip(&binned)
+        .map(|(r, points)| svg::Series { label: r.name, points })
+        .collect();
+    let title = format!("Average time per goal over {reps} runs: ALVIS and its ablations (log scale)");
+    svg::figure7_log(&title, goals, &series, &[])
 }
 
 /// A contender's summary in `--compare --json`, under its name.

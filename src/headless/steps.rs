@@ -6,6 +6,8 @@ use super::replay::Start;
 use crate::app::{AlvisView, App, ReachScene, Trail};
 use crate::cli::{HeadlessArgs, SnapshotArgs};
 use crate::error::Result;
+use crate::report::outputs::Outputs;
+use crate::report::steps::StepsSummary;
 use crate::setup::Setup;
 use crate::sim::choice::Choice;
 use crate::sim::reaching;
@@ -16,6 +18,7 @@ use crate::ui;
 /// or replayed), then `--save`, and the screen (`--render`) or a one-line
 /// summary; `--cast` records the screens on the way.
 pub(crate) fn steps(setup: &Setup, args: &HeadlessArgs, snapshots: &SnapshotArgs) -> Result<()> {
+    let outputs = Outputs::check(&[snapshots.save.as_deref()])?;
     let Start {
         mut run,
         journal,
@@ -44,28 +47,17 @@ pub(crate) fn steps(setup: &Setup, args: &HeadlessArgs, snapshots: &SnapshotArgs
     if let Some(cast) = cast {
         cast.finish()?;
     }
-    if let Some(path) = &snapshots.save {
-        snapshot::save_with(&run, Some(&journal), path)?;
-    }
-    let view = AlvisView::still(&run, trail.points());
-    if args.render {
-        print!("{}", screen(view, args));
+    // Nothing bad is printed as if it were fine, nor saved.
+    run.check_all()?;
+    let saved = outputs.wanted(0).then(|| snapshot::to_ron_with(&run, Some(&journal)));
+    let text = if args.render {
+        screen(AlvisView::still(&run, trail.points()), args)
+    } else if args.json {
+        StepsSummary::new(&run, n, wall).to_json()
     } else {
-        let alvis = view.alvis().expect("an ALVIS view");
-        println!(
-            "{} on preset '{}': iteration {}, goals achieved {} ({} capped), mean time per goal {}, current goal \"touch {}\" for {} iterations ({:.2} M iterations/s)",
-            run.policy,
-            run.preset.name,
-            run.total_iterations,
-            alvis.achieved,
-            alvis.capped,
-            alvis.mean_time.map_or("-".into(), |m| format!("{m:.1}")),
-            view.label(alvis.goal),
-            run.iterations_this_goal,
-            n as f64 / wall.max(1e-9) / 1e6,
-        );
-    }
-    Ok(())
+        StepsSummary::new(&run, n, wall).to_text()
+    };
+    Ok(outputs.finish(&text, &[saved.as_deref().map(str::as_bytes)])?)
 }
 
 /// What `--headless` prints for a reach.
@@ -82,7 +74,7 @@ struct ReachSummary<'a> {
 
 /// A reaching preset headless: run to close enough or the bound (`--steps`
 /// sets the bound), then the outcome, or the strobe screen with `--render`.
-pub(crate) fn reach(setup: &Setup, args: &HeadlessArgs) {
+pub(crate) fn reach(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
     let mut preset = setup.preset.clone();
     if let Some(n) = args.steps {
         preset.reach.max_iterations = n.clamp(1, 1_000_000) as u32;
@@ -90,8 +82,7 @@ pub(crate) fn reach(setup: &Setup, args: &HeadlessArgs) {
     let mut scene = ReachScene::new(&preset, &setup.net);
     scene.run_to_end();
     if args.render {
-        print!("{}", screen(scene.still(), args));
-        return;
+        return Ok(Outputs::default().print(&screen(scene.still(), args))?);
     }
     let reacher = &scene.reacher;
     let summary = ReachSummary {
@@ -102,15 +93,15 @@ pub(crate) fn reach(setup: &Setup, args: &HeadlessArgs) {
         max_iterations: reacher.settings.max_iterations,
         outcome: reacher.outcome(&preset.robot),
     };
-    if args.json {
-        println!(
-            "{}",
+    let text = if args.json {
+        format!(
+            "{}\n",
             serde_json::to_string_pretty(&summary).expect("a summary always serialises")
-        );
+        )
     } else {
         let o = &summary.outcome;
-        println!(
-            "reach on preset '{}' with errors on {}: {} after {} iterations; head error {:.4}, tail error {:.4}, worst {:.4} (tolerance {})",
+        format!(
+            "reach on preset '{}' with errors on {}: {} after {} iterations; head error {:.4}, tail error {:.4}, worst {:.4} (tolerance {})\n",
             summary.preset,
             Choice::name(reacher.settings.errors),
             if o.converged {
@@ -123,8 +114,9 @@ pub(crate) fn reach(setup: &Setup, args: &HeadlessArgs) {
             o.tail_error,
             o.worst_error,
             summary.tolerance,
-        );
-    }
+        )
+    };
+    Ok(Outputs::default().print(&text)?)
 }
 
 /// The explorer's screen for `view`, as text, at `--size`.

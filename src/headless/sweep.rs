@@ -2,6 +2,7 @@
 
 use super::plan;
 use crate::error::Result;
+use crate::report::outputs::Outputs;
 use crate::report::sweep;
 use crate::setup::Setup;
 
@@ -11,6 +12,5 @@ pub(crate) fn sweep(setup: &Setup, grid: &[sweep::Axis], reps: u32, goals: u32, 
     let plan = plan(setup, reps, goals, threads);
     eprintln!("{} grid points x {reps} repetitions x {goals} goals", points.len());
     let table = sweep::run(&points, &setup.net, plan, grid, &mut |row| eprint!("{row}"));
-    print!("{table}");
-    Ok(())
+    Ok(Outputs::default().print(&table)?)
 }

@@ -3,30 +3,19 @@
 
 use std::path::Path;
 
+use super::bar;
 use crate::error::Result;
-use crate::sim::atomic;
+use crate::report::outputs::Outputs;
+use crate::sim::error::LoadError;
 use crate::sim::fk_train::{self, TrainConfig};
 use crate::sim::net_file::{NETWORK_FORMAT, NetworkFile};
 use crate::sim::preset::Preset;
-
-use super::bar;
+use crate::sim::validate::all_finite;
 
 /// `train`: fit a network to the preset's trunk and write it.
 pub(crate) fn train(preset: &Preset, out: &Path, steps: u64) -> Result<()> {
     // Fail before the training, not after it, when the output cannot be written.
-    let dir = out
-        .parent()
-        .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    if !dir.is_dir() {
-        let source = std::io::Error::new(std::io::ErrorKind::NotFound, "its directory does not exist");
-        return Err(crate::sim::error::LoadError::Io {
-            path: out.to_path_buf(),
-            action: "cannot write",
-            source,
-        }
-        .into());
-    }
+    let outputs = Outputs::check(&[Some(out)])?;
     let config = TrainConfig {
         steps,
         ..TrainConfig::default()
@@ -36,6 +25,15 @@ pub(crate) fn train(preset: &Preset, out: &Path, steps: u64) -> Result<()> {
     let net = fk_train::train(&preset.robot, &config, &mut |s| progress.set_position(s));
     progress.finish_and_clear();
     let holdout = fk_train::evaluate(&net, &preset.robot, fk_train::holdout_seed(&config), config.holdout);
+    // Never write a network this program would refuse to load.
+    let accuracy = [
+        holdout.mean_tip_error,
+        holdout.mean_tip_error_fraction,
+        holdout.mean_point_error,
+    ];
+    net.validate()
+        .and_then(|()| all_finite("holdout", accuracy.iter()))
+        .map_err(|e| LoadError::invalid(out, e.under("net")))?;
     let file = NetworkFile {
         format_version: NETWORK_FORMAT,
         robot: preset.robot.clone(),
@@ -43,13 +41,17 @@ pub(crate) fn train(preset: &Preset, out: &Path, steps: u64) -> Result<()> {
         holdout,
         net,
     };
-    atomic::write(out, file.to_ron().as_bytes())?;
-    println!(
-        "trained {steps} steps in {:.1} s; held-out mean tip error {:.5} ({:.3}% of the arm's length); wrote {}",
+    let written = outputs.finish("", &[Some(file.to_ron().as_bytes())]);
+    let wrote = if written.is_ok() {
+        format!("; wrote {}", out.display())
+    } else {
+        String::new()
+    };
+    outputs.print(&format!(
+        "trained {steps} steps in {:.1} s; held-out mean tip error {:.5} ({:.3}% of the arm's length){wrote}\n",
         start.elapsed().as_secs_f64(),
         holdout.mean_tip_error,
         100.0 * holdout.mean_tip_error_fraction,
-        out.display()
-    );
-    Ok(())
+    ))?;
+    Ok(written?)
 }

@@ -7,8 +7,9 @@
 use serde::{Deserialize, Serialize};
 
 use super::error::FieldError;
+use super::limits;
 use super::robot::{Config, POINTS};
-use super::validate::{all_finite, count, in_range, positive};
+use super::validate::{at_most, count, in_range, within};
 
 /// A rectangular grid of square keys, as written in a preset.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -51,8 +52,10 @@ impl Keypad {
     pub fn validate(&self) -> Result<(), FieldError> {
         count("labels", self.labels.len() as u64, 1, 64)?;
         count("columns", u64::from(self.columns), 1, 64)?;
-        all_finite("center", [&self.center.0, &self.center.1])?;
-        positive("pitch", self.pitch)?;
+        // Named as `--set` names them.
+        within("center.x", self.center.0, limits::COORDINATE)?;
+        within("center.y", self.center.1, limits::COORDINATE)?;
+        at_most("pitch", self.pitch, limits::COORDINATE)?;
         in_range("key_size", self.key_size, f64::MIN_POSITIVE, self.pitch)
     }
 

@@ -18,7 +18,6 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use super::atomic;
 use super::error::{FieldError, LoadError};
 use super::fk_net::FkNet;
 use super::journal::{Change, Entry, Journal};
@@ -137,7 +136,7 @@ pub struct Replay {
 /// beside the file or among the shipped ones) checked against the recorded
 /// one.
 pub fn read(path: &Path) -> Result<Replay, LoadError> {
-    let text = atomic::read(path)?;
+    let text = super::input::read_text(path)?;
     let mut session: Option<(String, Journal)> = None;
     for (i, line) in text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty()) {
         let record: Record = ron::from_str(line).map_err(|e| {

@@ -12,17 +12,18 @@ use serde::{Deserialize, Serialize};
 
 use super::alvis::AlvisParams;
 use super::arm::PositionSource;
-use super::atomic;
 use super::choice::Choice;
 use super::error::{FieldError, LoadError};
 use super::fk_net::FkNet;
 use super::goals::Keypad;
+use super::input;
+use super::limits;
 use super::net_file::NetworkFile;
 use super::overrides;
 use super::policy::Policy;
 use super::reaching::ReachSettings;
 use super::robot::Robot;
-use super::validate::{count, format_version, positive};
+use super::validate::{count, format_version, in_range};
 
 /// The preset format this build reads.
 pub const PRESET_FORMAT: u32 = 1;
@@ -150,24 +151,28 @@ impl Preset {
             return Ok((Self::parse(text, &origin.path())?, origin));
         }
         let path = PathBuf::from(spec);
-        if !path.exists() && !spec.contains(['/', '.']) {
+        if std::fs::symlink_metadata(&path).is_err() && !spec.contains(['/', '.']) {
             return Err(LoadError::UnknownPreset {
                 name: spec.to_string(),
                 known: builtin_names(),
             });
         }
-        let preset = Self::parse(&atomic::read(&path)?, &path)?;
+        let preset = Self::parse(&input::read_text(&path)?, &path)?;
         Ok((preset, Origin::File(path)))
     }
 
     /// Load this preset's network and check it was trained for this trunk.
     pub fn load_network(&self, origin: &Origin) -> Result<FkNet, LoadError> {
+        // Any entry beside the preset counts, a dangling link too: the reader
+        // then says what is wrong with it instead of "no network file".
         let beside = match origin {
-            Origin::File(_) => Some(origin.network_path(&self.network)).filter(|p| p.exists()),
+            Origin::File(_) => {
+                Some(origin.network_path(&self.network)).filter(|p| std::fs::symlink_metadata(p).is_ok())
+            }
             Origin::Builtin(_) => None,
         };
         let (path, text) = if let Some(path) = beside {
-            let text = atomic::read(&path)?;
+            let text = input::read_text(&path)?;
             (path, text)
         } else {
             let (_, text) = BUILTIN_NETWORKS
@@ -191,7 +196,12 @@ impl Preset {
         self.goals.validate().map_err(|e| e.under("goals"))?;
         self.alvis.validate().map_err(|e| e.under("alvis"))?;
         count("max_iterations_per_goal", self.max_iterations_per_goal, 1, 100_000_000)?;
-        positive("random_baseline", self.random_baseline)?;
+        in_range(
+            "random_baseline",
+            self.random_baseline,
+            limits::BASELINE.0,
+            limits::BASELINE.1,
+        )?;
         self.reach.validate(&self.robot)
     }
 

@@ -10,6 +10,7 @@ use super::arm::{Arm, Body};
 use super::error::FieldError;
 use super::fk_net::FkNet;
 use super::fk_train::random_angles;
+use super::goal_bins::GoalBins;
 use super::policy::Policy;
 use super::preset::Preset;
 use super::random_walk;
@@ -28,6 +29,19 @@ pub struct GoalRecord {
     /// explorer): neither achieved nor capped, and no time-per-goal.
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub interrupted: bool,
+}
+
+impl GoalRecord {
+    /// Whether a run with an iteration cap of `cap` could have made this
+    /// record: a goal ends after at least one iteration, achieved at the cap
+    /// at the latest, and is abandoned exactly at it.
+    pub fn is_possible(&self, cap: u64) -> bool {
+        if self.capped {
+            self.iterations == cap
+        } else {
+            (1..=cap).contains(&self.iterations)
+        }
+    }
 }
 
 /// What one iteration did.
@@ -82,6 +96,10 @@ pub struct Run {
     /// they draw (the explorer's side-by-side comparison).
     #[serde(default)]
     pub goal_stream: Option<SimRng>,
+    /// The oldest goals, folded into bins once the explorer has kept
+    /// [`super::goal_bins::KEEP`] records; absent from files while empty.
+    #[serde(default, skip_serializing_if = "GoalBins::is_empty")]
+    pub folded: GoalBins,
 }
 
 /// The parts of a preset and network an iteration reads.
@@ -114,6 +132,7 @@ impl Run {
             history: Vec::new(),
             rng,
             goal_stream: None,
+            folded: GoalBins::default(),
         }
     }
 
@@ -232,14 +251,29 @@ impl Run {
             history: Vec::new(),
             rng: self.rng.clone(),
             goal_stream: self.goal_stream.clone(),
+            folded: self.folded.clone(),
         }
     }
 
     /// Step until `goals` goals have ended (achieved or capped).
+    ///
+    /// # Panics
+    /// When the state stops being finite: the validated ranges rule that
+    /// out, so it is a bug, reported with the run's parameters.
     pub fn run_goals(&mut self, goals: usize) {
-        while self.history.len() < goals {
-            self.step();
+        if let Err(e) = self.run_goals_checked(goals) {
+            panic!("{e} (validation should have refused these parameters)");
         }
+    }
+
+    /// Step until `goals` goals have ended, checking the state as
+    /// [`Run::check_after`] does; stops at the first failed check.
+    pub fn run_goals_checked(&mut self, goals: usize) -> Result<(), super::finite::NonFinite> {
+        while self.history.len() < goals {
+            let event = self.step();
+            self.check_after(&event)?;
+        }
+        Ok(())
     }
 
     /// The real tip `a` of the arm now (no extra kinematics when X is read
@@ -286,16 +320,33 @@ impl Run {
     }
 
     fn validate_counters(&self) -> Result<(), FieldError> {
+        let cap = self.preset.max_iterations_per_goal;
+        if let Some(i) = self.history.iter().position(|g| !g.is_possible(cap)) {
+            return Err(FieldError::new(
+                format!("history[{i}]"),
+                format!("a goal takes 1 to {cap} iterations, and is capped exactly at {cap}"),
+            ));
+        }
+        if self.total_iterations > super::limits::ITERATIONS {
+            return Err(FieldError::new(
+                "total_iterations",
+                format!("must be at most 2^53 = {}", super::limits::ITERATIONS),
+            ));
+        }
         if self.iterations_this_goal >= self.preset.max_iterations_per_goal {
             return Err(FieldError::new(
                 "iterations_this_goal",
                 "is past the preset's iteration cap",
             ));
         }
+        self.folded.validate(cap).map_err(|e| e.under("folded"))?;
+        let folded = self.folded.total().map(|t| t.iterations);
         let recorded = self
             .history
             .iter()
-            .try_fold(self.iterations_this_goal, |acc, g| acc.checked_add(g.iterations));
+            .try_fold(self.iterations_this_goal, |acc, g| acc.checked_add(g.iterations))
+            .zip(folded)
+            .and_then(|(kept, folded)| kept.checked_add(folded));
         if recorded != Some(self.total_iterations) {
             return Err(FieldError::new(
                 "total_iterations",

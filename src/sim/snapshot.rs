@@ -103,24 +103,40 @@ pub fn to_ron_with(run: &Run, journal: Option<&Journal>) -> String {
         .expect("a run always serialises")
 }
 
+/// The text to save of a run whose state passes every check a load makes
+/// (`path` names the destination in errors): nothing is written that the
+/// program would then refuse to load.
+pub fn checked_text(run: &Run, path: &Path) -> Result<String, LoadError> {
+    run.check_all().map_err(|error| LoadError::Unsaved {
+        path: path.to_path_buf(),
+        error,
+    })?;
+    Ok(to_ron(run))
+}
+
 /// Save a run to `path` atomically: an existing file survives any failure.
 pub fn save(run: &Run, path: &Path) -> Result<(), LoadError> {
     save_with(run, None, path)
 }
 
-/// Save a run and its journal to `path` atomically.
+/// Save a run and its journal to `path` atomically, when its state passes
+/// every check a load makes.
 pub fn save_with(run: &Run, journal: Option<&Journal>, path: &Path) -> Result<(), LoadError> {
+    run.check_all().map_err(|error| LoadError::Unsaved {
+        path: path.to_path_buf(),
+        error,
+    })?;
     atomic::write(path, to_ron_with(run, journal).as_bytes())
 }
 
 /// Load and validate a snapshot file.
 pub fn load(path: &Path, allow_edited: bool) -> Result<Run, LoadError> {
-    parse(&atomic::read(path)?, path, allow_edited)
+    parse(&super::input::read_text(path)?, path, allow_edited)
 }
 
 /// Load and validate a snapshot file with its journal.
 pub fn load_saved(path: &Path, allow_edited: bool) -> Result<Saved, LoadError> {
-    read(&atomic::read(path)?, path, allow_edited)
+    read(&super::input::read_text(path)?, path, allow_edited)
 }
 
 /// Parse and validate snapshot text; `path` names it in errors.

@@ -15,6 +15,7 @@ pub fn text(notice: &Notice) -> String {
             format!("loaded {}{note}", path.display())
         }
         Notice::LoadFailed(reason) => format!("load failed: {reason}"),
+        Notice::Stopped(reason) => format!("stopped: {reason}"),
         Notice::Snapshots(files) => format!("{} snapshots", files.len()),
         Notice::Reset { preset, seed } => format!("reset: preset '{preset}', seed {seed}"),
         Notice::Policy(policy) => format!("policy: {policy}"),

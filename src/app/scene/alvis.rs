@@ -209,11 +209,26 @@ impl Scene for AlvisScene {
                 self.tally.add(&record);
             }
             self.trail.push(self.run().tip());
+            if let Err(e) = self.run().check_after(&event) {
+                return Advanced {
+                    done,
+                    ended: false,
+                    fault: Some(Notice::Stopped(e.to_string())),
+                };
+            }
             if to_goal && event.ended().is_some() {
-                return Advanced { done, ended: true };
+                return Advanced {
+                    done,
+                    ended: true,
+                    fault: None,
+                };
             }
         }
-        Advanced { done: n, ended: false }
+        Advanced {
+            done: n,
+            ended: false,
+            fault: None,
+        }
     }
 
     fn view(&self) -> SceneView {

@@ -21,8 +21,8 @@ pub struct SnapshotPlace {
 impl SnapshotPlace {
     /// Save `run` and its journal as `PRESET-POLICY-seedN-iterN.ron`.
     pub fn save(&self, run: &Run, journal: &Journal) -> Notice {
-        if let Err(e) = std::fs::create_dir_all(&self.dir) {
-            return Notice::SaveFailed(format!("{}: {e}", self.dir.display()));
+        if let Err(e) = crate::sim::destination::ensure_directory(&self.dir) {
+            return Notice::SaveFailed(e.to_string());
         }
         let name = format!(
             "{}-{}-seed{}-iter{}.ron",

@@ -65,10 +65,12 @@ impl Effect {
 }
 
 /// How far [`Scene::advance`] went.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Advanced {
     /// Iterations done.
     pub done: u32,
     /// Whether the current goal ended (for reaching: the reach did).
     pub ended: bool,
+    /// Why the scene stopped short, if its state went bad.
+    pub fault: Option<Notice>,
 }

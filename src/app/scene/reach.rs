@@ -162,6 +162,7 @@ impl Scene for ReachScene {
         Advanced {
             done,
             ended: self.reacher.done(),
+            fault: None,
         }
     }
 

@@ -5,8 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::arm::{Arm, Body};
-use super::goals::Keypad;
+use super::arm::Body;
 use super::rng::SimRng;
 use super::robot::{Angles, Config};
 use super::units::SphericalUnit;
@@ -70,15 +69,6 @@ pub struct Ablation {
     /// The arm's exact Jacobian in place of the network's error channel.
     #[serde(default)]
     pub exact_jacobian: bool,
-}
-
-/// What one ALVIS iteration did.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Iteration {
-    /// Index (within the goal's subnetwork) of the don't-be that won step 2.
-    pub winner: usize,
-    /// Whether X' satisfied the goal (step 5) or not (step 6).
-    pub satisfied: bool,
 }
 
 /// The ALVIS network: a do-be/don't-be subnetwork per goal.
@@ -160,31 +150,34 @@ impl Alvis {
         }
     }
 
-    /// Steps 2–6 once for goal `t`: compete, form the error, move the arm
-    /// through the network's error channel, then reinforce.
-    pub fn iterate(
+    /// Steps 2 and 3 for goal `t`: the winning don't-be at `x` and the error
+    /// it forms with the do-be.
+    pub fn search(&self, t: usize, x: &Config, ablation: Ablation) -> (usize, Config) {
+        let winner = self.winner(t, x);
+        (winner, self.error(t, winner, x, ablation))
+    }
+
+    /// Step 4's new angles θ' = clip(θ + Δθ) for the joint error e(θ).
+    pub fn next_angles(params: &AlvisParams, body: &Body<'_>, theta: &Angles, e_theta: &Angles) -> Angles {
+        body.trunk.clip(&(theta + limited_step(e_theta, params.k_r, params.q)))
+    }
+
+    /// Steps 5 and 6 for goal `t` once the arm stands at X' and the goal has
+    /// been judged: reinforce the do-be (step 5) or the winning don't-be (step 6).
+    pub fn reinforce(
         &mut self,
         params: &AlvisParams,
-        body: &Body<'_>,
-        goals: &Keypad,
-        arm: &mut Arm,
         t: usize,
+        winner: usize,
+        satisfied: bool,
+        x: &Config,
         rng: &mut SimRng,
-    ) -> Iteration {
-        let winner = self.winner(t, &arm.x);
-        let error = self.error(t, winner, &arm.x, params.ablation);
-        let e_theta = Self::joint_error(body, &arm.theta, &error, params.ablation);
-        let theta = body
-            .trunk
-            .clip(&(arm.theta + limited_step(&e_theta, params.k_r, params.q)));
-        arm.move_to(body, theta);
-        let satisfied = goals.satisfied(t, &arm.real(body));
+    ) {
         if satisfied {
-            self.reinforce_positive(params, t, &arm.x);
+            self.reinforce_positive(params, t, x);
         } else {
-            self.reinforce_negative(params, t, winner, &arm.x, rng);
+            self.reinforce_negative(params, t, winner, x, rng);
         }
-        Iteration { winner, satisfied }
     }
 
     /// Step 5.1–5.4: record X' in the do-be, strengthen it, weaken every

@@ -13,6 +13,7 @@ use super::policy::Policy;
 use super::preset::Preset;
 use super::random_walk;
 use super::rng::SimRng;
+use super::robot::{Angles, Config};
 
 /// How one goal ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -134,26 +135,61 @@ impl Run {
     /// One iteration of the current policy, then the bookkeeping of a goal's
     /// end: step 5.5's "go to step 1", or abandonment at the cap.
     pub fn step(&mut self) -> Event {
-        let body = body(&self.preset, &self.net);
-        let t = self.goal as usize;
-        let satisfied = match self.policy {
+        let (theta, winner) = match self.policy {
             Policy::Alvis => {
-                self.alvis
-                    .iterate(
-                        &self.preset.alvis,
-                        &body,
-                        &self.preset.goals,
-                        &mut self.arm,
-                        t,
-                        &mut self.rng,
-                    )
-                    .satisfied
+                let (winner, error) = self.search();
+                let body = body(&self.preset, &self.net);
+                let e_theta = Alvis::joint_error(&body, &self.arm.theta, &error, self.preset.alvis.ablation);
+                (self.next_angles(&e_theta), Some(winner))
             }
-            Policy::Random => {
-                random_walk::iterate(&body, self.preset.alvis.q, &mut self.arm, &mut self.rng);
-                self.preset.goals.satisfied(t, &self.arm.real(&body))
-            }
+            Policy::Random => (self.random_angles(), None),
         };
+        let x = body(&self.preset, &self.net).sense(&theta);
+        self.settle(winner, Arm { theta, x })
+    }
+
+    /// ALVIS's steps 2 and 3 for the current goal: the winning don't-be and
+    /// the error it forms with the do-be.
+    pub(crate) fn search(&self) -> (usize, Config) {
+        self.alvis
+            .search(self.goal as usize, &self.arm.x, self.preset.alvis.ablation)
+    }
+
+    /// The random baseline's move.
+    pub(crate) fn random_angles(&mut self) -> Angles {
+        random_walk::next_angles(&self.preset.robot, self.preset.alvis.q, &self.arm.theta, &mut self.rng)
+    }
+
+    /// ALVIS's step 4 once the joint error e(θ) is known: the new angles.
+    pub(crate) fn next_angles(&self, e_theta: &Angles) -> Angles {
+        Alvis::next_angles(
+            &self.preset.alvis,
+            &body(&self.preset, &self.net),
+            &self.arm.theta,
+            e_theta,
+        )
+    }
+
+    /// The arm moved to `arm`: judge the goal on the real arm, reinforce
+    /// (ALVIS's steps 5 and 6, with the don't-be that won), then the
+    /// bookkeeping.
+    pub(crate) fn settle(&mut self, winner: Option<usize>, arm: Arm) -> Event {
+        self.arm = arm;
+        let t = self.goal as usize;
+        let satisfied = self
+            .preset
+            .goals
+            .satisfied(t, &self.arm.real(&body(&self.preset, &self.net)));
+        if let Some(winner) = winner {
+            self.alvis
+                .reinforce(&self.preset.alvis, t, winner, satisfied, &self.arm.x, &mut self.rng);
+        }
+        self.conclude(satisfied)
+    }
+
+    /// The bookkeeping after one iteration: count it, and when the goal was
+    /// satisfied or hit the cap, record it and choose the next (step 1).
+    pub(crate) fn conclude(&mut self, satisfied: bool) -> Event {
         self.iterations_this_goal += 1;
         self.total_iterations += 1;
         let capped = !satisfied && self.iterations_this_goal >= self.preset.max_iterations_per_goal;

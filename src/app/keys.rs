@@ -58,10 +58,8 @@ pub fn action(key: KeyEvent, reaching: bool) -> Option<Action> {
     if key.modifiers.contains(KeyModifiers::CONTROL) {
         return matches!(key.code, KeyCode::Char('c')).then_some(Action::Quit);
     }
-    if reaching {
-        if let Some(command) = reach_command(key) {
-            return Some(Action::Worker(command));
-        }
+    if reaching && let Some(command) = reach_command(key) {
+        return Some(Action::Worker(command));
     }
     let command = match key.code {
         KeyCode::Char(' ') => Command::TogglePause,

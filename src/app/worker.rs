@@ -476,10 +476,10 @@ impl Worker {
                 if command == Command::Quit {
                     return;
                 }
-                if let Some((text, tone)) = self.handle(command) {
-                    if updates.send(Update::Message(text, tone)).is_err() {
-                        return;
-                    }
+                if let Some((text, tone)) = self.handle(command)
+                    && updates.send(Update::Message(text, tone)).is_err()
+                {
+                    return;
                 }
                 dirty = true;
             }

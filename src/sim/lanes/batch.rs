@@ -1,0 +1,268 @@
+//! A batch: up to [`LANES`] runs that share one network, advanced one
+//! iteration at a time together. Each iteration has three phases: the new
+//! angles θ' of every lane (ALVIS's network error channel in lanes), the new
+//! position units X' (the trunk's kinematics or the network's forward pass in
+//! lanes), and the judgement and reinforcement, per lane through the scalar
+//! code. A lane whose run needs something the lanes do not cover (the exact
+//! Jacobian, the pincer's body) takes the scalar step for that part.
+
+use super::kinematics::{TrunkForward, Trunks, gather_angles};
+use super::net::{JointError, Predict};
+use super::{LANES, Wide, splat};
+use crate::sim::alvis::Alvis;
+use crate::sim::arm::{Arm, PositionSource};
+use crate::sim::fk_net::FkNet;
+use crate::sim::policy::Policy;
+use crate::sim::robot::{Angles, COORDS, Config, JOINTS, Kind};
+use crate::sim::run::{Event, Run, body};
+
+/// A run in a lane, with the caller's name for it.
+pub(crate) struct Slot {
+    /// The caller's job number.
+    pub job: usize,
+    /// The run.
+    pub run: Run,
+}
+
+/// Up to [`LANES`] runs in lock-step.
+pub(crate) struct Batch<'n> {
+    net: &'n FkNet,
+    arch: pulp::Arch,
+    slots: [Option<Slot>; LANES],
+    trunks: Trunks,
+}
+
+/// Lane `l` of wide values as a nalgebra vector.
+fn lane<const N: usize>(v: &[Wide; N], l: usize) -> nalgebra::SVector<f64, N> {
+    nalgebra::SVector::from_fn(|i, _| v[i][l])
+}
+
+/// Put a vector into lane `l`.
+fn put<const N: usize>(v: &mut [Wide; N], l: usize, value: &nalgebra::SVector<f64, N>) {
+    for (i, v) in v.iter_mut().enumerate() {
+        v[l] = value[i];
+    }
+}
+
+/// True when the run's e(θ) comes from the network's error channel.
+fn through_network(run: &Run) -> bool {
+    run.policy == Policy::Alvis && !run.preset.alvis.ablation.exact_jacobian
+}
+
+impl<'n> Batch<'n> {
+    /// An empty batch whose runs all use `net`.
+    pub fn new(net: &'n FkNet) -> Self {
+        Self {
+            net,
+            arch: pulp::Arch::new(),
+            slots: std::array::from_fn(|_| None),
+            trunks: Trunks::default(),
+        }
+    }
+
+    /// The first lane without a run.
+    pub fn free_lane(&self) -> Option<usize> {
+        self.slots.iter().position(Option::is_none)
+    }
+
+    /// True when no lane has a run.
+    pub fn is_empty(&self) -> bool {
+        self.slots.iter().all(Option::is_none)
+    }
+
+    /// Put a run into free lane `l`. The lanes compute with the batch's
+    /// network, so the run must carry the same one.
+    pub fn insert(&mut self, l: usize, job: usize, run: Run) {
+        assert!(self.slots[l].is_none(), "lane {l} is taken");
+        assert!(run.net == *self.net, "a batch's runs share one network");
+        if run.preset.robot.kind == Kind::Trunk {
+            self.trunks.set(l, &run.preset.robot);
+        }
+        self.slots[l] = Some(Slot { job, run });
+    }
+
+    /// Take out every run for which `done` holds, freeing its lane.
+    pub fn take(&mut self, done: impl Fn(&Run) -> bool) -> Vec<Slot> {
+        self.slots
+            .iter_mut()
+            .filter(|s| s.as_ref().is_some_and(|s| done(&s.run)))
+            .filter_map(Option::take)
+            .collect()
+    }
+
+    /// One iteration of every run; returns how many goals ended.
+    pub fn step(&mut self) -> u32 {
+        let (theta, winners) = self.next_angles();
+        let x = self.positions(&theta);
+        let mut ended = 0;
+        for (l, slot) in self.slots.iter_mut().enumerate() {
+            let (Some(slot), Some(theta)) = (slot, theta[l]) else {
+                continue;
+            };
+            let event = slot.run.settle(winners[l], Arm { theta, x: x[l] });
+            ended += u32::from(event != Event::Searching);
+        }
+        ended
+    }
+
+    /// Phase one: θ' of every lane, and the don't-be that won in ALVIS lanes.
+    fn next_angles(&mut self) -> ([Option<Angles>; LANES], [Option<usize>; LANES]) {
+        let mut theta = [splat(0.0); JOINTS];
+        let mut error = [splat(0.0); COORDS];
+        let mut winners = [None; LANES];
+        for (l, slot) in self.slots.iter().enumerate() {
+            if let Some(Slot { run, .. }) = slot.as_ref().filter(|s| through_network(&s.run)) {
+                let (winner, e) = run.search();
+                winners[l] = Some(winner);
+                put(&mut theta, l, &run.arm.theta);
+                put(&mut error, l, &e);
+            }
+        }
+        let e_theta = if winners.iter().any(Option::is_some) {
+            self.arch.dispatch(JointError {
+                net: self.net,
+                theta: &theta,
+                error: &error,
+            })
+        } else {
+            [splat(0.0); JOINTS]
+        };
+        let mut next = [None; LANES];
+        for (l, slot) in self.slots.iter_mut().enumerate() {
+            let Some(Slot { run, .. }) = slot else { continue };
+            next[l] = Some(match run.policy {
+                Policy::Random => run.random_angles(),
+                Policy::Alvis if winners[l].is_some() => run.next_angles(&lane(&e_theta, l)),
+                Policy::Alvis => {
+                    let (winner, e) = run.search();
+                    winners[l] = Some(winner);
+                    let body = body(&run.preset, &run.net);
+                    run.next_angles(&Alvis::joint_error(
+                        &body,
+                        &run.arm.theta,
+                        &e,
+                        run.preset.alvis.ablation,
+                    ))
+                }
+            });
+        }
+        (next, winners)
+    }
+
+    /// Phase two: X' of every lane at its θ'.
+    fn positions(&self, next: &[Option<Angles>; LANES]) -> [Config; LANES] {
+        let theta = gather_angles(next);
+        let runs = self.slots.each_ref().map(|s| s.as_ref().map(|s| &s.run));
+        let wants = |source: PositionSource, kind: Option<Kind>| {
+            runs.iter().any(|r| {
+                r.is_some_and(|r| r.preset.position_source == source && kind.is_none_or(|k| r.preset.robot.kind == k))
+            })
+        };
+        let arm = wants(PositionSource::Arm, Some(Kind::Trunk)).then(|| {
+            self.arch.dispatch(TrunkForward {
+                trunks: &self.trunks,
+                theta: &theta,
+            })
+        });
+        let network = wants(PositionSource::Network, None).then(|| {
+            self.arch.dispatch(Predict {
+                net: self.net,
+                theta: &theta,
+            })
+        });
+        std::array::from_fn(|l| match (runs[l], next[l]) {
+            (Some(run), Some(t)) => match (run.preset.position_source, run.preset.robot.kind, &arm, &network) {
+                (PositionSource::Arm, Kind::Trunk, Some(x), _) | (PositionSource::Network, _, _, Some(x)) => lane(x, l),
+                _ => body(&run.preset, &run.net).sense(&t),
+            },
+            _ => Config::zeros(),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use proptest::prelude::*;
+
+    use super::*;
+    use crate::sim::preset::Preset;
+    use crate::sim::snapshot;
+
+    /// A shipped preset changed the way a comparison or a sweep changes it.
+    fn variant(name: &str, choice: u8, seed: u64) -> (Preset, FkNet) {
+        let (mut preset, origin) = Preset::load(name).unwrap();
+        let net = preset.load_network(&origin).unwrap();
+        preset.seed = seed;
+        let ablation = &mut preset.alvis.ablation;
+        match choice % 7 {
+            0 => {}
+            1 => preset.policy = Policy::Random,
+            2 => ablation.without_dont_bes = true,
+            3 => ablation.without_do_bes = true,
+            4 => ablation.exact_jacobian = true,
+            5 => preset.position_source = PositionSource::Network,
+            _ => preset.robot.segment_lengths[4] *= 1.5,
+        }
+        (preset, net)
+    }
+
+    /// Runs of one batch, each also stepped alone; every state, goal record
+    /// and random word must agree after every few iterations.
+    fn lock_step_equals_alone(name: &str, choices: [u8; LANES], seed: u64, steps: usize) -> Result<(), TestCaseError> {
+        let runs: Vec<Run> = (0..LANES)
+            .map(|l| {
+                let (preset, net) = variant(name, choices[l], seed.wrapping_add(l as u64));
+                Run::new(preset, net)
+            })
+            .collect();
+        let net = runs[0].net.clone();
+        let mut alone = runs.clone();
+        let mut batch = Batch::new(&net);
+        for (l, run) in runs.into_iter().enumerate() {
+            batch.insert(l, l, run);
+        }
+        for step in 1..=steps {
+            batch.step();
+            for run in &mut alone {
+                run.step();
+            }
+            if step % 97 == 0 || step == steps {
+                for (l, slot) in batch.slots.iter().enumerate() {
+                    let lane = &slot.as_ref().unwrap().run;
+                    prop_assert_eq!(
+                        snapshot::to_ron(lane),
+                        snapshot::to_ron(&alone[l]),
+                        "lane {} after {} steps",
+                        l,
+                        step
+                    );
+                }
+            }
+        }
+        Ok(())
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(12))]
+
+        #[test]
+        fn every_lane_is_the_scalar_run_bit_for_bit(
+            name in prop::sample::select(vec!["paper", "figure4-literal", "fast"]),
+            choices in prop::array::uniform8(any::<u8>()),
+            seed in any::<u64>(),
+        ) {
+            lock_step_equals_alone(name, choices, seed, 400)?;
+        }
+    }
+
+    #[test]
+    fn the_pincer_runs_in_lanes_as_alone() {
+        lock_step_equals_alone("pincer", [0, 1, 4, 5, 0, 1, 4, 5], 3, 300).unwrap();
+    }
+
+    #[test]
+    fn a_long_literal_run_stays_identical() {
+        // Past the point where the literal rule's output weights decay towards zero.
+        lock_step_equals_alone("figure4-literal", [0; LANES], 11, 6000).unwrap();
+    }
+}

@@ -6,11 +6,13 @@
 //! stored at index `i`, so the outcome does not depend on how many threads run
 //! or which thread ran which repetition.
 
-use std::sync::Mutex;
-use std::sync::atomic::{AtomicU32, AtomicU64, Ordering};
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
+use std::sync::{Mutex, PoisonError};
 use std::time::{Duration, Instant};
 
 use super::fk_net::FkNet;
+use super::lanes::batch::Batch;
+use super::pool::{self, Stop};
 use super::preset::Preset;
 use super::rng::derive_seed;
 use super::run::{GoalRecord, Run};
@@ -31,13 +33,14 @@ pub struct Plan {
 /// Everything an experiment produced.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Outcome {
-    /// The plan that ran.
+    /// The plan that ran (with the number of threads that did run it).
     pub plan: Plan,
     /// Per repetition, every goal's record, in order.
     pub runs: Vec<Vec<GoalRecord>>,
     /// Iterations over all repetitions.
     pub total_iterations: u64,
-    /// Wall-clock time.
+    /// Wall-clock time, from the start of the work to the end of the last
+    /// repetition.
     pub wall: Duration,
 }
 
@@ -46,7 +49,8 @@ pub fn rep_seed(plan: &Plan, rep: u32) -> u64 {
     derive_seed(plan.seed, u64::from(rep))
 }
 
-/// Run one repetition to completion.
+/// Run one repetition to completion, alone, through the scalar loop (the
+/// reference the lock-step lanes are tested against).
 pub fn run_rep(preset: &Preset, net: &FkNet, plan: &Plan, rep: u32) -> Run {
     let mut preset = preset.clone();
     preset.seed = rep_seed(plan, rep);
@@ -58,49 +62,73 @@ pub fn run_rep(preset: &Preset, net: &FkNet, plan: &Plan, rep: u32) -> Run {
 /// One repetition's goal records and iteration count.
 type RepResult = (Vec<GoalRecord>, u64);
 
-/// Run the plan on `plan.threads` threads. `tick(goals_done, goals_total)` is
-/// called from the calling thread a few times a second and once at the end.
+/// What the workers share: the next job, progress, and the results by job.
+struct Shared {
+    next: AtomicUsize,
+    goals_done: AtomicU64,
+    results: Mutex<Vec<Option<RepResult>>>,
+}
+
+/// One worker: repetitions in lock-step, a finished lane taking the next
+/// repetition, until none is left (or another worker has panicked).
+fn lock_step(jobs: &[Preset], net: &FkNet, goals: u32, shared: &Shared, stop: &Stop) {
+    let mut batch = Batch::new(net);
+    let mut more = true;
+    loop {
+        while let (true, Some(lane)) = (more, batch.free_lane()) {
+            let job = shared.next.fetch_add(1, Ordering::Relaxed);
+            match jobs.get(job) {
+                Some(preset) => batch.insert(lane, job, Run::new(preset.clone(), net.clone())),
+                None => more = false,
+            }
+        }
+        if batch.is_empty() || stop.requested() {
+            return;
+        }
+        let ended = batch.step();
+        if ended > 0 {
+            shared.goals_done.fetch_add(u64::from(ended), Ordering::Relaxed);
+        }
+        for slot in batch.take(|run| run.history.len() >= goals as usize) {
+            let mut results = shared.results.lock().unwrap_or_else(PoisonError::into_inner);
+            results[slot.job] = Some((slot.run.history, slot.run.total_iterations));
+        }
+    }
+}
+
+/// Run the plan on `plan.threads` threads, each advancing its repetitions in
+/// lock-step lanes. `tick(goals_done, goals_total)` is called from the
+/// calling thread a few times a second and once at the end.
 pub fn run(preset: &Preset, net: &FkNet, plan: Plan, tick: &mut dyn FnMut(u64, u64)) -> Outcome {
     let start = Instant::now();
-    let next = AtomicU32::new(0);
-    let done_reps = AtomicU32::new(0);
-    let done_goals = AtomicU64::new(0);
-    let results: Mutex<Vec<Option<RepResult>>> = Mutex::new(vec![None; plan.reps as usize]);
+    let jobs: Vec<Preset> = (0..plan.reps)
+        .map(|rep| Preset {
+            seed: rep_seed(&plan, rep),
+            ..preset.clone()
+        })
+        .collect();
+    let shared = Shared {
+        next: AtomicUsize::new(0),
+        goals_done: AtomicU64::new(0),
+        results: Mutex::new(vec![None; jobs.len()]),
+    };
     let total = u64::from(plan.reps) * u64::from(plan.goals);
-    std::thread::scope(|scope| {
-        for _ in 0..plan.threads.clamp(1, plan.reps.max(1)) {
-            scope.spawn(|| {
-                loop {
-                    let rep = next.fetch_add(1, Ordering::Relaxed);
-                    if rep >= plan.reps {
-                        break;
-                    }
-                    let run = run_rep(preset, net, &plan, rep);
-                    done_goals.fetch_add(u64::from(plan.goals), Ordering::Relaxed);
-                    results.lock().expect("no worker panics while holding the lock")[rep as usize] =
-                        Some((run.history, run.total_iterations));
-                    done_reps.fetch_add(1, Ordering::Release);
-                }
-            });
-        }
-        while done_reps.load(Ordering::Acquire) < plan.reps {
-            tick(done_goals.load(Ordering::Relaxed), total);
-            std::thread::sleep(Duration::from_millis(100));
-        }
-    });
-    tick(total, total);
-    let results = results.into_inner().expect("workers finished");
-    let mut runs = Vec::with_capacity(results.len());
-    let mut total_iterations = 0;
-    for (history, iterations) in results.into_iter().flatten() {
-        runs.push(history);
-        total_iterations += iterations;
-    }
+    let threads = pool::run(
+        plan.threads.clamp(1, plan.reps.max(1)),
+        &|stop| lock_step(&jobs, net, plan.goals, &shared, stop),
+        &mut || tick(shared.goals_done.load(Ordering::Relaxed).min(total), total),
+    );
+    let wall = start.elapsed();
+    let results = shared.results.into_inner().unwrap_or_else(PoisonError::into_inner);
+    let (runs, iterations): (Vec<_>, Vec<_>) = results.into_iter().flatten().unzip();
     Outcome {
-        plan,
+        plan: Plan {
+            threads: threads.max(1),
+            ..plan
+        },
         runs,
-        total_iterations,
-        wall: start.elapsed(),
+        total_iterations: iterations.iter().sum(),
+        wall,
     }
 }
 
@@ -209,6 +237,35 @@ mod tests {
         assert_eq!(one.total_iterations, three.total_iterations);
         let other = run(&preset, &net, Plan { seed: 6, ..plan(2) }, &mut |_, _| {});
         assert_ne!(one.runs, other.runs);
+    }
+
+    #[test]
+    fn lock_step_repetitions_are_the_scalar_runs() {
+        let (base, net) = paper();
+        for preset in [
+            base.clone(),
+            Preset {
+                policy: crate::sim::policy::Policy::Random,
+                ..base.clone()
+            },
+            Preset::load("figure4-literal").unwrap().0,
+        ] {
+            // More repetitions than lanes, so finished lanes take new ones.
+            let plan = Plan {
+                reps: 11,
+                goals: 7,
+                seed: 9,
+                threads: 2,
+            };
+            let outcome = run(&preset, &net, plan, &mut |_, _| {});
+            let mut total = 0;
+            for rep in 0..plan.reps {
+                let alone = run_rep(&preset, &net, &plan, rep);
+                assert_eq!(outcome.runs[rep as usize], alone.history, "{} rep {rep}", preset.name);
+                total += alone.total_iterations;
+            }
+            assert_eq!(outcome.total_iterations, total);
+        }
     }
 
     #[test]

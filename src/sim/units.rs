@@ -29,6 +29,27 @@ pub fn radius_for(k_s: f64, strength: f64) -> f64 {
     k_s / strength.max(0.1)
 }
 
+/// `v`, or a zero of its sign when `v` is subnormal (below
+/// `f64::MIN_POSITIVE` in magnitude).
+///
+/// Why: in the printed rule (no noise on the output weights) a winning
+/// don't-be's output weight for a coordinate that is exactly zero, as the
+/// trunk's anchor coordinates are, decays by (1 − η) each time it wins, down
+/// into the subnormal range, where it sticks at ±5e-324. The error channel
+/// would then add subnormals every iteration, and on x86 each such addition
+/// takes a microcode assist: `figure4-literal` ran 3-6 times slower per
+/// iteration than `paper`. A subnormal weight is too small to move anything:
+/// added to any number of the size the simulation holds (above 1e-290, or an
+/// exact zero) it changes no bit, so flushing it changes no normal value and
+/// no goal record. No normal value is ever flushed.
+pub fn flush_subnormal(v: f64) -> f64 {
+    if v.abs() < f64::MIN_POSITIVE {
+        0.0f64.copysign(v)
+    } else {
+        v
+    }
+}
+
 impl SphericalUnit {
     /// A fresh unit (step 0): small random weights in ±`scale`, zero strength,
     /// and the radius that zero strength implies.
@@ -78,12 +99,17 @@ impl SphericalUnit {
     ///
     /// With `xi_on_output` the same noise ξ is also added to w_ix: the named
     /// deviation [`super::alvis::Variant::DontBeOutputNoise`].
+    ///
+    /// Weights that land below the smallest normal `f64` are flushed to zero
+    /// (see [`flush_subnormal`]).
     pub fn track(&mut self, x: &Config, eta: f64, xi: &Config, xi_on_output: bool) {
         self.w_out += eta * (x - self.w_out);
         if xi_on_output {
             self.w_out += xi;
         }
         self.w_in += xi + eta * (x - self.w_in);
+        self.w_out.apply(|w| *w = flush_subnormal(*w));
+        self.w_in.apply(|w| *w = flush_subnormal(*w));
     }
 
     /// True when weights are finite, strength in [0, cap] and radius positive.
@@ -156,6 +182,24 @@ mod tests {
         u.shrink(0.3, 0.5);
         assert_eq!(u.strength, 0.0);
         assert!(close(u.radius, 5.0)); // 0.5 / max(.1, 0)
+    }
+
+    #[test]
+    fn only_subnormal_weights_are_flushed() {
+        assert_eq!(flush_subnormal(f64::MIN_POSITIVE), f64::MIN_POSITIVE);
+        assert_eq!(flush_subnormal(-f64::MIN_POSITIVE), -f64::MIN_POSITIVE);
+        assert_eq!(flush_subnormal(5e-324).to_bits(), 0.0f64.to_bits());
+        assert_eq!(flush_subnormal(-1e-310).to_bits(), (-0.0f64).to_bits());
+        assert_eq!(flush_subnormal(0.3), 0.3);
+        // The printed rule's decay towards a zero coordinate ends at zero,
+        // not stuck at the smallest subnormal.
+        let mut u = unit();
+        u.w_out[11] = 1.0;
+        for _ in 0..3000 {
+            u.track(&Config::zeros(), 0.3, &Config::zeros(), false);
+            assert!(u.w_out[11] == 0.0 || u.w_out[11].is_normal());
+        }
+        assert_eq!(u.w_out[11], 0.0);
     }
 
     #[test]

@@ -16,6 +16,11 @@ use crate::sim::policy::Policy;
 use crate::sim::robot::{Angles, COORDS, Config, JOINTS, Kind};
 use crate::sim::run::{Event, Run, body};
 
+/// With this few runs or fewer, stepping each alone is cheaper than the
+/// eight-lane kernels (`cargo bench --bench lanes`: eight lanes of the error
+/// channel cost about three scalar passes).
+const SCALAR_BELOW: usize = 2;
+
 /// A run in a lane, with the caller's name for it.
 pub(crate) struct Slot {
     /// The caller's job number.
@@ -92,6 +97,10 @@ impl<'n> Batch<'n> {
 
     /// One iteration of every run; returns how many goals ended.
     pub fn step(&mut self) -> u32 {
+        if self.slots.iter().flatten().count() <= SCALAR_BELOW {
+            let runs = self.slots.iter_mut().flatten().map(|s| &mut s.run);
+            return runs.map(|run| u32::from(run.step() != Event::Searching)).sum();
+        }
         let (theta, winners) = self.next_angles();
         let x = self.positions(&theta);
         let mut ended = 0;

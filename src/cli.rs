@@ -7,6 +7,8 @@ use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand, ValueEnum};
 
 use crate::app::keys::KEYS;
 
+use crate::report::merge::MergeArgs;
+use crate::report::shard::ShardArgs;
 use crate::report::sweep::Axis;
 use crate::sim::policy::Policy;
 use crate::sim::preset::RunMode;
@@ -32,6 +34,9 @@ pub struct Cli {
     /// Snapshots.
     #[command(flatten)]
     pub snapshot: SnapshotArgs,
+    /// Sharding across machines.
+    #[command(flatten)]
+    pub shard: ShardArgs,
 }
 
 /// The policy names on the command line.
@@ -174,6 +179,8 @@ pub enum Command {
         #[arg(long, default_value_t = 500, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
         goals: u32,
     },
+    /// Combine the JSON lines of `--shard` runs into one run's summary, CSV and plot, or sweep table.
+    Merge(MergeArgs),
 }
 
 const EXAMPLES: &[(&str, &str)] = &[

@@ -14,6 +14,9 @@ pub enum Error {
     /// The terminal could not be driven.
     #[error("terminal: {0}")]
     Terminal(#[from] std::io::Error),
+    /// A shard could not be run, written or merged.
+    #[error(transparent)]
+    Shard(#[from] crate::report::shard::ShardError),
     /// The simulation thread stopped unexpectedly.
     #[error("simulation thread: {0}")]
     Worker(String),

@@ -1,10 +1,7 @@
 //! The headless front end: the Figure 7 experiment, single runs, training and
 //! sweeps, writing to stdout and files instead of a terminal screen.
 
-use std::io::IsTerminal;
 use std::path::Path;
-
-use indicatif::{ProgressBar, ProgressStyle};
 
 use std::collections::VecDeque;
 
@@ -12,7 +9,9 @@ use crate::app::state::App;
 use crate::app::view::{ReachView, View, push_trail};
 use crate::cli::{HeadlessArgs, SnapshotArgs};
 use crate::error::Result;
-use crate::report::{compare as comparison, csv, summary::Summary, svg, sweep};
+use crate::report::progress::bar;
+use crate::report::shard::{self, Shard};
+use crate::report::{compare as comparison, csv, figure7, summary::Summary, svg, sweep};
 use crate::setup::Setup;
 use crate::sim::experiment::{self, Outcome, Plan};
 use crate::sim::fk_train::{self, TrainConfig};
@@ -27,21 +26,6 @@ use crate::ui;
 /// Worker threads: `--threads`, or every core.
 pub fn threads(requested: Option<u32>) -> u32 {
     requested.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get() as u32))
-}
-
-fn bar(total: u64, what: &str) -> ProgressBar {
-    let bar = if std::io::stderr().is_terminal() {
-        ProgressBar::new(total)
-    } else {
-        ProgressBar::hidden()
-    };
-    bar.set_style(
-        ProgressStyle::with_template("{prefix} [{bar:40}] {pos}/{len} {msg} ({eta})")
-            .expect("the template is valid")
-            .progress_chars("=> "),
-    );
-    bar.set_prefix(what.to_string());
-    bar
 }
 
 fn run_with_bar(setup: &Setup, plan: Plan, what: &str) -> Outcome {
@@ -77,41 +61,12 @@ pub fn experiment(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
     Ok(())
 }
 
-/// Figure 7: the run's curve, binned by ten goals, against the random
-/// baseline run on the same plan.
+/// Figure 7: the run's curve against the random baseline run on the same plan.
 fn plot(setup: &Setup, outcome: &Outcome, path: &Path) -> Result<()> {
     let mut random = setup.clone();
     random.preset.policy = Policy::Random;
-    let baseline = if setup.preset.policy == Policy::Random {
-        outcome.mean_between(1, outcome.plan.goals).mean
-    } else {
-        let other = run_with_bar(&random, outcome.plan, "random baseline");
-        other.mean_between(1, other.plan.goals).mean
-    };
-    let points = outcome.binned(10);
-    let label = format!(
-        "{} (preset {}), mean of {} runs",
-        setup.preset.policy.name(),
-        setup.preset.name,
-        outcome.plan.reps
-    );
-    let level = format!("random joint changes: {baseline:.0}");
-    let title = format!(
-        "Average time per goal over {} runs (Ackley 1988, Figure 7)",
-        outcome.plan.reps
-    );
-    let svg = svg::figure7(
-        &title,
-        outcome.plan.goals,
-        &[svg::Series {
-            label: &label,
-            points: &points,
-        }],
-        &[svg::Level {
-            label: &level,
-            value: baseline,
-        }],
-    );
+    let other = (setup.preset.policy != Policy::Random).then(|| run_with_bar(&random, outcome.plan, "random baseline"));
+    let svg = figure7::plot(&setup.preset, outcome, other.as_ref().unwrap_or(outcome));
     Ok(atomic::write(path, svg.as_bytes())?)
 }
 
@@ -158,8 +113,16 @@ pub fn train(preset: &Preset, out: &Path, steps: u64) -> Result<()> {
     Ok(())
 }
 
-/// `sweep`: the experiment over a grid, as a Markdown table.
-pub fn sweep(setup: &Setup, grid: &[sweep::Axis], reps: u32, goals: u32, threads_arg: Option<u32>) -> Result<()> {
+/// `sweep`: the experiment over a grid, as a Markdown table (with `--shard`,
+/// one shard's repetitions as JSON lines).
+pub fn sweep(
+    setup: &Setup,
+    grid: &[sweep::Axis],
+    reps: u32,
+    goals: u32,
+    threads_arg: Option<u32>,
+    part: Option<Shard>,
+) -> Result<()> {
     let points = sweep::presets(&setup.preset, grid).map_err(crate::error::Error::Set)?;
     let plan = Plan {
         reps,
@@ -167,8 +130,15 @@ pub fn sweep(setup: &Setup, grid: &[sweep::Axis], reps: u32, goals: u32, threads
         seed: setup.preset.seed,
         threads: threads(threads_arg),
     };
+    if let Some(part) = part {
+        return shard::sweep(setup, grid, plan, part);
+    }
     eprintln!("{} grid points x {reps} repetitions x {goals} goals", points.len());
-    let table = sweep::run(&points, &setup.net, plan, grid, &mut |row| eprint!("{row}"));
+    let progress = bar(points.len() as u64 * u64::from(reps) * u64::from(goals), "sweep");
+    let table = sweep::run(&points, &setup.net, plan, grid, &mut |done, _| {
+        progress.set_position(done);
+    });
+    progress.finish_and_clear();
     print!("{table}");
     Ok(())
 }
@@ -286,10 +256,11 @@ pub fn compare(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
         seed: setup.preset.seed,
         threads: threads(args.threads),
     };
-    let progress = bar(comparison::CONTENDERS.len() as u64, "comparing");
-    let rows = comparison::run(&setup.preset, &setup.net, plan, &mut |name| {
+    let total = comparison::CONTENDERS.len() as u64 * u64::from(plan.reps) * u64::from(plan.goals);
+    let progress = bar(total, "comparing");
+    let rows = comparison::run(&setup.preset, &setup.net, plan, &mut |name, done, _| {
         progress.set_message(name.to_string());
-        progress.inc(1);
+        progress.set_position(done);
     });
     progress.finish_and_clear();
     let table = comparison::markdown(&rows);

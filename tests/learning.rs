@@ -227,7 +227,7 @@ mod ablations {
                 seed: 1,
                 threads: 2,
             },
-            &mut |_| {},
+            &mut |_, _, _| {},
         );
         let get = |name: &str| &rows.iter().find(|r| r.name == name).unwrap().summary;
         let (diff, _, differs) = compare::difference(get("random joint changes"), get("ALVIS"));

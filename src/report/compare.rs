@@ -45,15 +45,19 @@ pub struct Row {
     pub outcome: Outcome,
 }
 
-/// Run every contender on the same plan. `on_start` hears each name first.
-pub fn run(base: &Preset, net: &FkNet, plan: Plan, on_start: &mut dyn FnMut(&str)) -> Vec<Row> {
+/// Run every contender on the same plan. `progress(name, done, total)`
+/// hears the contender running and the goals done over all contenders.
+pub fn run(base: &Preset, net: &FkNet, plan: Plan, progress: &mut dyn FnMut(&str, u64, u64)) -> Vec<Row> {
+    let each = u64::from(plan.reps) * u64::from(plan.goals);
+    let total = each * CONTENDERS.len() as u64;
     CONTENDERS
         .iter()
-        .map(|(name, change)| {
-            on_start(name);
+        .enumerate()
+        .map(|(i, (name, change))| {
             let mut preset = base.clone();
             change(&mut preset);
-            let outcome = experiment::run(&preset, net, plan, &mut |_, _| {});
+            let before = each * i as u64;
+            let outcome = experiment::run(&preset, net, plan, &mut |done, _| progress(name, before + done, total));
             Row {
                 name,
                 summary: Summary::new(&preset, &outcome),

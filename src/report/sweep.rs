@@ -2,15 +2,18 @@
 //! `--set` values, as a Markdown table. This is how the open values of the
 //! presets were chosen.
 
+use std::fmt::Write;
+
 use crate::sim::error::FieldError;
-use crate::sim::experiment::{self, Plan};
+use crate::sim::experiment::{self, Outcome, Plan, Ran};
 use crate::sim::fk_net::FkNet;
 use crate::sim::preset::Preset;
 
 use super::summary::Summary;
 
 /// One axis of the grid: a parameter name and its values.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Axis {
     /// A `--set` name.
     pub name: String,
@@ -68,14 +71,46 @@ pub fn presets(base: &Preset, axes: &[Axis]) -> Result<Vec<(Vec<String>, Preset)
         .collect()
 }
 
-/// Run every point and return the table. `on_point` hears each finished row.
+/// Every (grid point, repetition) of a sweep as a job, point-major: unit
+/// `point · reps + rep` is `points[point]` with the repetition's seed.
+pub fn jobs(points: &[(Vec<String>, Preset)], plan: &Plan) -> Vec<Preset> {
+    points
+        .iter()
+        .flat_map(|(_, preset)| experiment::jobs(preset, plan))
+        .collect()
+}
+
+/// Run every point's repetitions together on one pool (no point waits for
+/// another's slowest repetition) and return the table. `tick(done, total)`
+/// hears the goals done.
 pub fn run(
     points: &[(Vec<String>, Preset)],
     net: &FkNet,
     plan: Plan,
     axes: &[Axis],
-    on_point: &mut dyn FnMut(&str),
+    tick: &mut dyn FnMut(u64, u64),
 ) -> String {
+    let ran = experiment::run_jobs(&jobs(points, &plan), net, plan.goals, plan.threads, tick);
+    let mut results = ran.results.into_iter();
+    let outcomes: Vec<Outcome> = points
+        .iter()
+        .map(|_| {
+            let reps = results.by_ref().take(plan.reps as usize).collect();
+            Outcome::new(
+                plan,
+                Ran {
+                    results: reps,
+                    threads: ran.threads,
+                    wall: ran.wall,
+                },
+            )
+        })
+        .collect();
+    table(points, &outcomes, axes)
+}
+
+/// The Markdown table: a row per grid point.
+pub fn table(points: &[(Vec<String>, Preset)], outcomes: &[Outcome], axes: &[Axis]) -> String {
     let mut header: Vec<String> = axes.iter().map(|a| a.name.clone()).collect();
     header.extend([
         "mean".into(),
@@ -85,9 +120,8 @@ pub fn run(
         "steady / random".into(),
     ]);
     let mut table = format!("| {} |\n|{}\n", header.join(" | "), "---|".repeat(header.len()));
-    for (assignments, preset) in points {
-        let outcome = experiment::run(preset, net, plan, &mut |_, _| {});
-        let s = Summary::new(preset, &outcome);
+    for ((assignments, preset), outcome) in points.iter().zip(outcomes) {
+        let s = Summary::new(preset, outcome);
         let mut cells: Vec<String> = assignments
             .iter()
             .map(|a| a.split_once('=').map_or(a.clone(), |(_, v)| v.to_string()))
@@ -99,9 +133,7 @@ pub fn run(
             s.capped_goals.to_string(),
             format!("{:.3}", s.steady_over_random),
         ]);
-        let row = format!("| {} |\n", cells.join(" | "));
-        on_point(&row);
-        table.push_str(&row);
+        let _ = writeln!(table, "| {} |", cells.join(" | "));
     }
     table
 }

@@ -60,7 +60,18 @@ pub fn run_rep(preset: &Preset, net: &FkNet, plan: &Plan, rep: u32) -> Run {
 }
 
 /// One repetition's goal records and iteration count.
-type RepResult = (Vec<GoalRecord>, u64);
+pub type RepResult = (Vec<GoalRecord>, u64);
+
+/// What a set of repetitions produced.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ran {
+    /// Per job, in job order.
+    pub results: Vec<RepResult>,
+    /// The worker threads that ran (at least one: the caller).
+    pub threads: u32,
+    /// From the start of the work to the end of the last repetition.
+    pub wall: Duration,
+}
 
 /// What the workers share: the next job, progress, and the results by job.
 struct Shared {
@@ -96,40 +107,46 @@ fn lock_step(jobs: &[Preset], net: &FkNet, goals: u32, shared: &Shared, stop: &S
     }
 }
 
-/// Run the plan on `plan.threads` threads, each advancing its repetitions in
-/// lock-step lanes. `tick(goals_done, goals_total)` is called from the
-/// calling thread a few times a second and once at the end.
-pub fn run(preset: &Preset, net: &FkNet, plan: Plan, tick: &mut dyn FnMut(u64, u64)) -> Outcome {
+/// Run every job (a preset with its repetition's seed) for `goals` goals on
+/// up to `threads` threads, each advancing its repetitions in lock-step
+/// lanes. `tick(goals_done, goals_total)` is called from the calling thread a
+/// few times a second and once at the end.
+pub fn run_jobs(jobs: &[Preset], net: &FkNet, goals: u32, threads: u32, tick: &mut dyn FnMut(u64, u64)) -> Ran {
     let start = Instant::now();
-    let jobs: Vec<Preset> = (0..plan.reps)
-        .map(|rep| Preset {
-            seed: rep_seed(&plan, rep),
-            ..preset.clone()
-        })
-        .collect();
     let shared = Shared {
         next: AtomicUsize::new(0),
         goals_done: AtomicU64::new(0),
         results: Mutex::new(vec![None; jobs.len()]),
     };
-    let total = u64::from(plan.reps) * u64::from(plan.goals);
+    let total = jobs.len() as u64 * u64::from(goals);
     let threads = pool::run(
-        plan.threads.clamp(1, plan.reps.max(1)),
-        &|stop| lock_step(&jobs, net, plan.goals, &shared, stop),
+        threads.clamp(1, (jobs.len() as u32).max(1)),
+        &|stop| lock_step(jobs, net, goals, &shared, stop),
         &mut || tick(shared.goals_done.load(Ordering::Relaxed).min(total), total),
     );
     let wall = start.elapsed();
     let results = shared.results.into_inner().unwrap_or_else(PoisonError::into_inner);
-    let (runs, iterations): (Vec<_>, Vec<_>) = results.into_iter().flatten().unzip();
-    Outcome {
-        plan: Plan {
-            threads: threads.max(1),
-            ..plan
-        },
-        runs,
-        total_iterations: iterations.iter().sum(),
+    Ran {
+        results: results.into_iter().flatten().collect(),
+        threads: threads.max(1),
         wall,
     }
+}
+
+/// The jobs of a plan: `preset` with each repetition's seed.
+pub fn jobs(preset: &Preset, plan: &Plan) -> Vec<Preset> {
+    (0..plan.reps)
+        .map(|rep| Preset {
+            seed: rep_seed(plan, rep),
+            ..preset.clone()
+        })
+        .collect()
+}
+
+/// Run the plan on `plan.threads` threads (see [`run_jobs`]).
+pub fn run(preset: &Preset, net: &FkNet, plan: Plan, tick: &mut dyn FnMut(u64, u64)) -> Outcome {
+    let ran = run_jobs(&jobs(preset, &plan), net, plan.goals, plan.threads, tick);
+    Outcome::new(plan, ran)
 }
 
 /// Mean and 95% confidence half-width of a sample.
@@ -163,6 +180,20 @@ pub fn estimate(values: &[f64]) -> Estimate {
 }
 
 impl Outcome {
+    /// The outcome of a plan's repetitions, in repetition order.
+    pub fn new(plan: Plan, ran: Ran) -> Self {
+        let (runs, iterations): (Vec<_>, Vec<u64>) = ran.results.into_iter().unzip();
+        Self {
+            plan: Plan {
+                threads: ran.threads,
+                ..plan
+            },
+            runs,
+            total_iterations: iterations.iter().sum(),
+            wall: ran.wall,
+        }
+    }
+
     /// The first goal (one-based) of the steady state: after the first fifth
     /// of the goals, so goals 101-500 of the paper's 500.
     pub fn steady_from(&self) -> u32 {

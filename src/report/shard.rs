@@ -1,0 +1,343 @@
+//! Sweeps past one machine: `--shard I/N` runs a deterministic share of an
+//! experiment's repetitions, or of a sweep's (grid point, repetition) pairs,
+//! and prints it as JSON lines; `alvis-tui merge` (see [`super::merge`])
+//! combines the shards into exactly the summary, CSV, plot or table that one
+//! unsharded run prints.
+//!
+//! # The share
+//! Unit `u = point · reps + rep`, the points in the grid's order (an
+//! experiment has one point). Shard I of N runs the units with u mod N = I.
+//! A repetition's seed depends only on the base seed and its number, so a
+//! unit gives the same goal records whichever shard, machine or thread runs
+//! it.
+//!
+//! # The file
+//! One JSON object per line: `{"header": …}` first (the preset, the plan,
+//! the grid, the shard, a digest of the network), then `{"rep": …}` per
+//! repetition, then `{"end": …}` with the count, the wall time and the
+//! threads. A file that lacks its end line was cut short, and merge refuses
+//! it.
+
+use std::io::Write;
+use std::path::PathBuf;
+use std::str::FromStr;
+
+use serde::{Deserialize, Serialize};
+
+use super::progress::bar;
+use super::sweep::{self, Axis};
+use crate::cli::HeadlessArgs;
+use crate::error::Result;
+use crate::headless::threads;
+use crate::setup::Setup;
+use crate::sim::experiment::{self, Plan, RepResult};
+use crate::sim::fk_net::FkNet;
+use crate::sim::preset::Preset;
+use crate::sim::run::GoalRecord;
+use crate::sim::snapshot::fnv1a;
+
+/// The shard file format this build writes and reads.
+pub const SHARD_FORMAT: u32 = 1;
+
+/// Share `index` of `count` (counting from zero, as Slurm's array index and
+/// a Kubernetes Indexed Job's completion index do).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Shard {
+    /// Which share, `0..count`.
+    pub index: u32,
+    /// How many shares.
+    pub count: u32,
+}
+
+impl FromStr for Shard {
+    type Err = String;
+
+    /// `I/N` with 0 ≤ I < N.
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        let parse = |v: &str| v.trim().parse::<u32>().ok();
+        match s.split_once('/').map(|(i, n)| (parse(i), parse(n))) {
+            Some((Some(index), Some(count))) if index < count => Ok(Self { index, count }),
+            _ => Err(format!("'{s}' is not I/N with 0 <= I < N, e.g. 0/10")),
+        }
+    }
+}
+
+impl std::fmt::Display for Shard {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}/{}", self.index, self.count)
+    }
+}
+
+impl Shard {
+    /// True when unit `unit` belongs to this shard.
+    pub fn takes(self, unit: u64) -> bool {
+        unit % u64::from(self.count) == u64::from(self.index)
+    }
+}
+
+/// The `--shard` option.
+#[derive(Debug, clap::Args)]
+pub struct ShardArgs {
+    /// Run only share I of N (from 0) of the repetitions (of a sweep: of its
+    /// grid points' repetitions) and print them as JSON lines for `alvis-tui
+    /// merge`.
+    #[arg(long, global = true, value_name = "I/N")]
+    pub shard: Option<Shard>,
+}
+
+/// What a shard file holds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Kind {
+    /// `--headless`: one preset's repetitions.
+    Experiment,
+    /// `sweep`: every grid point's repetitions.
+    Sweep,
+}
+
+/// A shard file's first line: everything merge checks the shards agree on.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Header {
+    /// Always [`SHARD_FORMAT`].
+    pub format_version: u32,
+    /// Experiment or sweep.
+    pub kind: Kind,
+    /// Which share this file is.
+    pub shard: Shard,
+    /// Repetitions per point.
+    pub reps: u32,
+    /// Goals per repetition.
+    pub goals: u32,
+    /// Base seed.
+    pub seed: u64,
+    /// FNV-1a of the network's weights, as hex.
+    pub network: String,
+    /// The sweep's axes (empty for an experiment).
+    pub grid: Vec<Axis>,
+    /// The preset (a sweep's base preset).
+    pub preset: Preset,
+}
+
+/// One repetition's goal records.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Rep {
+    /// Grid point (0 for an experiment).
+    pub point: u32,
+    /// Repetition.
+    pub rep: u32,
+    /// Each goal's index, in order.
+    pub goals: Vec<u32>,
+    /// Each goal's iterations.
+    pub iterations: Vec<u64>,
+    /// Positions (in `goals`) of the goals abandoned at the cap.
+    pub capped: Vec<u32>,
+}
+
+/// A shard file's last line.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct End {
+    /// Repetitions written.
+    pub reps: u64,
+    /// The shard's wall time.
+    pub wall_seconds: f64,
+    /// The shard's worker threads.
+    pub threads: u32,
+}
+
+/// One line of a shard file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Line {
+    /// The first line.
+    Header(Box<Header>),
+    /// A repetition.
+    Rep(Rep),
+    /// The last line.
+    End(End),
+}
+
+/// Why a shard could not be run, written or merged.
+#[derive(Debug, thiserror::Error)]
+pub enum ShardError {
+    /// An option that does not go with `--shard`.
+    #[error("--shard {0}")]
+    Usage(&'static str),
+    /// Standard output could not be written.
+    #[error("standard output: {0}")]
+    Write(std::io::Error),
+    /// A shard file is unusable.
+    #[error("{path}: {problem}")]
+    File {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong with it.
+        problem: String,
+    },
+    /// The files do not make up whole runs.
+    #[error("merge: {0}")]
+    Set(String),
+}
+
+/// FNV-1a of a network's weights and biases, as hex.
+pub fn network_digest(net: &FkNet) -> String {
+    let words = net
+        .w1
+        .iter()
+        .chain(net.b1.iter())
+        .chain(net.w2.iter())
+        .chain(net.b2.iter());
+    let bytes: Vec<u8> = words.flat_map(|w| w.to_le_bytes()).collect();
+    format!("{:016x}", fnv1a(&bytes))
+}
+
+impl Rep {
+    /// The record of unit (`point`, `rep`).
+    pub fn new(point: u32, rep: u32, history: &[GoalRecord]) -> Self {
+        Self {
+            point,
+            rep,
+            goals: history.iter().map(|g| g.goal).collect(),
+            iterations: history.iter().map(|g| g.iterations).collect(),
+            capped: (0..history.len() as u32)
+                .filter(|&i| history[i as usize].capped)
+                .collect(),
+        }
+    }
+
+    /// The goal records and iteration count, as the experiment holds them.
+    pub fn result(&self) -> RepResult {
+        let history: Vec<GoalRecord> = self
+            .goals
+            .iter()
+            .zip(&self.iterations)
+            .enumerate()
+            .map(|(i, (&goal, &iterations))| GoalRecord {
+                goal,
+                iterations,
+                capped: self.capped.contains(&(i as u32)),
+            })
+            .collect();
+        let total = history.iter().map(|g| g.iterations).sum();
+        (history, total)
+    }
+}
+
+/// `--headless --shard I/N`: this shard's repetitions of the experiment.
+pub fn experiment(setup: &Setup, args: &HeadlessArgs, shard: Shard) -> Result<()> {
+    if args.out.is_some() || args.plot.is_some() || args.json || args.compare {
+        return Err(ShardError::Usage(
+            "prints JSON lines: --out, --plot and --json belong to `alvis-tui merge`, and --compare is not sharded",
+        )
+        .into());
+    }
+    let plan = Plan {
+        reps: args.reps,
+        goals: args.goals,
+        seed: setup.preset.seed,
+        threads: threads(args.threads),
+    };
+    let points = [(Vec::new(), setup.preset.clone())];
+    write(Kind::Experiment, &setup.preset, &points, &[], &setup.net, plan, shard)
+}
+
+/// `sweep --shard I/N`: this shard's (grid point, repetition) pairs.
+pub fn sweep(setup: &Setup, grid: &[Axis], plan: Plan, shard: Shard) -> Result<()> {
+    let points = sweep::presets(&setup.preset, grid).map_err(crate::error::Error::Set)?;
+    write(Kind::Sweep, &setup.preset, &points, grid, &setup.net, plan, shard)
+}
+
+/// Run this shard's units of `points` (from `base` and `grid`) and print the
+/// file.
+fn write(
+    kind: Kind,
+    base: &Preset,
+    points: &[(Vec<String>, Preset)],
+    grid: &[Axis],
+    net: &FkNet,
+    plan: Plan,
+    shard: Shard,
+) -> Result<()> {
+    let all = sweep::jobs(points, &plan);
+    let mine: Vec<usize> = (0..all.len()).filter(|&u| shard.takes(u as u64)).collect();
+    let jobs: Vec<Preset> = mine.iter().map(|&u| all[u].clone()).collect();
+    let progress = bar(jobs.len() as u64 * u64::from(plan.goals), &format!("shard {shard}"));
+    let ran = experiment::run_jobs(&jobs, net, plan.goals, plan.threads, &mut |done, _| {
+        progress.set_position(done);
+    });
+    progress.finish_and_clear();
+    let header = Header {
+        format_version: SHARD_FORMAT,
+        kind,
+        shard,
+        reps: plan.reps,
+        goals: plan.goals,
+        seed: plan.seed,
+        network: network_digest(net),
+        grid: grid.to_vec(),
+        preset: base.clone(),
+    };
+    let reps = plan.reps as usize;
+    let mut lines = vec![Line::Header(Box::new(header))];
+    lines.extend(
+        mine.iter()
+            .zip(&ran.results)
+            .map(|(&u, (history, _))| Line::Rep(Rep::new((u / reps) as u32, (u % reps) as u32, history))),
+    );
+    lines.push(Line::End(End {
+        reps: mine.len() as u64,
+        wall_seconds: ran.wall.as_secs_f64(),
+        threads: ran.threads,
+    }));
+    let mut text = String::new();
+    for line in &lines {
+        text.push_str(&serde_json::to_string(line).expect("a shard line always serialises"));
+        text.push('\n');
+    }
+    std::io::stdout()
+        .lock()
+        .write_all(text.as_bytes())
+        .map_err(|e| ShardError::Write(e).into())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shards_parse_and_split_the_units() {
+        assert_eq!("3/10".parse(), Ok(Shard { index: 3, count: 10 }));
+        for bad in ["10/10", "1", "a/2", "1/0", "-1/3"] {
+            assert!(bad.parse::<Shard>().is_err(), "{bad}");
+        }
+        let shards: Vec<Shard> = (0..4).map(|index| Shard { index, count: 4 }).collect();
+        for unit in 0..40 {
+            assert_eq!(shards.iter().filter(|s| s.takes(unit)).count(), 1);
+        }
+    }
+
+    #[test]
+    fn a_repetition_survives_its_line() {
+        let history = [
+            GoalRecord {
+                goal: 3,
+                iterations: 10,
+                capped: false,
+            },
+            GoalRecord {
+                goal: 7,
+                iterations: 10_000,
+                capped: true,
+            },
+        ];
+        let line = serde_json::to_string(&Line::Rep(Rep::new(2, 5, &history))).unwrap();
+        let Line::Rep(rep) = serde_json::from_str(&line).unwrap() else {
+            panic!("not a repetition: {line}")
+        };
+        assert_eq!((rep.point, rep.rep), (2, 5));
+        assert_eq!(rep.result(), (history.to_vec(), 10_010));
+    }
+}

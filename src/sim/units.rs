@@ -100,16 +100,18 @@ impl SphericalUnit {
     /// With `xi_on_output` the same noise ξ is also added to w_ix: the named
     /// deviation [`super::alvis::Variant::DontBeOutputNoise`].
     ///
-    /// Weights that land below the smallest normal `f64` are flushed to zero
-    /// (see [`flush_subnormal`]).
+    /// Output weights moved without noise that land below the smallest normal
+    /// `f64` are flushed to zero (see [`flush_subnormal`]). Weights that take
+    /// the noise ξ are not: a uniform draw in ±0.01 keeps them out of the
+    /// subnormal range, and the check would cost the default preset's loop.
     pub fn track(&mut self, x: &Config, eta: f64, xi: &Config, xi_on_output: bool) {
         self.w_out += eta * (x - self.w_out);
         if xi_on_output {
             self.w_out += xi;
+        } else {
+            self.w_out.apply(|w| *w = flush_subnormal(*w));
         }
         self.w_in += xi + eta * (x - self.w_in);
-        self.w_out.apply(|w| *w = flush_subnormal(*w));
-        self.w_in.apply(|w| *w = flush_subnormal(*w));
     }
 
     /// True when weights are finite, strength in [0, cap] and radius positive.

@@ -13,7 +13,7 @@ use crate::sim::alvis::Alvis;
 use crate::sim::arm::{Arm, PositionSource};
 use crate::sim::fk_net::FkNet;
 use crate::sim::policy::Policy;
-use crate::sim::robot::{Angles, COORDS, Config, JOINTS, Kind};
+use crate::sim::robot::{Angles, COORDS, JOINTS, Kind};
 use crate::sim::run::{Event, Run, body};
 
 /// With this few runs or fewer, stepping each alone is cheaper than the
@@ -108,7 +108,7 @@ impl<'n> Batch<'n> {
             let (Some(slot), Some(theta)) = (slot, theta[l]) else {
                 continue;
             };
-            let event = slot.run.settle(winners[l], Arm { theta, x: x[l] });
+            let event = slot.run.settle(winners[l], Arm { theta, x: lane(&x, l) });
             ended += u32::from(event != Event::Searching);
         }
         ended
@@ -158,34 +158,42 @@ impl<'n> Batch<'n> {
         (next, winners)
     }
 
-    /// Phase two: X' of every lane at its θ'.
-    fn positions(&self, next: &[Option<Angles>; LANES]) -> [Config; LANES] {
+    /// Phase two: X' of every lane at its θ', from the trunk's kinematics
+    /// or the network in lanes, or alone for a body the lanes do not cover.
+    fn positions(&self, next: &[Option<Angles>; LANES]) -> [Wide; COORDS] {
         let theta = gather_angles(next);
         let runs = self.slots.each_ref().map(|s| s.as_ref().map(|s| &s.run));
-        let wants = |source: PositionSource, kind: Option<Kind>| {
-            runs.iter().any(|r| {
-                r.is_some_and(|r| r.preset.position_source == source && kind.is_none_or(|k| r.preset.robot.kind == k))
-            })
-        };
-        let arm = wants(PositionSource::Arm, Some(Kind::Trunk)).then(|| {
-            self.arch.dispatch(TrunkForward {
+        let sensed = |r: &Run| (r.preset.position_source, r.preset.robot.kind);
+        let mut x = [splat(0.0); COORDS];
+        if runs
+            .iter()
+            .flatten()
+            .any(|r| sensed(r) == (PositionSource::Arm, Kind::Trunk))
+        {
+            x = self.arch.dispatch(TrunkForward {
                 trunks: &self.trunks,
                 theta: &theta,
-            })
-        });
-        let network = wants(PositionSource::Network, None).then(|| {
+            });
+        }
+        let network = runs
+            .iter()
+            .flatten()
+            .any(|r| r.preset.position_source == PositionSource::Network);
+        let predicted = network.then(|| {
             self.arch.dispatch(Predict {
                 net: self.net,
                 theta: &theta,
             })
         });
-        std::array::from_fn(|l| match (runs[l], next[l]) {
-            (Some(run), Some(t)) => match (run.preset.position_source, run.preset.robot.kind, &arm, &network) {
-                (PositionSource::Arm, Kind::Trunk, Some(x), _) | (PositionSource::Network, _, _, Some(x)) => lane(x, l),
-                _ => body(&run.preset, &run.net).sense(&t),
-            },
-            _ => Config::zeros(),
-        })
+        for (l, (run, next)) in runs.iter().zip(next).enumerate() {
+            let (Some(run), Some(t)) = (run, next) else { continue };
+            match (sensed(run), &predicted) {
+                ((PositionSource::Arm, Kind::Trunk), _) => {}
+                ((PositionSource::Network, _), Some(p)) => put(&mut x, l, &lane(p, l)),
+                _ => put(&mut x, l, &body(&run.preset, &run.net).sense(t)),
+            }
+        }
+        x
     }
 }
 

@@ -140,6 +140,19 @@ mod tests {
     }
 
     #[test]
+    fn a_zero_error_comes_back_as_plus_zero() {
+        // The lanes skip the channel for an all-zero error on this ground.
+        let mut rng = SimRng::seed_from(4);
+        let net = FkNet::random(&mut rng);
+        for _ in 0..200 {
+            let theta = Angles::from_fn(|_, _| rng.uniform(0.0, 3.2));
+            let zeros = Config::from_fn(|_, _| if rng.unit() < 0.5 { -0.0 } else { 0.0 });
+            let e_theta = net.input_gradient(&net.forward(&theta), &zeros);
+            assert!(e_theta.iter().all(|e| e.to_bits() == 0), "{e_theta:?}");
+        }
+    }
+
+    #[test]
     fn activation_is_bounded_and_odd() {
         let mut net = FkNet::random(&mut SimRng::seed_from(2));
         net.w1.fill(0.0);

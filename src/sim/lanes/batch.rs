@@ -8,6 +8,7 @@
 
 use super::kinematics::{TrunkForward, Trunks, gather_angles};
 use super::net::{JointError, Predict};
+use super::search::{self, Search};
 use super::{LANES, Wide, splat};
 use crate::sim::alvis::Alvis;
 use crate::sim::arm::{Arm, PositionSource};
@@ -80,6 +81,8 @@ impl<'n> Batch<'n> {
     pub fn insert(&mut self, l: usize, job: usize, run: Run) {
         assert!(self.slots[l].is_none(), "lane {l} is taken");
         assert!(run.net == *self.net, "a batch's runs share one network");
+        // A zero error returns +0 only through finite weights (see next_angles).
+        assert!(self.net.is_finite(), "a run's network is finite");
         if run.preset.robot.kind == Kind::Trunk {
             self.trunks.set(l, &run.preset.robot);
         }
@@ -114,20 +117,57 @@ impl<'n> Batch<'n> {
         ended
     }
 
-    /// Phase one: θ' of every lane, and the don't-be that won in ALVIS lanes.
-    fn next_angles(&mut self) -> ([Option<Angles>; LANES], [Option<usize>; LANES]) {
+    /// Steps 2 and 3 in the lanes that go through the network's error
+    /// channel (in lanes when their goals have equally many don't-bes): the
+    /// winners, and θ and e(X) side by side.
+    fn search(&self) -> ([Option<usize>; LANES], [Wide; JOINTS], [Wide; COORDS]) {
+        let runs = self
+            .slots
+            .each_ref()
+            .map(|s| s.as_ref().map(|s| &s.run).filter(|r| through_network(r)));
         let mut theta = [splat(0.0); JOINTS];
+        for (l, run) in runs.iter().enumerate() {
+            if let Some(run) = run {
+                put(&mut theta, l, &run.arm.theta);
+            }
+        }
+        let m = runs.iter().flatten().map(|r| r.alvis.m()).max().unwrap_or(0);
+        if m > 0 && runs.iter().flatten().all(|r| r.alvis.m() == m) {
+            let lanes = runs.map(|r| {
+                r.map(|r| search::Lane {
+                    x: &r.arm.x,
+                    alvis: &r.alvis,
+                    goal: r.goal as usize,
+                    ablation: r.preset.alvis.ablation,
+                })
+            });
+            let (winner, error) = self.arch.dispatch(Search { lanes: &lanes, m });
+            let winners = std::array::from_fn(|l| runs[l].map(|_| winner[l]));
+            return (winners, theta, error);
+        }
         let mut error = [splat(0.0); COORDS];
         let mut winners = [None; LANES];
-        for (l, slot) in self.slots.iter().enumerate() {
-            if let Some(Slot { run, .. }) = slot.as_ref().filter(|s| through_network(&s.run)) {
+        for (l, run) in runs.iter().enumerate() {
+            if let Some(run) = run {
                 let (winner, e) = run.search();
                 winners[l] = Some(winner);
-                put(&mut theta, l, &run.arm.theta);
                 put(&mut error, l, &e);
             }
         }
-        let e_theta = if winners.iter().any(Option::is_some) {
+        (winners, theta, error)
+    }
+
+    /// Phase one: θ' of every lane, and the don't-be that won in ALVIS lanes.
+    fn next_angles(&mut self) -> ([Option<Angles>; LANES], [Option<usize>; LANES]) {
+        let (winners, theta, error) = self.search();
+        let mut winners = winners;
+        // An error of zeros (of either sign) comes back through the channel
+        // as +0 exactly: every product is a zero, and nalgebra's sums start
+        // from +0, to which adding a zero of either sign gives +0. Runs
+        // without don't-bes, and stalled literal runs, spend most iterations
+        // there.
+        let silent = error.iter().flatten().all(|&e| e == 0.0);
+        let e_theta = if winners.iter().any(Option::is_some) && !silent {
             self.arch.dispatch(JointError {
                 net: self.net,
                 theta: &theta,
@@ -211,14 +251,16 @@ mod tests {
         let net = preset.load_network(&origin).unwrap();
         preset.seed = seed;
         let ablation = &mut preset.alvis.ablation;
-        match choice % 7 {
+        match choice % 8 {
             0 => {}
             1 => preset.policy = Policy::Random,
             2 => ablation.without_dont_bes = true,
             3 => ablation.without_do_bes = true,
             4 => ablation.exact_jacobian = true,
             5 => preset.position_source = PositionSource::Network,
-            _ => preset.robot.segment_lengths[4] *= 1.5,
+            6 => preset.robot.segment_lengths[4] *= 1.5,
+            // Fewer don't-bes: lanes with unequal subnetworks search alone.
+            _ => preset.alvis.m = 3,
         }
         (preset, net)
     }
@@ -270,6 +312,12 @@ mod tests {
         ) {
             lock_step_equals_alone(name, choices, seed, 400)?;
         }
+    }
+
+    #[test]
+    fn runs_without_dont_bes_skip_the_channel_as_alone() {
+        // Every strength starts at zero: the error is zero until a first success.
+        lock_step_equals_alone("paper", [2; LANES], 5, 800).unwrap();
     }
 
     #[test]

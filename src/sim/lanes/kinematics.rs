@@ -71,7 +71,15 @@ impl pulp::WithSimd for TrunkForward<'_> {
 
 /// θ of every lane from per-lane angles (unused lanes stay at zero).
 pub fn gather_angles(angles: &[Option<Angles>; LANES]) -> [Wide; JOINTS] {
-    std::array::from_fn(|j| std::array::from_fn(|l| angles[l].map_or(0.0, |a| a[j])))
+    let mut theta = [splat(0.0); JOINTS];
+    for (l, angles) in angles.iter().enumerate() {
+        if let Some(a) = angles {
+            for (j, theta) in theta.iter_mut().enumerate() {
+                theta[l] = a[j];
+            }
+        }
+    }
+    theta
 }
 
 #[cfg(test)]

@@ -8,7 +8,6 @@
 
 use super::kinematics::{TrunkForward, Trunks, gather_angles};
 use super::net::{JointError, Predict};
-use super::search::{self, Search};
 use super::{LANES, Wide, splat};
 use crate::sim::alvis::Alvis;
 use crate::sim::arm::{Arm, PositionSource};
@@ -117,40 +116,19 @@ impl<'n> Batch<'n> {
         ended
     }
 
-    /// Steps 2 and 3 in the lanes that go through the network's error
-    /// channel (in lanes when their goals have equally many don't-bes): the
-    /// winners, and θ and e(X) side by side.
+    /// Steps 2 and 3, each lane alone, in the lanes that go through the
+    /// network's error channel: the winners, and θ and e(X) side by side.
+    /// (Gathering every lane's units into lanes cost more than the
+    /// competition it would vectorise: measured 20% slower overall.)
     fn search(&self) -> ([Option<usize>; LANES], [Wide; JOINTS], [Wide; COORDS]) {
-        let runs = self
-            .slots
-            .each_ref()
-            .map(|s| s.as_ref().map(|s| &s.run).filter(|r| through_network(r)));
         let mut theta = [splat(0.0); JOINTS];
-        for (l, run) in runs.iter().enumerate() {
-            if let Some(run) = run {
-                put(&mut theta, l, &run.arm.theta);
-            }
-        }
-        let m = runs.iter().flatten().map(|r| r.alvis.m()).max().unwrap_or(0);
-        if m > 0 && runs.iter().flatten().all(|r| r.alvis.m() == m) {
-            let lanes = runs.map(|r| {
-                r.map(|r| search::Lane {
-                    x: &r.arm.x,
-                    alvis: &r.alvis,
-                    goal: r.goal as usize,
-                    ablation: r.preset.alvis.ablation,
-                })
-            });
-            let (winner, error) = self.arch.dispatch(Search { lanes: &lanes, m });
-            let winners = std::array::from_fn(|l| runs[l].map(|_| winner[l]));
-            return (winners, theta, error);
-        }
         let mut error = [splat(0.0); COORDS];
         let mut winners = [None; LANES];
-        for (l, run) in runs.iter().enumerate() {
-            if let Some(run) = run {
+        for (l, slot) in self.slots.iter().enumerate() {
+            if let Some(Slot { run, .. }) = slot.as_ref().filter(|s| through_network(&s.run)) {
                 let (winner, e) = run.search();
                 winners[l] = Some(winner);
+                put(&mut theta, l, &run.arm.theta);
                 put(&mut error, l, &e);
             }
         }

@@ -38,7 +38,6 @@
 pub(crate) mod batch;
 pub mod kinematics;
 pub mod net;
-pub(crate) mod search;
 pub(crate) mod trig;
 
 /// Repetitions advanced together: one AVX-512 register of `f64`, two AVX2

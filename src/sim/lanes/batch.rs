@@ -181,23 +181,31 @@ impl<'n> Batch<'n> {
     fn positions(&self, next: &[Option<Angles>; LANES]) -> [Wide; COORDS] {
         let theta = gather_angles(next);
         let runs = self.slots.each_ref().map(|s| s.as_ref().map(|s| &s.run));
+        // A run whose angles did not change keeps its X: X is always the
+        // sensing of θ (a run in a batch starts from Run::new and every step
+        // senses its new θ), and sensing is a function of θ's bits. Runs
+        // without don't-bes, and stalled literal runs, stand still so.
+        let still: [bool; LANES] = std::array::from_fn(|l| match (runs[l], next[l]) {
+            (Some(run), Some(t)) => t
+                .iter()
+                .zip(run.arm.theta.iter())
+                .all(|(a, b)| a.to_bits() == b.to_bits()),
+            _ => true,
+        });
         let sensed = |r: &Run| (r.preset.position_source, r.preset.robot.kind);
+        let moving = |source: PositionSource| {
+            runs.iter()
+                .zip(&still)
+                .any(|(r, still)| !still && r.is_some_and(|r| r.preset.position_source == source))
+        };
         let mut x = [splat(0.0); COORDS];
-        if runs
-            .iter()
-            .flatten()
-            .any(|r| sensed(r) == (PositionSource::Arm, Kind::Trunk))
-        {
+        if moving(PositionSource::Arm) {
             x = self.arch.dispatch(TrunkForward {
                 trunks: &self.trunks,
                 theta: &theta,
             });
         }
-        let network = runs
-            .iter()
-            .flatten()
-            .any(|r| r.preset.position_source == PositionSource::Network);
-        let predicted = network.then(|| {
+        let predicted = moving(PositionSource::Network).then(|| {
             self.arch.dispatch(Predict {
                 net: self.net,
                 theta: &theta,
@@ -205,9 +213,10 @@ impl<'n> Batch<'n> {
         });
         for (l, (run, next)) in runs.iter().zip(next).enumerate() {
             let (Some(run), Some(t)) = (run, next) else { continue };
-            match (sensed(run), &predicted) {
-                ((PositionSource::Arm, Kind::Trunk), _) => {}
-                ((PositionSource::Network, _), Some(p)) => put(&mut x, l, &lane(p, l)),
+            match (still[l], sensed(run), &predicted) {
+                (true, _, _) => put(&mut x, l, &run.arm.x),
+                (false, (PositionSource::Arm, Kind::Trunk), _) => {}
+                (false, (PositionSource::Network, _), Some(p)) => put(&mut x, l, &lane(p, l)),
                 _ => put(&mut x, l, &body(&run.preset, &run.net).sense(t)),
             }
         }

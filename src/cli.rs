@@ -7,6 +7,8 @@ use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand};
 
 use crate::app::{Screen, bindings};
+use crate::report::merge::MergeArgs;
+use crate::report::shard::ShardArgs;
 use crate::report::sweep::Axis;
 use crate::sim::choice::Choice;
 use crate::sim::policy::Policy;
@@ -35,6 +37,9 @@ pub struct Cli {
     /// Snapshots.
     #[command(flatten)]
     pub(crate) snapshot: SnapshotArgs,
+    /// Sharding across machines.
+    #[command(flatten)]
+    pub(crate) shard: ShardArgs,
 }
 
 /// `--preset`'s help, naming every shipped preset.
@@ -172,6 +177,8 @@ pub enum Command {
         #[arg(long, default_value_t = 500, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
         goals: u32,
     },
+    /// Combine the JSON lines of `--shard` runs into one run's summary, CSV and plot, or sweep table.
+    Merge(MergeArgs),
 }
 
 const EXAMPLES: &[(&str, &str)] = &[

@@ -23,6 +23,9 @@ pub enum Error {
     /// Options given together that would not all take effect.
     #[error("{0}")]
     Options(String),
+    /// A shard could not be run, written or merged.
+    #[error(transparent)]
+    Shard(#[from] crate::report::shard::ShardError),
     /// The simulation thread stopped unexpectedly.
     #[error("simulation thread: {0}")]
     Worker(String),

@@ -55,9 +55,15 @@ pub fn run(cli: &Cli) -> Result<(), Error> {
             let out = out.clone().unwrap_or_else(|| origin.network_path(&preset.network));
             headless::train(&preset, &out, *steps)
         }
-        Some(Command::Sweep { grid, reps, goals }) => {
-            headless::sweep(&Setup::from_args(&cli.setup)?, grid, *reps, *goals, h.threads)
-        }
+        Some(Command::Sweep { grid, reps, goals }) => headless::sweep(
+            &Setup::from_args(&cli.setup)?,
+            grid,
+            *reps,
+            *goals,
+            h.threads,
+            cli.shard.shard,
+        ),
+        Some(Command::Merge(args)) => report::merge::run(args),
         None => {
             let setup = Setup::from_args(&cli.setup)?;
             combinations::check_run(cli, &setup.preset)?;
@@ -73,6 +79,7 @@ pub fn run(cli: &Cli) -> Result<(), Error> {
                 {
                     headless::steps(&setup, h, &cli.snapshot)
                 }
+                RunMode::Alvis if let Some(part) = cli.shard.shard => report::shard::experiment(&setup, h, part),
                 RunMode::Alvis if h.compare => headless::compare(&setup, h),
                 RunMode::Alvis => headless::experiment(&setup, h),
             }

@@ -7,7 +7,7 @@ use crate::cli::HeadlessArgs;
 use crate::error::Result;
 use crate::report::outputs::Outputs;
 use crate::report::summary::{Summary, counted};
-use crate::report::{compare as comparison, csv, svg};
+use crate::report::{compare as comparison, csv, figure7, svg};
 use crate::setup::Setup;
 use crate::sim::experiment::Outcome;
 use crate::sim::policy::Policy;
@@ -34,51 +34,24 @@ pub(crate) fn experiment(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
     Ok(outputs.finish(&text, &contents)?)
 }
 
-/// Figure 7: the run's curve, binned by ten goals, against the random
-/// baseline run on the same plan, as SVG.
+/// Figure 7: the run's curve against the random baseline run on the same
+/// plan, as SVG.
 fn plot(setup: &Setup, outcome: &Outcome) -> String {
     let mut random = setup.clone();
     random.preset.policy = Policy::Random;
-    let baseline = if setup.preset.policy == Policy::Random {
-        outcome.mean_between(1, outcome.plan.goals).mean
-    } else {
-        let other = run_with_bar(&random, outcome.plan, "random baseline");
-        other.mean_between(1, other.plan.goals).mean
-    };
-    let points = outcome.binned(10);
-    let label = format!(
-        "{} (preset {}), mean of {} runs",
-        setup.preset.policy.name(),
-        setup.preset.name,
-        outcome.plan.reps
-    );
-    let level = format!("random joint changes: {baseline:.0}");
-    let title = format!(
-        "Average time per goal over {} runs (Ackley 1988, Figure 7)",
-        outcome.plan.reps
-    );
-    svg::figure7(
-        &title,
-        outcome.plan.goals,
-        &[svg::Series {
-            label: &label,
-            points: &points,
-        }],
-        &[svg::Level {
-            label: &level,
-            value: baseline,
-        }],
-    )
+    let other = (setup.preset.policy != Policy::Random).then(|| run_with_bar(&random, outcome.plan, "random baseline"));
+    figure7::plot(&setup.preset, outcome, other.as_ref().unwrap_or(outcome))
 }
 
 /// `--headless --compare`: every contender on the same plan, as a table.
 pub(crate) fn compare(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
     let outputs = Outputs::check(&[args.out.as_deref(), args.plot.as_deref()])?;
     let plan = plan(setup, args.reps, args.goals, args.threads);
-    let progress = bar(comparison::CONTENDERS.len() as u64, "comparing");
-    let rows = comparison::run(&setup.preset, &setup.net, plan, &mut |name| {
+    let total = comparison::CONTENDERS.len() as u64 * u64::from(plan.reps) * u64::from(plan.goals);
+    let progress = bar(total, "comparing");
+    let rows = comparison::run(&setup.preset, &setup.net, plan, &mut |name, done, _| {
         progress.set_message(name.to_string());
-        progress.inc(1);
+        progress.set_position(done);
     });
     progress.finish_and_clear();
     let table = comparison::markdown(&rows);

@@ -9,43 +9,29 @@ mod steps;
 mod sweep;
 mod train;
 
-use std::io::IsTerminal;
-
-use indicatif::{ProgressBar, ProgressStyle};
-
 pub(crate) use experiment::{compare, experiment};
 pub(crate) use steps::{reach, steps};
 pub(crate) use sweep::sweep;
 pub(crate) use train::train;
 
+use crate::report::progress::bar;
 use crate::setup::Setup;
 use crate::sim::experiment::{self as runner, Outcome, Plan};
 
+/// Worker threads: `--threads`, or every core.
+pub(crate) fn threads(requested: Option<u32>) -> u32 {
+    requested.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get() as u32))
+}
+
 /// The plan of `reps` repetitions of `goals` goals from the preset's seed,
 /// on `--threads` threads or every core.
-fn plan(setup: &Setup, reps: u32, goals: u32, threads: Option<u32>) -> Plan {
+fn plan(setup: &Setup, reps: u32, goals: u32, requested: Option<u32>) -> Plan {
     Plan {
         reps,
         goals,
         seed: setup.preset.seed,
-        threads: threads.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get() as u32)),
+        threads: threads(requested),
     }
-}
-
-/// A progress bar on standard error when it is a terminal, hidden otherwise.
-fn bar(total: u64, what: &str) -> ProgressBar {
-    let bar = if std::io::stderr().is_terminal() {
-        ProgressBar::new(total)
-    } else {
-        ProgressBar::hidden()
-    };
-    bar.set_style(
-        ProgressStyle::with_template("{prefix} [{bar:40}] {pos}/{len} {msg} ({eta})")
-            .expect("the template is valid")
-            .progress_chars("=> "),
-    );
-    bar.set_prefix(what.to_string());
-    bar
 }
 
 /// Run `plan` with a progress bar of its goals.

@@ -1,16 +1,32 @@
 //! `sweep`: the experiment at every point of a grid of parameter values.
 
-use super::plan;
+use super::{bar, plan};
 use crate::error::Result;
 use crate::report::outputs::Outputs;
+use crate::report::shard::{self, Shard};
 use crate::report::sweep;
 use crate::setup::Setup;
 
 /// `sweep`: the experiment over a grid, as a Markdown table.
-pub(crate) fn sweep(setup: &Setup, grid: &[sweep::Axis], reps: u32, goals: u32, threads: Option<u32>) -> Result<()> {
+/// With `--shard`, one shard's repetitions as JSON lines instead.
+pub(crate) fn sweep(
+    setup: &Setup,
+    grid: &[sweep::Axis],
+    reps: u32,
+    goals: u32,
+    threads: Option<u32>,
+    part: Option<Shard>,
+) -> Result<()> {
     let points = sweep::presets(&setup.preset, grid).map_err(crate::error::Error::Set)?;
     let plan = plan(setup, reps, goals, threads);
+    if let Some(part) = part {
+        return shard::sweep(setup, grid, plan, part);
+    }
     eprintln!("{} grid points x {reps} repetitions x {goals} goals", points.len());
-    let table = sweep::run(&points, &setup.net, plan, grid, &mut |row| eprint!("{row}"));
+    let progress = bar(points.len() as u64 * u64::from(reps) * u64::from(goals), "sweep");
+    let table = sweep::run(&points, &setup.net, plan, grid, &mut |done, _| {
+        progress.set_position(done);
+    });
+    progress.finish_and_clear();
     Ok(Outputs::default().print(&table)?)
 }

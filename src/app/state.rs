@@ -167,6 +167,11 @@ impl App {
             }
             Lookup::Elsewhere | Lookup::Unbound => return None,
         };
+        self.act(action)
+    }
+
+    /// Carry out a key's action; the command for the worker, if any.
+    fn act(&mut self, action: Action) -> Option<Command> {
         match action {
             Action::Help => {
                 self.help = !self.help;

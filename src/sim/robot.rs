@@ -35,8 +35,8 @@
 use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
-use super::choice::Choice;
 use super::error::FieldError;
+pub use super::kind::Kind;
 use super::limits;
 use super::validate::{in_range, within};
 
@@ -53,33 +53,6 @@ pub type Angles = SVector<f64, JOINTS>;
 pub type Config = SVector<f64, COORDS>;
 /// ∂X/∂θ.
 pub type Jacobian = SMatrix<f64, COORDS, JOINTS>;
-
-/// Which body the five joints make.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Kind {
-    /// Figure 1's trunk, anchored at `f`.
-    #[default]
-    #[serde(alias = "trunk")]
-    Trunk,
-    /// Two hands, `a` and `f`, on a palm anchored at its middle.
-    #[serde(alias = "pincer")]
-    Pincer,
-}
-
-impl Choice for Kind {
-    const NAMES: &'static [(Self, &'static str, &'static str)] = &[
-        (Kind::Trunk, "trunk", "Figure 1's trunk, anchored at f"),
-        (Kind::Pincer, "pincer", "two hands on a palm anchored at its middle"),
-    ];
-}
-
-impl Kind {
-    /// Serde's test for leaving the field out: trunk files stay as they were.
-    #[allow(clippy::trivially_copy_pass_by_ref)]
-    fn is_trunk(&self) -> bool {
-        *self == Kind::Trunk
-    }
-}
 
 /// The robot's body, geometry and joint limits.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -7,7 +7,6 @@ use serde::{Deserialize, Serialize};
 
 use super::alvis::Alvis;
 use super::arm::{Arm, Body};
-use super::error::FieldError;
 use super::fk_net::FkNet;
 use super::fk_train::random_angles;
 use super::goal_bins::GoalBins;
@@ -147,19 +146,6 @@ impl Run {
         run
     }
 
-    /// A fresh run of the same preset, seed and goal pairing, under the
-    /// policy now in force: what the explorer's reset starts again from.
-    #[must_use]
-    pub fn restarted(&self) -> Run {
-        let mut preset = self.preset.clone();
-        preset.policy = self.policy;
-        if self.goal_stream.is_some() {
-            Run::paired(preset, self.net.clone())
-        } else {
-            Run::new(preset, self.net.clone())
-        }
-    }
-
     /// Step 1: choose the next goal at random.
     fn next_goal(&mut self) -> u32 {
         let n = self.preset.goals.len() as u32;
@@ -249,28 +235,6 @@ impl Run {
         }
     }
 
-    /// Step 1 with the choice made by the user: goal `goal` (an index of the
-    /// preset's goals) from now on, without a draw. The goal it replaces is
-    /// recorded as interrupted when it had taken any iterations.
-    pub fn pose(&mut self, goal: u32) -> Option<GoalRecord> {
-        debug_assert!(
-            (goal as usize) < self.preset.goals.len(),
-            "posed goal {goal} is not a goal"
-        );
-        let record = (self.iterations_this_goal > 0).then_some(GoalRecord {
-            goal: self.goal,
-            iterations: self.iterations_this_goal,
-            capped: false,
-            interrupted: true,
-        });
-        if let Some(record) = record {
-            self.history.push(record);
-        }
-        self.iterations_this_goal = 0;
-        self.goal = goal;
-        record
-    }
-
     /// A copy of everything but the goal history, which only ever grows by
     /// appending: a checkpoint keeps its length instead of a copy of it.
     #[must_use]
@@ -318,80 +282,6 @@ impl Run {
         self.arm.real_tip(&body(&self.preset, &self.net))
     }
 
-    /// Every invariant a run keeps, checked on a loaded one: its parts, then
-    /// the counters against the goal history.
-    pub fn validate(&self) -> Result<(), FieldError> {
-        let preset = &self.preset;
-        preset.validate().map_err(|e| e.under("preset"))?;
-        self.net.validate().map_err(|e| e.under("net"))?;
-        let goals = preset.goals.len();
-        self.alvis
-            .validate(goals, &preset.alvis)
-            .map_err(|e| e.under("alvis"))?;
-        self.arm
-            .validate(&body(preset, &self.net))
-            .map_err(|e| e.under("arm"))?;
-        if self.goal as usize >= goals {
-            return Err(FieldError::new(
-                "goal",
-                format!("{} is not one of the {goals} goals", self.goal),
-            ));
-        }
-        if let Some(i) = self.history.iter().position(|g| g.goal as usize >= goals) {
-            return Err(FieldError::new(
-                format!("history[{i}].goal"),
-                format!("is not one of the {goals} goals"),
-            ));
-        }
-        self.validate_counters()?;
-        for (name, rng) in [("goal_stream", self.goal_stream.as_ref()), ("rng", Some(&self.rng))] {
-            if rng.is_some_and(|r| !r.is_valid()) {
-                return Err(FieldError::new(
-                    name,
-                    "is the all-zero state, which xoshiro256++ cannot leave",
-                ));
-            }
-        }
-        Ok(())
-    }
-
-    fn validate_counters(&self) -> Result<(), FieldError> {
-        let cap = self.preset.max_iterations_per_goal;
-        if let Some(i) = self.history.iter().position(|g| !g.is_possible(cap)) {
-            return Err(FieldError::new(
-                format!("history[{i}]"),
-                format!("a goal takes 1 to {cap} iterations, and is capped exactly at {cap}"),
-            ));
-        }
-        if self.total_iterations > super::limits::ITERATIONS {
-            return Err(FieldError::new(
-                "total_iterations",
-                format!("must be at most 2^53 = {}", super::limits::ITERATIONS),
-            ));
-        }
-        if self.iterations_this_goal >= self.preset.max_iterations_per_goal {
-            return Err(FieldError::new(
-                "iterations_this_goal",
-                "is past the preset's iteration cap",
-            ));
-        }
-        self.folded.validate(cap).map_err(|e| e.under("folded"))?;
-        let folded = self.folded.total().map(|t| t.iterations);
-        let recorded = self
-            .history
-            .iter()
-            .try_fold(self.iterations_this_goal, |acc, g| acc.checked_add(g.iterations))
-            .zip(folded)
-            .and_then(|(kept, folded)| kept.checked_add(folded));
-        if recorded != Some(self.total_iterations) {
-            return Err(FieldError::new(
-                "total_iterations",
-                "does not equal the iterations in the history plus the current goal's",
-            ));
-        }
-        Ok(())
-    }
-
     /// The winning don't-be of the current goal at the current position
     /// (step 2), as the explorer shows it.
     pub fn winner(&self) -> usize {
@@ -402,25 +292,6 @@ impl Run {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn a_posed_goal_interrupts_the_current_one_without_a_draw() {
-        let mut r = run(Policy::Alvis, 3);
-        r.pose(4);
-        assert!(r.history.is_empty(), "nothing was spent on the goal yet");
-        for _ in 0..10 {
-            r.step();
-        }
-        let rng = r.rng.clone();
-        let record = r.pose(7).expect("ten iterations were spent");
-        assert_eq!(
-            (record.goal, record.iterations, record.interrupted, record.capped),
-            (4, 10, true, false)
-        );
-        assert_eq!((r.goal, r.iterations_this_goal, r.total_iterations), (7, 0, 10));
-        assert_eq!(r.rng, rng, "posing draws nothing");
-        assert!(r.validate().is_ok(), "the counters still add up");
-    }
     use crate::sim::preset::DEFAULT_PRESET;
 
     fn run(policy: Policy, seed: u64) -> Run {

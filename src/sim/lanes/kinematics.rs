@@ -52,7 +52,7 @@ fn forward(trunks: &Trunks, theta: &[Wide; JOINTS]) -> [Wide; COORDS] {
     x
 }
 
-/// [`forward`] compiled for the CPU's widest vectors.
+/// `forward` compiled for the CPU's widest vectors.
 pub struct TrunkForward<'a> {
     /// The lanes' trunks.
     pub trunks: &'a Trunks,

@@ -14,14 +14,14 @@
 //!   lanes one instruction computes;
 //! - `sqrt` and `/` are correctly rounded in every instruction set, and the
 //!   sine and cosine of the kinematics are the `libm` crate's own algorithm
-//!   run lane-wise ([`trig`]), with the scalar function for any lane outside
+//!   run lane-wise (`trig`), with the scalar function for any lane outside
 //!   the range that port covers;
 //! - everything branchy or rare (the reinforcement rules, the goal test, the
 //!   random draws, the bookkeeping) runs per lane through the scalar code
 //!   itself, on the lane's own [`Run`](super::run::Run) and generator.
 //!
 //! The batched and the scalar path are compared bit for bit over seeds,
-//! presets, policies and ablations (`tests` in [`batch`]).
+//! presets, policies and ablations (`tests` in `batch`).
 //!
 //! # Dispatch
 //! The kernels are plain loops over `[f64; LANES]`, compiled inside

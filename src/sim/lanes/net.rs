@@ -1,4 +1,4 @@
-//! The forward-kinematics network's two passes for [`LANES`] runs that share
+//! The forward-kinematics network's two passes for `LANES` runs that share
 //! one network: [`FkNet::forward`] (Figure 4 step 4's "forward propagate",
 //! and X' when it is read from the network) and [`FkNet::input_gradient`]
 //! (step 4's error channel run backwards, e(X) → e(θ)).
@@ -10,7 +10,7 @@
 //!   the bias; which element goes first does not matter, only each element's
 //!   own sequence does.
 //! - `w.tr_mul(&v)`, the error channel: one `dot` per column of `w`; see
-//!   [`dot`]. No `mul_add` anywhere.
+//!   `dot`. No `mul_add` anywhere.
 //! - The activation's `1 / √(1 + z²)` and σ'(z) = s·s·s are elementwise, left
 //!   to right, in [`FkNet::forward`] and `hidden_delta` and here alike.
 
@@ -120,7 +120,7 @@ pub(crate) fn input_gradient(net: &FkNet, theta: &[Wide; JOINTS], error: &[Wide;
     grad
 }
 
-/// [`input_gradient`] compiled for the CPU's widest vectors.
+/// `input_gradient` compiled for the CPU's widest vectors.
 pub struct JointError<'a> {
     /// The shared network.
     pub net: &'a FkNet,
@@ -139,7 +139,7 @@ impl pulp::WithSimd for JointError<'_> {
     }
 }
 
-/// [`predict`] compiled for the CPU's widest vectors.
+/// `predict` compiled for the CPU's widest vectors.
 pub struct Predict<'a> {
     /// The shared network.
     pub net: &'a FkNet,

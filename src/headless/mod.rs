@@ -16,12 +16,7 @@ pub(crate) use train::train;
 
 use crate::report::progress::bar;
 use crate::setup::Setup;
-use crate::sim::experiment::{self as runner, Outcome, Plan};
-
-/// Worker threads: `--threads`, or every core.
-pub(crate) fn threads(requested: Option<u32>) -> u32 {
-    requested.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get() as u32))
-}
+use crate::sim::experiment::{self as runner, Outcome, Plan, threads};
 
 /// The plan of `reps` repetitions of `goals` goals from the preset's seed,
 /// on `--threads` threads or every core.

@@ -44,6 +44,11 @@ pub struct Outcome {
     pub wall: Duration,
 }
 
+/// Worker threads: those asked for, or every core.
+pub fn threads(requested: Option<u32>) -> u32 {
+    requested.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get() as u32))
+}
+
 /// The repetition seed of a plan.
 pub fn rep_seed(plan: &Plan, rep: u32) -> u64 {
     derive_seed(plan.seed, u64::from(rep))

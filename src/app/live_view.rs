@@ -27,6 +27,16 @@ impl TimelineView {
     pub fn of(timeline: &Timeline) -> Self {
         let now = timeline.frontier();
         let mut achieved = vec![0u32; BINS];
+        // A folded bin's achieved goals, spread over the columns it spans.
+        for (start, end, folded) in timeline.folded().spans() {
+            let (first, last) = (bin(start, now), bin(end.saturating_sub(1), now));
+            let columns = (last - first + 1) as u64;
+            let goals = folded.goals - folded.capped - folded.interrupted;
+            for (i, column) in achieved[first..=last].iter_mut().enumerate() {
+                let share = goals * (i as u64 + 1) / columns - goals * i as u64 / columns;
+                *column = column.saturating_add(u32::try_from(share).unwrap_or(u32::MAX));
+            }
+        }
         for (at, goal) in timeline.ends() {
             if !goal.capped && !goal.interrupted {
                 achieved[bin(at, now)] += 1;

@@ -169,8 +169,15 @@ pub enum Notice {
     AtFirstIteration,
     /// Stepped back to this iteration.
     BackTo(u64),
-    /// Stepping back past where the timeline begins (a loaded snapshot).
-    TimelineStarts(u64),
+    /// Stepping back past where the timeline begins: a loaded snapshot, or
+    /// the first state whose goal records are all kept (`folded`: older
+    /// goals were folded to bound the memory).
+    TimelineStarts {
+        /// The first iteration that can be revisited.
+        at: u64,
+        /// The start is there because older goals were folded.
+        folded: bool,
+    },
     /// Showing an iteration of the run; `now` is the furthest reached.
     At {
         /// The iteration shown.

@@ -1,9 +1,12 @@
 //! Running statistics of a run's goal history, kept up to date one goal at
 //! a time so that a frame never rescans a long history: the totals, the
 //! whole run's curve in bins (Figure 7 for one run), and each key's first
-//! and later times.
+//! and later times. A run's folded goals (`sim/goal_bins.rs`) count in the
+//! totals and the curve exactly as their bins hold them; which keys they
+//! were is not kept, so after them no visit counts as a key's first.
 
-use crate::sim::run::GoalRecord;
+use crate::sim::goal_bins::GoalBin;
+use crate::sim::run::{GoalRecord, Run};
 
 /// Goals per bin of the whole-run curve at the start, as in Figure 7's
 /// binning by ten.
@@ -30,6 +33,8 @@ pub struct Tally {
     /// Per goal index: the first visit's time, and the later visits' total
     /// time and count.
     keys: Vec<KeyTimes>,
+    /// Goals were counted whose keys are not known (folded ones).
+    keys_unknown: bool,
 }
 
 /// One key's times per goal.
@@ -60,6 +65,31 @@ impl Tally {
         tally
     }
 
+    /// The statistics of a run: its folded goals, then its records.
+    pub fn of_run(run: &Run) -> Self {
+        let mut tally = Self::default();
+        for bin in &run.folded.0 {
+            tally.add_bin(bin);
+        }
+        for record in &run.history {
+            tally.add(record);
+        }
+        tally
+    }
+
+    /// Count a bin of folded goals: its times spread evenly over its goals
+    /// on the curve.
+    pub fn add_bin(&mut self, bin: &GoalBin) {
+        self.keys_unknown = true;
+        self.interrupted += bin.interrupted;
+        self.capped += bin.capped;
+        let timed = bin.goals - bin.interrupted;
+        self.achieved += timed - bin.capped;
+        let spent = bin.iterations - bin.interrupted_iterations;
+        self.spent += spent;
+        self.bin_goals(timed, spent);
+    }
+
     /// Count one more ended goal.
     pub fn add(&mut self, record: &GoalRecord) {
         if record.interrupted {
@@ -72,13 +102,13 @@ impl Tally {
             self.achieved += 1;
         }
         self.spent += record.iterations;
-        self.bin(record.iterations);
+        self.bin_goals(1, record.iterations);
         let g = record.goal as usize;
         if self.keys.len() <= g {
             self.keys.resize(g + 1, KeyTimes::default());
         }
         let key = &mut self.keys[g];
-        if key.first.is_none() {
+        if key.first.is_none() && !self.keys_unknown {
             key.first = Some(record.iterations);
         } else {
             key.later_spent += record.iterations;
@@ -86,21 +116,31 @@ impl Tally {
         }
     }
 
-    fn bin(&mut self, iterations: u64) {
-        if self.bin_width == 0 {
-            self.bin_width = FIRST_BIN;
-        }
-        match self.bins.last_mut() {
-            Some(last) if last.1 < self.bin_width => *last = (last.0 + iterations, last.1 + 1),
-            _ => self.bins.push((iterations, 1)),
-        }
-        if self.bins.len() > MAX_BINS {
-            self.bins = self
-                .bins
-                .chunks(2)
-                .map(|pair| pair.iter().fold((0, 0), |a, b| (a.0 + b.0, a.1 + b.1)))
-                .collect();
-            self.bin_width *= 2;
+    /// Put `goals` goals that took `iterations` in all on the curve, each
+    /// bin its share of the iterations.
+    fn bin_goals(&mut self, goals: u64, iterations: u64) {
+        let share = |done: u64| (u128::from(iterations) * u128::from(done) / u128::from(goals)) as u64;
+        let mut done = 0;
+        while done < goals {
+            self.bin_width = self.bin_width.max(FIRST_BIN);
+            let last = match self.bins.last_mut() {
+                Some(last) if last.1 < self.bin_width => last,
+                _ => {
+                    self.bins.push((0, 0));
+                    self.bins.last_mut().expect("just pushed")
+                }
+            };
+            let take = (self.bin_width - last.1).min(goals - done);
+            *last = (last.0 + share(done + take) - share(done), last.1 + take);
+            done += take;
+            if self.bins.len() > MAX_BINS {
+                self.bins = self
+                    .bins
+                    .chunks(2)
+                    .map(|pair| pair.iter().fold((0, 0), |a, b| (a.0 + b.0, a.1 + b.1)))
+                    .collect();
+                self.bin_width *= 2;
+            }
         }
     }
 
@@ -188,5 +228,32 @@ mod tests {
         assert_eq!(keys[4].first, Some(900));
         assert_eq!(keys[4].later_mean(), Some(75.0));
         assert_eq!(keys[0], KeyTimes::default());
+    }
+
+    #[test]
+    fn folded_goals_count_as_their_records_did_but_for_their_keys() {
+        let records: Vec<GoalRecord> = (0..35)
+            .map(|i| record(i % 3, 1 + u64::from(i) * 2, i == 7, i == 8))
+            .collect();
+        let exact = Tally::of(&records);
+        let mut folded = Tally::default();
+        folded.add_bin(&GoalBin::of(&records[..20]));
+        for r in &records[20..] {
+            folded.add(r);
+        }
+        let totals = |t: &Tally| (t.achieved, t.capped, t.interrupted, t.spent);
+        assert_eq!(totals(&folded), totals(&exact));
+        // 19 timed goals of the bin, 1+3+...+39 less the interrupted 17 = 383:
+        // the first ten bins' worth takes 383*10/19 = 201, the next nine 182.
+        assert_eq!(folded.curve()[0], (10, 20.1));
+        assert_eq!(folded.curve()[1].0, 20);
+        assert_eq!(folded.curve().len(), exact.curve().len());
+        assert_eq!(
+            folded.keys(3)[0].first,
+            None,
+            "a key's first visit may have been folded"
+        );
+        // Key 0's kept visits are goals 21, 24, ..., 33: all later ones.
+        assert_eq!(folded.keys(3)[0].later, 5);
     }
 }

@@ -205,7 +205,7 @@ impl AlvisView {
 
     /// A paused run outside the explorer, with the given tip trail.
     pub fn still(run: &Run, trail: Vec<(f64, f64)>) -> View {
-        let alvis = Self::of(run, trail, &Tally::of(&run.history), 0);
+        let alvis = Self::of(run, trail, &Tally::of_run(run), 0);
         View::still(&run.preset, SceneView::Alvis(Box::new(alvis)))
     }
 }

@@ -10,8 +10,9 @@
 //! `folded` field, oldest first, left out while there are none (every
 //! snapshot of a run under [`KEEP`] goals is as before).
 //!
-//! Only the explorer folds; the headless experiment keeps every record, which
-//! its per-goal curve needs.
+//! Only the explorer folds (its timeline, `app/timeline/fold.rs`, folds the run
+//! and its own copy of the records together); the headless experiment keeps
+//! every record, which its per-goal curve needs.
 
 use serde::{Deserialize, Serialize};
 
@@ -33,16 +34,32 @@ pub struct GoalBin {
     pub goals: u64,
     /// Of which abandoned at the cap.
     pub capped: u64,
+    /// Of which interrupted by a posed goal (left out of files while zero).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub interrupted: u64,
     /// Iterations they took.
     pub iterations: u64,
+    /// Of which the interrupted goals took (left out of files while zero).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub interrupted_iterations: u64,
+}
+
+#[expect(
+    clippy::trivially_copy_pass_by_ref,
+    reason = "serde's skip_serializing_if passes a reference"
+)]
+fn is_zero(n: &u64) -> bool {
+    *n == 0
 }
 
 impl GoalBin {
-    fn of(records: &[GoalRecord]) -> Self {
+    pub(crate) fn of(records: &[GoalRecord]) -> Self {
         Self {
             goals: records.len() as u64,
             capped: records.iter().filter(|r| r.capped).count() as u64,
+            interrupted: records.iter().filter(|r| r.interrupted).count() as u64,
             iterations: records.iter().map(|r| r.iterations).sum(),
+            interrupted_iterations: records.iter().filter(|r| r.interrupted).map(|r| r.iterations).sum(),
         }
     }
 
@@ -50,20 +67,39 @@ impl GoalBin {
         Self {
             goals: a.goals + b.goals,
             capped: a.capped + b.capped,
+            interrupted: a.interrupted + b.interrupted,
             iterations: a.iterations + b.iterations,
+            interrupted_iterations: a.interrupted_iterations + b.interrupted_iterations,
         }
     }
 
     /// Whether a run with a cap of `cap` iterations per goal could have made
-    /// this bin: every goal takes 1 to `cap` iterations, capped ones `cap`.
+    /// this bin: every goal takes 1 to `cap` iterations, capped ones `cap`;
+    /// an interrupted goal is neither achieved nor capped and ends before
+    /// the cap.
     fn is_possible(&self, cap: u64) -> bool {
-        let achieved = self.goals.saturating_sub(self.capped);
-        let least = self.capped.checked_mul(cap).and_then(|c| c.checked_add(achieved));
-        let most = self.goals.checked_mul(cap);
+        let within = |n: u64, least: Option<u64>, most: Option<u64>| {
+            least.is_some_and(|l| n >= l) && most.is_some_and(|m| n <= m)
+        };
+        let achieved = self
+            .goals
+            .checked_sub(self.capped)
+            .and_then(|g| g.checked_sub(self.interrupted));
+        let timed = self.iterations.checked_sub(self.interrupted_iterations);
+        let (Some(achieved), Some(timed)) = (achieved, timed) else {
+            return false;
+        };
         self.goals > 0
-            && self.capped <= self.goals
-            && least.is_some_and(|l| self.iterations >= l)
-            && most.is_some_and(|m| self.iterations <= m)
+            && within(
+                timed,
+                self.capped.checked_mul(cap).and_then(|c| c.checked_add(achieved)),
+                (self.capped + achieved).checked_mul(cap),
+            )
+            && within(
+                self.interrupted_iterations,
+                Some(self.interrupted),
+                self.interrupted.checked_mul(cap),
+            )
     }
 }
 
@@ -84,8 +120,20 @@ impl GoalBins {
             Some(GoalBin {
                 goals: t.goals.checked_add(b.goals)?,
                 capped: t.capped.checked_add(b.capped)?,
+                interrupted: t.interrupted.checked_add(b.interrupted)?,
                 iterations: t.iterations.checked_add(b.iterations)?,
+                interrupted_iterations: t.interrupted_iterations.checked_add(b.interrupted_iterations)?,
             })
+        })
+    }
+
+    /// Each bin with the iterations at which its first goal started and its
+    /// last goal ended, oldest first.
+    pub fn spans(&self) -> impl Iterator<Item = (u64, u64, &GoalBin)> + '_ {
+        self.0.iter().scan(0u64, |at, bin| {
+            let start = *at;
+            *at = at.saturating_add(bin.iterations);
+            Some((start, *at, bin))
         })
     }
 
@@ -119,17 +167,23 @@ impl GoalBins {
     }
 }
 
+/// How many of `kept` records [`Run::fold_history`] folds when it keeps
+/// `keep` of them: whole [`FOLD`]s of the excess.
+pub fn to_fold(kept: usize, keep: usize) -> usize {
+    let excess = kept.saturating_sub(keep);
+    excess - excess % FOLD
+}
+
 impl Run {
-    /// Fold the oldest records into bins while more than [`KEEP`] +
-    /// [`FOLD`] − 1 are kept; returns how many records were folded.
-    pub fn fold_history(&mut self) -> usize {
-        let excess = self.history.len().saturating_sub(KEEP);
-        let n = excess - excess % FOLD;
+    /// Fold the oldest records into bins while more than `keep` +
+    /// [`FOLD`] − 1 are kept (the explorer keeps [`KEEP`]); returns the
+    /// records folded, oldest first.
+    pub fn fold_history(&mut self, keep: usize) -> Vec<GoalRecord> {
+        let n = to_fold(self.history.len(), keep);
         for chunk in self.history[..n].chunks(FOLD) {
             self.folded.push(GoalBin::of(chunk));
         }
-        self.history.drain(..n);
-        n
+        self.history.drain(..n).collect()
     }
 }
 
@@ -164,12 +218,16 @@ mod tests {
             GoalBin {
                 goals: 2,
                 capped: 0,
+                interrupted: 0,
                 iterations: 3,
+                interrupted_iterations: 0,
             },
             GoalBin {
                 goals: 2,
                 capped: 1,
+                interrupted: 0,
                 iterations: 3,
+                interrupted_iterations: 0,
             },
         ]);
         // One capped goal at a cap of 10 takes 10 iterations: 3 is too few.
@@ -177,6 +235,37 @@ mod tests {
         assert_eq!(err.field, "[1]");
         assert!(bins.validate(2).is_ok());
         assert!(GoalBins(vec![GoalBin::default()]).validate(10).is_err());
+        let interrupted = |n| {
+            GoalBins(vec![GoalBin {
+                goals: 2,
+                capped: 1,
+                interrupted: n,
+                iterations: 12,
+                interrupted_iterations: 2 * n,
+            }])
+        };
+        assert!(interrupted(1).validate(10).is_ok());
+        assert!(interrupted(2).validate(10).is_err(), "a capped goal is not interrupted");
+        let mut slow = interrupted(1);
+        slow.0[0].interrupted_iterations = 0;
+        assert!(
+            slow.validate(10).is_err(),
+            "an interrupted goal took at least one iteration"
+        );
+    }
+
+    #[test]
+    fn spans_follow_the_bins_and_interruptions_are_kept() {
+        let mut records: Vec<GoalRecord> = (0..6).map(record).collect();
+        records[1].interrupted = true;
+        let bins = GoalBins(records.chunks(2).map(GoalBin::of).collect());
+        // Iterations 1+i%7: 1, 2 | 3, 4 | 5, 6.
+        let spans: Vec<(u64, u64)> = bins.spans().map(|(s, e, _)| (s, e)).collect();
+        assert_eq!(spans, vec![(0, 3), (3, 10), (10, 21)]);
+        let total = bins.total().unwrap();
+        assert_eq!((total.interrupted, total.interrupted_iterations), (1, 2));
+        let text = ron::to_string(&bins).unwrap();
+        assert_eq!(text.matches("interrupted:").count(), 1, "left out while zero: {text}");
     }
 
     #[test]
@@ -196,13 +285,18 @@ mod tests {
         run.total_iterations = run.history.iter().map(|r| r.iterations).sum();
         let all = GoalBin::of(&run.history);
         let newest = run.history[run.history.len() - KEEP..].to_vec();
-        assert_eq!(run.fold_history(), 2 * FOLD);
+        let folded = run.fold_history(KEEP);
+        assert_eq!(folded.len(), 2 * FOLD);
+        assert_eq!(GoalBin::of(&folded), run.folded.total().unwrap());
         assert_eq!(run.history.len(), KEEP + FOLD / 2);
         assert_eq!(run.history[FOLD / 2..], newest[..]);
         assert_eq!(run.folded.0.len(), 2);
         let total = run.folded.total().unwrap();
         assert_eq!(GoalBin::merged(total, GoalBin::of(&run.history)), all);
-        assert_eq!(run.fold_history(), 0, "nothing more until another FOLD records end");
+        assert!(
+            run.fold_history(KEEP).is_empty(),
+            "nothing more until another FOLD records end"
+        );
         run.validate().unwrap();
         let text = crate::sim::snapshot::to_ron(&run);
         assert!(text.contains("folded: ["));

@@ -1,6 +1,7 @@
 //! The words for each notice the worker or the app raises.
 
 use crate::app::{Notice, SceneKind, Screen};
+use crate::sim::goal_bins::KEEP;
 use crate::sim::reaching::Errors;
 
 /// What the message line says for `notice`.
@@ -27,9 +28,14 @@ pub fn text(notice: &Notice) -> String {
         Notice::Scene(SceneKind::Alvis) => "mode: ALVIS".into(),
         Notice::AtFirstIteration => "already at the first iteration".into(),
         Notice::BackTo(iteration) => format!("back to iteration {iteration}"),
-        Notice::TimelineStarts(at) => format!(
+        Notice::TimelineStarts { at, folded: false } => format!(
             "the timeline starts at iteration {} (the loaded snapshot)",
             grouped(*at)
+        ),
+        Notice::TimelineStarts { at, folded: true } => format!(
+            "the timeline starts at iteration {}: older goals are folded, the newest {} kept",
+            grouped(*at),
+            grouped(KEEP as u64)
         ),
         Notice::At { iteration, now } if iteration == now => format!("at iteration {}: now", grouped(*now)),
         Notice::At { iteration, now } => format!(

@@ -15,13 +15,19 @@
 //!
 //! The memory is therefore at most `SPARSE + DENSE + 1` checkpoints (139,
 //! under 3.3 MB) whatever the run's length, plus the goal records (16 bytes
-//! a goal), which the goal history holds anyway.
+//! a goal). Those are bounded too: past [`KEEP`] + [`FOLD`] − 1 records the
+//! oldest [`FOLD`] fold into a bin (`sim/goal_bins.rs`), in the run and in
+//! the timeline's copy alike, and the first revisitable iteration moves to
+//! the first checkpoint after them: a state whose goal records are gone is
+//! not revisited. The statistics go on counting the folded goals exactly.
 
 use std::collections::BTreeMap;
 
 use super::protocol::Seek;
+use super::tally::Tally;
 use super::trail::{TRAIL, Trail};
 use crate::sim::error::FieldError;
+use crate::sim::goal_bins::{GoalBins, KEEP};
 use crate::sim::journal::{Change, Entry, Journal, apply};
 use crate::sim::run::{Event, GoalRecord, Run};
 
@@ -32,12 +38,12 @@ pub const DENSE: usize = 10;
 /// Sparse checkpoints kept, at most.
 pub const SPARSE: usize = 128;
 
-/// A run without its history, how long the history was, and how many
-/// journal entries it has taken.
+/// A run without its history or folded goals, how many goals had ended
+/// (folded ones included), and how many journal entries it has taken.
 #[derive(Clone, Debug)]
 struct Checkpoint {
     run: Run,
-    goals: usize,
+    goals: u64,
     applied: usize,
 }
 
@@ -48,8 +54,15 @@ pub struct Timeline {
     journal: Journal,
     /// Entries of the journal the run on screen has taken.
     next: usize,
-    /// The goal history up to the furthest iteration of this branch.
+    /// The goal history up to the furthest iteration of this branch, after
+    /// the folded goals (which the run on screen holds).
     goals: Vec<GoalRecord>,
+    /// The statistics of the folded goals.
+    prefix: Tally,
+    /// Records kept before the oldest fold.
+    keep: usize,
+    /// Goals were folded since the timeline began.
+    folded_here: bool,
     /// The furthest iteration reached in this branch.
     frontier: u64,
     /// The first iteration that can be revisited.
@@ -75,8 +88,15 @@ impl Timeline {
     pub fn new(run: Run, journal: Journal) -> Self {
         let at = run.total_iterations;
         let next = journal.applied_by(at);
+        let mut prefix = Tally::default();
+        for bin in &run.folded.0 {
+            prefix.add_bin(bin);
+        }
         let mut timeline = Self {
             goals: run.history.clone(),
+            prefix,
+            keep: KEEP,
+            folded_here: false,
             frontier: at,
             base: at,
             dense: BTreeMap::new(),
@@ -89,6 +109,12 @@ impl Timeline {
         let first = timeline.checkpoint();
         timeline.sparse.insert(at, first);
         timeline
+    }
+
+    /// The same timeline keeping `keep` records before it folds.
+    #[cfg(test)]
+    fn keeping(self, keep: usize) -> Self {
+        Self { keep, ..self }
     }
 
     /// The state on screen.
@@ -112,15 +138,18 @@ impl Timeline {
         self.frontier
     }
 
-    /// Every goal ended in this branch up to its furthest iteration.
+    /// Every goal ended in this branch up to its furthest iteration, after
+    /// the folded ones.
     pub fn goals(&self) -> &[GoalRecord] {
         &self.goals
     }
 
     fn checkpoint(&self) -> Checkpoint {
+        let mut run = self.run.without_history();
+        run.folded = GoalBins::default();
         Checkpoint {
-            run: self.run.without_history(),
-            goals: self.run.history.len(),
+            run,
+            goals: self.folded_total().goals + self.run.history.len() as u64,
             applied: self.next,
         }
     }
@@ -132,6 +161,7 @@ impl Timeline {
         self.keep_checkpoints();
         self.next = self.journal.apply_due(&mut self.run, self.next, ended);
         self.sync_goals();
+        self.fold();
         event
     }
 
@@ -234,15 +264,18 @@ impl Timeline {
             .or_else(|| self.sparse.get(&at))
             .expect("a checkpoint found by start_for");
         let mut run = checkpoint.run.clone();
-        run.history = self.goals[..checkpoint.goals].to_vec();
+        let kept = checkpoint.goals - self.folded_total().goals;
+        run.history = self.goals[..kept as usize].to_vec();
+        run.folded = std::mem::take(&mut self.run.folded);
         let applied = checkpoint.applied;
         self.run = run;
         self.next = self.journal.apply_due(&mut self.run, applied, &mut Vec::new());
     }
 
-    /// The iterations at which this branch's goals ended, in order.
+    /// The iterations at which this branch's goals after the folded ones
+    /// ended, in order.
     pub fn ends(&self) -> impl Iterator<Item = (u64, &GoalRecord)> + '_ {
-        self.goals.iter().scan(0u64, |at, g| {
+        self.goals.iter().scan(self.folded_total().iterations, |at, g| {
             *at += g.iterations;
             Some((*at, g))
         })
@@ -259,7 +292,11 @@ impl Timeline {
             Seek::Iteration(at) => Some(at),
             Seek::PreviousGoal => ends.take_while(|at| *at < position).last(),
             Seek::NextGoal => ends.find(|at| *at > position),
-            Seek::Goal(n) => ends.nth(n.checked_sub(1)?),
+            // A folded goal's end is before the base: the seek stops there.
+            Seek::Goal(n) => match (n.checked_sub(1)? as u64).checked_sub(self.folded_total().goals) {
+                Some(kept) => ends.nth(usize::try_from(kept).ok()?),
+                None => Some(0),
+            },
         }
     }
 
@@ -269,16 +306,22 @@ impl Timeline {
     }
 }
 
+mod fold;
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::sim::preset::{DEFAULT_PRESET, Preset};
 
-    fn timeline() -> Timeline {
-        let (preset, origin) = Preset::load(DEFAULT_PRESET).unwrap();
+    pub(super) fn timeline_of(name: &str) -> Timeline {
+        let (preset, origin) = Preset::load(name).unwrap();
         let net = preset.load_network(&origin).unwrap();
         let run = Run::new(preset, net);
         Timeline::new(run.clone(), Journal::of(&run))
+    }
+
+    fn timeline() -> Timeline {
+        timeline_of(DEFAULT_PRESET)
     }
 
     #[test]
@@ -302,6 +345,7 @@ mod tests {
         assert_eq!(std::mem::size_of::<GoalRecord>(), 16, "the README's bytes a goal");
         let goals = t.goals().len();
         assert_eq!(goals, t.run().history.len(), "the goal records are all else");
+        assert!(goals < KEEP, "short of the fold");
     }
 
     #[test]

@@ -2,9 +2,11 @@
 //! experiment, its curve as CSV, Figure 7 as SVG, a sweep table, the shards
 //! of a run spread over many machines; where they go, and text from files
 //! made safe to print.
+pub mod bars;
 pub mod compare;
 pub mod csv;
 pub mod figure7;
+pub mod generalise;
 pub mod merge;
 pub mod outputs;
 pub mod printable;

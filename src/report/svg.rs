@@ -58,7 +58,7 @@ fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
 }
 
 /// A "nice" step near `range / 5`.
-fn tick_step(range: f64) -> f64 {
+pub(crate) fn tick_step(range: f64) -> f64 {
     let raw = range / 5.0;
     let mag = 10f64.powf(raw.log10().floor());
     [1.0, 2.0, 5.0, 10.0]
@@ -222,7 +222,7 @@ fn legend(s: &mut String, i: usize, label: &str, colour: &str, dashed: bool) {
 }
 
 /// XML text, with control characters (which XML cannot hold) escaped first.
-fn escape(text: &str) -> String {
+pub(crate) fn escape(text: &str) -> String {
     super::printable::line(text)
         .replace('&', "&amp;")
         .replace('<', "&lt;")

@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use super::arm::Body;
 use super::error::FieldError;
-pub use super::params::{Ablation, AlvisParams, Variant};
+pub use super::params::{Ablation, AlvisParams, GoalNetParams, GoalsAs, Variant};
 use super::rng::SimRng;
 use super::robot::{Angles, Config};
 use super::units::SphericalUnit;
@@ -70,8 +70,21 @@ impl Alvis {
     /// leaves out one term or both.
     pub fn error(&self, t: usize, winner: usize, x: &Config, ablation: Ablation) -> Config {
         let attract = &self.do_be[t];
+        self.error_towards((&attract.w_out, attract.strength), t, winner, x, ablation)
+    }
+
+    /// Step 3 with the attractor given: e(xᵢ) = s⁺(desiredᵢ − xᵢ) + s⁻*(xᵢ −
+    /// w⁻*ᵢ) for `(desired, s⁺)`, the do-be's or the goal network's.
+    pub fn error_towards(
+        &self,
+        (desired, strength): (&Config, f64),
+        t: usize,
+        winner: usize,
+        x: &Config,
+        ablation: Ablation,
+    ) -> Config {
         let repel = &self.dont_bes(t)[winner];
-        let pull = || (attract.w_out - x) * attract.strength;
+        let pull = || (desired - x) * strength;
         let push = || (x - repel.w_out) * repel.strength;
         match (ablation.without_do_bes, ablation.without_dont_bes) {
             (false, false) => pull() + push(),
@@ -127,6 +140,11 @@ impl Alvis {
         let do_be = &mut self.do_be[t];
         do_be.record(x);
         do_be.grow(params.p_plus, params.strength_cap, params.k_s);
+        self.weaken_dont_bes(params, t);
+    }
+
+    /// Step 5.4: every don't-be of goal `t` loses p⁺ of strength.
+    pub fn weaken_dont_bes(&mut self, params: &AlvisParams, t: usize) {
         for i in 0..self.m() {
             self.dont_be_mut(t, i).shrink(params.p_plus, params.k_s);
         }
@@ -135,12 +153,18 @@ impl Alvis {
     /// Step 6.1–6.4: the winning don't-be moves towards X' (with noise ξ) and
     /// gains strength; the do-be loses strength.
     pub fn reinforce_negative(&mut self, params: &AlvisParams, t: usize, winner: usize, x: &Config, rng: &mut SimRng) {
+        self.strengthen_winner(params, t, winner, x, rng);
+        self.do_be[t].shrink(params.p_minus, params.k_s);
+    }
+
+    /// Step 6.1–6.3: the winning don't-be of goal `t` moves towards X' (with
+    /// noise ξ) and gains strength.
+    pub fn strengthen_winner(&mut self, params: &AlvisParams, t: usize, winner: usize, x: &Config, rng: &mut SimRng) {
         let xi = Config::from_fn(|_, _| rng.symmetric(params.xi));
         let output_noise = params.variant == Variant::DontBeOutputNoise;
         let unit = self.dont_be_mut(t, winner);
         unit.track(x, params.eta, &xi, output_noise);
         unit.grow(params.p_minus, params.strength_cap, params.k_s);
-        self.do_be[t].shrink(params.p_minus, params.k_s);
     }
 
     /// The network's invariants for `goals` goals and `params`: one do-be
@@ -196,6 +220,8 @@ mod tests {
             init_weight_scale: 0.0,
             variant: Variant::Figure4Literal,
             ablation: Ablation::default(),
+            goals_as: GoalsAs::Units,
+            goal_net: GoalNetParams::default(),
         }
     }
 

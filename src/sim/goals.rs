@@ -29,6 +29,11 @@ pub struct Keypad {
     /// the hand `f` in the key opposite, n − 1 − g (left out of trunk files).
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub both_hands: bool,
+    /// Targets beyond the grid, each a square of `key_size` centred at its
+    /// point, after the grid's keys in goal order (the last labels name
+    /// them); they may overlap keys. Left out of files while empty.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub extra: Vec<(f64, f64)>,
 }
 
 /// One target region: an axis-aligned square.
@@ -56,7 +61,32 @@ impl Keypad {
         within("center.x", self.center.0, limits::COORDINATE)?;
         within("center.y", self.center.1, limits::COORDINATE)?;
         at_most("pitch", self.pitch, limits::COORDINATE)?;
-        in_range("key_size", self.key_size, f64::MIN_POSITIVE, self.pitch)
+        in_range("key_size", self.key_size, f64::MIN_POSITIVE, self.pitch)?;
+        self.validate_extra()
+    }
+
+    /// The extra targets leave at least one key in the grid, lie within the
+    /// coordinate bound, and are not asked for by both hands.
+    fn validate_extra(&self) -> Result<(), FieldError> {
+        if self.extra.is_empty() {
+            return Ok(());
+        }
+        if self.extra.len() >= self.labels.len() || self.both_hands {
+            return Err(FieldError::new(
+                "extra",
+                "needs fewer targets than labels (a label each and a grid key), and one hand",
+            ));
+        }
+        for (i, p) in self.extra.iter().enumerate() {
+            within(&format!("extra.{i}.x"), p.0, limits::COORDINATE)?;
+            within(&format!("extra.{i}.y"), p.1, limits::COORDINATE)?;
+        }
+        Ok(())
+    }
+
+    /// The keys of the grid (the goals before the extra targets).
+    pub fn grid_len(&self) -> usize {
+        self.labels.len() - self.extra.len().min(self.labels.len())
     }
 
     /// The number of goals n = |G|.
@@ -71,11 +101,17 @@ impl Keypad {
 
     /// Rows of the grid.
     pub fn rows(&self) -> u32 {
-        (self.labels.len() as u32).div_ceil(self.columns.max(1))
+        (self.grid_len() as u32).div_ceil(self.columns.max(1))
     }
 
     /// The region of goal `goal`.
     pub fn region(&self, goal: usize) -> Region {
+        if let Some(&center) = goal.checked_sub(self.grid_len()).and_then(|i| self.extra.get(i)) {
+            return Region {
+                center,
+                half: self.key_size / 2.0,
+            };
+        }
         let columns = self.columns.max(1) as usize;
         let (row, col) = (goal / columns, goal % columns);
         let width = (columns - 1) as f64 * self.pitch;
@@ -129,6 +165,7 @@ mod tests {
             columns: 3,
             labels: KEYPAD_LABELS.iter().map(|s| (*s).to_string()).collect(),
             both_hands: false,
+            extra: Vec::new(),
         }
     }
 
@@ -179,5 +216,21 @@ mod tests {
         assert!(pad.satisfied(0, &x));
         assert!(!pad.satisfied(1, &x));
         assert_eq!(keypad().keys(0).collect::<Vec<_>>(), [0]);
+    }
+
+    #[test]
+    fn extra_targets_follow_the_grid() {
+        let mut pad = keypad();
+        pad.labels.push("a".into());
+        pad.extra.push((0.1, 1.2));
+        assert!(pad.validate().is_ok());
+        assert_eq!((pad.len(), pad.grid_len(), pad.rows()), (13, 12, 4));
+        assert_eq!(pad.region(12).center, (0.1, 1.2));
+        assert_eq!(pad.region(11), keypad().region(11));
+        assert!(pad.satisfied(12, &tip_at((0.14, 1.16))));
+        pad.extra.push((1e9, 0.0));
+        assert_eq!(pad.validate().unwrap_err().field, "extra.1.x");
+        pad.extra = vec![(0.0, 0.0); 13];
+        assert_eq!(pad.validate().unwrap_err().field, "extra");
     }
 }

@@ -70,8 +70,9 @@ fn unknown(name: &str) -> FieldError {
     FieldError::new(name, format!("unknown parameter; known: {}", names(&preset).join(", ")))
 }
 
-/// The node a dotted path names; a missing last field of a struct is added
-/// (as null), for serde to accept as a field left at its default or refuse.
+/// The node a dotted path names; a missing field of a struct is added (as
+/// null when last, else as a struct with no fields given), for serde to
+/// accept as a field left at its default or refuse.
 fn node<'a>(tree: &'a mut Value, path: &str) -> Option<&'a mut Value> {
     let mut parts = path.split('.').peekable();
     let mut at = tree;
@@ -79,8 +80,13 @@ fn node<'a>(tree: &'a mut Value, path: &str) -> Option<&'a mut Value> {
         let last = parts.peek().is_none();
         at = match at {
             Value::Object(fields) if is_struct(fields) => {
-                if last && !fields.contains_key(part) {
-                    fields.insert(part.to_string(), Value::Null);
+                if !fields.contains_key(part) {
+                    let missing = if last {
+                        Value::Null
+                    } else {
+                        Value::Object(serde_json::Map::new())
+                    };
+                    fields.insert(part.to_string(), missing);
                 }
                 fields.get_mut(part)?
             }

@@ -6,6 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use super::choice::Choice;
 use super::error::FieldError;
+pub use super::goal_params::{GoalNetParams, GoalsAs};
 use super::limits;
 use super::validate::{at_most, count, in_range, positive};
 
@@ -70,6 +71,13 @@ pub struct AlvisParams {
     /// Parts of ALVIS left out or replaced, to see which part does the work.
     #[serde(default)]
     pub ablation: Ablation,
+    /// Goals as local do-be units (Figure 4) or as inputs to one goal network
+    /// (the Discussion's alternative); left out of files at the default.
+    #[serde(default, skip_serializing_if = "GoalsAs::is_units")]
+    pub goals_as: GoalsAs,
+    /// How the goal network learns (read only when goals are inputs).
+    #[serde(default, skip_serializing_if = "GoalNetParams::is_default")]
+    pub goal_net: GoalNetParams,
 }
 
 /// Ablations: ALVIS with a part left out or replaced. All off is Figure 4.
@@ -100,6 +108,7 @@ impl AlvisParams {
         at_most("p_minus", self.p_minus, limits::STRENGTH)?;
         in_range("xi", self.xi, 0.0, 1.0)?;
         at_most("strength_cap", self.strength_cap, limits::STRENGTH)?;
-        in_range("init_weight_scale", self.init_weight_scale, 0.0, 100.0)
+        in_range("init_weight_scale", self.init_weight_scale, 0.0, 100.0)?;
+        self.goal_net.validate().map_err(|e| e.under("goal_net"))
     }
 }

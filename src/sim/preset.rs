@@ -23,6 +23,7 @@ use super::overrides;
 use super::policy::Policy;
 use super::reaching::ReachSettings;
 use super::robot::Robot;
+use super::schedule::Schedule;
 use super::validate::{count, format_version, in_range};
 
 /// The preset format this build reads.
@@ -81,6 +82,10 @@ pub struct Preset {
     /// The reaching demonstration of Figures 2 and 3.
     #[serde(default)]
     pub reach: ReachSettings,
+    /// Step 1's schedule: training goals first, held-out goals later (the
+    /// generalisation experiment); left out of files when absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub schedule: Option<Schedule>,
 }
 
 /// ALVIS, or the network alone reaching for a target (Figures 2 and 3).
@@ -202,6 +207,9 @@ impl Preset {
             limits::BASELINE.0,
             limits::BASELINE.1,
         )?;
+        if let Some(schedule) = &self.schedule {
+            schedule.validate(self.goals.len()).map_err(|e| e.under("schedule"))?;
+        }
         self.reach.validate(&self.robot)
     }
 

@@ -10,6 +10,8 @@ use super::arm::{Arm, Body};
 use super::fk_net::FkNet;
 use super::fk_train::random_angles;
 use super::goal_bins::GoalBins;
+use super::goal_inputs::{GoalInputs, Judged};
+use super::params::GoalsAs;
 use super::policy::Policy;
 use super::preset::Preset;
 use super::random_walk;
@@ -100,6 +102,10 @@ pub struct Run {
     /// [`super::goal_bins::KEEP`] records; absent from files while empty.
     #[serde(default, skip_serializing_if = "GoalBins::is_empty")]
     pub folded: GoalBins,
+    /// The goal network, when goals are inputs (`alvis.goals_as=inputs`);
+    /// absent from files of Figure 4's ALVIS.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub goal_inputs: Option<GoalInputs>,
 }
 
 /// The parts of a preset and network an iteration reads.
@@ -119,7 +125,11 @@ impl Run {
         let alvis = Alvis::new(preset.goals.len(), &preset.alvis, &mut rng);
         let theta = random_angles(&preset.robot, &mut rng);
         let arm = Arm::at(&body(&preset, &net), theta);
-        let goal = rng.below(preset.goals.len() as u32);
+        let goal_inputs = (preset.alvis.goals_as == GoalsAs::Inputs).then(|| GoalInputs::new(preset.seed, &arm.x));
+        let goal = match &preset.schedule {
+            Some(schedule) => schedule.draw(0, preset.goals.len() as u32, &mut rng),
+            None => rng.below(preset.goals.len() as u32),
+        };
         Self {
             policy: preset.policy,
             preset,
@@ -133,6 +143,7 @@ impl Run {
             rng,
             goal_stream: None,
             folded: GoalBins::default(),
+            goal_inputs,
         }
     }
 
@@ -149,9 +160,13 @@ impl Run {
     /// Step 1: choose the next goal at random.
     fn next_goal(&mut self) -> u32 {
         let n = self.preset.goals.len() as u32;
-        match &mut self.goal_stream {
-            Some(stream) => stream.below(n),
-            None => self.rng.below(n),
+        let stream = match &mut self.goal_stream {
+            Some(stream) => stream,
+            None => &mut self.rng,
+        };
+        match &self.preset.schedule {
+            Some(schedule) => schedule.draw(self.history.len(), n, stream),
+            None => stream.below(n),
         }
     }
 
@@ -174,8 +189,16 @@ impl Run {
     /// ALVIS's steps 2 and 3 for the current goal: the winning don't-be and
     /// the error it forms with the do-be.
     pub(crate) fn search(&self) -> (usize, Config) {
-        self.alvis
-            .search(self.goal as usize, &self.arm.x, self.preset.alvis.ablation)
+        let (t, ablation) = (self.goal as usize, self.preset.alvis.ablation);
+        match &self.goal_inputs {
+            None => self.alvis.search(t, &self.arm.x, ablation),
+            Some(g) => g.search(
+                &self.alvis,
+                (t, self.target(), self.goal_start()),
+                &self.arm.x,
+                ablation,
+            ),
+        }
     }
 
     /// The random baseline's move.
@@ -197,15 +220,26 @@ impl Run {
     /// (ALVIS's steps 5 and 6, with the don't-be that won), then the
     /// bookkeeping.
     pub(crate) fn settle(&mut self, winner: Option<usize>, arm: Arm) -> Event {
+        self.record_goal_start();
         self.arm = arm;
         let t = self.goal as usize;
         let satisfied = self
             .preset
             .goals
             .satisfied(t, &self.arm.real(&body(&self.preset, &self.net)));
-        if let Some(winner) = winner {
-            self.alvis
-                .reinforce(&self.preset.alvis, t, winner, satisfied, &self.arm.x, &mut self.rng);
+        match winner {
+            Some(winner) if self.goal_inputs.is_some() => {
+                self.reinforce_goal_inputs(Judged {
+                    goal: t,
+                    winner,
+                    satisfied,
+                });
+            }
+            Some(winner) => {
+                self.alvis
+                    .reinforce(&self.preset.alvis, t, winner, satisfied, &self.arm.x, &mut self.rng);
+            }
+            None => {}
         }
         self.conclude(satisfied)
     }
@@ -252,6 +286,7 @@ impl Run {
             rng: self.rng.clone(),
             goal_stream: self.goal_stream.clone(),
             folded: self.folded.clone(),
+            goal_inputs: self.goal_inputs.clone(),
         }
     }
 

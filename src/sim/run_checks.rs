@@ -16,6 +16,7 @@ impl Run {
         self.alvis
             .validate(goals, &preset.alvis)
             .map_err(|e| e.under("alvis"))?;
+        self.validate_goal_inputs()?;
         self.arm
             .validate(&body(preset, &self.net))
             .map_err(|e| e.under("arm"))?;
@@ -41,6 +42,19 @@ impl Run {
             }
         }
         Ok(())
+    }
+
+    /// A goal network exactly when goals are inputs, and a valid one.
+    fn validate_goal_inputs(&self) -> Result<(), FieldError> {
+        let wanted = self.preset.alvis.goals_as == super::params::GoalsAs::Inputs;
+        match &self.goal_inputs {
+            Some(g) if wanted => g.validate(&self.preset.alvis).map_err(|e| e.under("goal_inputs")),
+            None if !wanted => Ok(()),
+            _ => Err(FieldError::new(
+                "goal_inputs",
+                "is present exactly when the preset's alvis.goals_as is inputs",
+            )),
+        }
     }
 
     fn validate_counters(&self) -> Result<(), FieldError> {

@@ -29,6 +29,18 @@ pub fn radius_for(k_s: f64, strength: f64) -> f64 {
     k_s / strength.max(0.1)
 }
 
+/// A strength after reinforcement p: s' = min(cap, s + p / (1 + s))
+/// (steps 5.2 and 6.2).
+pub fn grown(strength: f64, p: f64, cap: f64) -> f64 {
+    cap.min(strength + p / (1.0 + strength))
+}
+
+/// A strength after the opposite reinforcement p: s' = max(0, s − p)
+/// (steps 5.4 and 6.4).
+pub fn shrunk(strength: f64, p: f64) -> f64 {
+    (strength - p).max(0.0)
+}
+
 /// `v`, or a zero of its sign when `v` is subnormal (below
 /// `f64::MIN_POSITIVE` in magnitude).
 ///
@@ -72,14 +84,14 @@ impl SphericalUnit {
     /// then the radius follows (steps 5.2–5.3 for a do-be, 6.2–6.3 for a
     /// don't-be).
     pub fn grow(&mut self, p: f64, cap: f64, k_s: f64) {
-        self.strength = cap.min(self.strength + p / (1.0 + self.strength));
+        self.strength = grown(self.strength, p, cap);
         self.radius = radius_for(k_s, self.strength);
     }
 
     /// Linear decay under the opposite reinforcement: s' = max(0, s − p), then
     /// the radius follows (step 5.4 for don't-bes, 6.4 for the do-be).
     pub fn shrink(&mut self, p: f64, k_s: f64) {
-        self.strength = (self.strength - p).max(0.0);
+        self.strength = shrunk(self.strength, p);
         self.radius = radius_for(k_s, self.strength);
     }
 

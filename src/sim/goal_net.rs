@@ -1,0 +1,258 @@
+//! The goal network of the goals-as-inputs variant: the target (a key's
+//! centre, two numbers) and the configuration the search started from (X,
+//! twelve numbers) in, the desired configuration (twelve numbers) out. It
+//! stands where Figure 4 has one do-be per goal, so that goals need not be
+//! "enumerable at network definition time" (the Discussion).
+//!
+//! The hidden units use the forward-kinematics network's algebraic sigmoid
+//! σ(z) = z / √(1 + z²) for the same reason (every operation rounds exactly,
+//! so the bits are the same everywhere); the outputs are linear.
+
+use nalgebra::{SMatrix, SVector};
+use serde::{Deserialize, Serialize};
+
+use super::error::FieldError;
+use super::rng::SimRng;
+use super::robot::{COORDS, Config};
+
+/// Inputs: the target's two coordinates, then the twelve of X.
+pub const INPUTS: usize = 2 + COORDS;
+/// Hidden units.
+pub const HIDDEN: usize = 16;
+
+/// The network's input vector.
+pub type Input = SVector<f64, INPUTS>;
+/// A hidden-layer vector.
+pub type Hidden = SVector<f64, HIDDEN>;
+/// Input-to-hidden weights.
+pub type W1 = SMatrix<f64, HIDDEN, INPUTS>;
+/// Hidden-to-output weights.
+pub type W2 = SMatrix<f64, COORDS, HIDDEN>;
+
+/// The 14-16-12 network's weights and biases.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GoalNet {
+    /// Input-to-hidden weights (column-major).
+    pub w1: W1,
+    /// Hidden biases.
+    pub b1: Hidden,
+    /// Hidden-to-output weights (column-major).
+    pub w2: W2,
+    /// Output biases.
+    pub b2: Config,
+}
+
+/// What one forward pass leaves behind for the backward pass.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Forward {
+    /// `1 / √(1 + z²)` per hidden unit: σ(z) = z·s and σ'(z) = s³.
+    pub slope_root: Hidden,
+    /// Hidden activations σ(z).
+    pub hidden: Hidden,
+    /// The desired configuration.
+    pub output: Config,
+}
+
+/// The gradient of ½|output − target|² with respect to every weight.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Gradient {
+    /// ∂/∂w1.
+    pub w1: W1,
+    /// ∂/∂b1.
+    pub b1: Hidden,
+    /// ∂/∂w2.
+    pub w2: W2,
+    /// ∂/∂b2.
+    pub b2: Config,
+}
+
+/// The network's input for target `target` from configuration `x`.
+pub fn input(target: (f64, f64), x: &Config) -> Input {
+    Input::from_fn(|i, _| match i {
+        0 => target.0,
+        1 => target.1,
+        _ => x[i - 2],
+    })
+}
+
+impl GoalNet {
+    /// Step 0's "small random values" for this network: input weights and
+    /// biases in ±1 (inputs are coordinates of an arm of length about 1, so
+    /// the hidden units' knees fall inside their range), output weights in
+    /// ±1/√hidden, output biases zero.
+    pub fn random(rng: &mut SimRng) -> Self {
+        let w1 = W1::from_fn(|_, _| rng.symmetric(1.0));
+        let b1 = Hidden::from_fn(|_, _| rng.symmetric(1.0));
+        let scale = 1.0 / (HIDDEN as f64).sqrt();
+        let w2 = W2::from_fn(|_, _| rng.symmetric(scale));
+        Self {
+            w1,
+            b1,
+            w2,
+            b2: Config::zeros(),
+        }
+    }
+
+    /// Forward propagation: the desired configuration for `u`.
+    pub fn forward(&self, u: &Input) -> Forward {
+        let mut z = self.b1;
+        z.gemv(1.0, &self.w1, u, 1.0);
+        let slope_root = z.map(|z| 1.0 / (1.0 + z * z).sqrt());
+        let hidden = z.component_mul(&slope_root);
+        let mut output = self.b2;
+        output.gemv(1.0, &self.w2, &hidden, 1.0);
+        Forward {
+            slope_root,
+            hidden,
+            output,
+        }
+    }
+
+    /// Backpropagation of ½|output − `target`|² from the pass `fwd` at `u`.
+    pub fn gradient(&self, u: &Input, fwd: &Forward, target: &Config) -> Gradient {
+        let delta_out = fwd.output - target;
+        let back = self.w2.tr_mul(&delta_out);
+        let delta_hidden = back.zip_map(&fwd.slope_root, |b, s| b * s * s * s);
+        Gradient {
+            w1: delta_hidden * u.transpose(),
+            b1: delta_hidden,
+            w2: delta_out * fwd.hidden.transpose(),
+            b2: delta_out,
+        }
+    }
+
+    /// One plain gradient step of rate `rate` towards output `target` at `u`.
+    pub fn train_step(&mut self, u: &Input, target: &Config, rate: f64) {
+        let g = self.gradient(u, &self.forward(u), target);
+        self.w1 -= g.w1 * rate;
+        self.b1 -= g.b1 * rate;
+        self.w2 -= g.w2 * rate;
+        self.b2 -= g.b2 * rate;
+    }
+
+    /// The invariant a loaded network keeps: every weight finite and within
+    /// [`super::limits::WEIGHT`].
+    pub fn validate(&self) -> Result<(), FieldError> {
+        let blocks = [
+            self.w1.as_slice(),
+            self.b1.as_slice(),
+            self.w2.as_slice(),
+            self.b2.as_slice(),
+        ];
+        let limit = super::limits::WEIGHT;
+        if blocks.iter().any(|b| b.iter().any(|v| !(v.abs() <= limit))) {
+            return Err(FieldError::whole(format!("needs finite weights within ±{limit:e}")));
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn zero() -> GoalNet {
+        GoalNet {
+            w1: W1::zeros(),
+            b1: Hidden::zeros(),
+            w2: W2::zeros(),
+            b2: Config::zeros(),
+        }
+    }
+
+    fn loss(net: &GoalNet, u: &Input, target: &Config) -> f64 {
+        0.5 * (net.forward(u).output - target).norm_squared()
+    }
+
+    #[test]
+    fn forward_on_a_hand_made_net() {
+        // One hidden unit with z = 1 + 2·(target x = 0.5) = 2: σ(2) = 2/√5;
+        // output 3 reads it with weight 3 and bias 0.25.
+        let mut net = zero();
+        net.b1[0] = 1.0;
+        net.w1[(0, 0)] = 2.0;
+        net.w2[(3, 0)] = 3.0;
+        net.b2[3] = 0.25;
+        let fwd = net.forward(&input((0.5, -7.0), &Config::repeat(9.0)));
+        assert!((fwd.hidden[0] - 2.0 / 5f64.sqrt()).abs() < 1e-15);
+        assert!((fwd.output[3] - (0.25 + 6.0 / 5f64.sqrt())).abs() < 1e-15);
+        assert_eq!(fwd.output[0], 0.0);
+        assert_eq!(fwd.hidden[1], 0.0);
+    }
+
+    #[test]
+    fn the_input_is_the_target_then_x() {
+        let x = Config::from_fn(|i, _| i as f64);
+        let u = input((0.1, 0.2), &x);
+        assert_eq!((u[0], u[1], u[2], u[13]), (0.1, 0.2, 0.0, 11.0));
+    }
+
+    #[test]
+    fn gradient_matches_central_differences() {
+        let mut rng = SimRng::seed_from(3);
+        let net = GoalNet::random(&mut rng);
+        let u = Input::from_fn(|_, _| rng.symmetric(1.0));
+        let target = Config::from_fn(|_, _| rng.symmetric(1.0));
+        let g = net.gradient(&u, &net.forward(&u), &target);
+        let h = 1e-6;
+        let check = |analytic: f64, nudge: &dyn Fn(&mut GoalNet, f64)| {
+            let (mut up, mut down) = (net.clone(), net.clone());
+            nudge(&mut up, h);
+            nudge(&mut down, -h);
+            let numeric = (loss(&up, &u, &target) - loss(&down, &u, &target)) / (2.0 * h);
+            assert!(
+                (numeric - analytic).abs() < 1e-7 * (1.0 + numeric.abs()),
+                "{numeric} vs {analytic}"
+            );
+        };
+        for (r, c) in [(0, 0), (5, 3), (15, 13), (7, 1)] {
+            check(g.w1[(r, c)], &|n, d| n.w1[(r, c)] += d);
+        }
+        for (r, c) in [(0, 0), (11, 15), (4, 9)] {
+            check(g.w2[(r, c)], &|n, d| n.w2[(r, c)] += d);
+        }
+        for i in [0, 9, 15] {
+            check(g.b1[i], &|n, d| n.b1[i] += d);
+        }
+        for i in [0, 6, 11] {
+            check(g.b2[i], &|n, d| n.b2[i] += d);
+        }
+    }
+
+    #[test]
+    fn one_training_step_by_hand() {
+        // One hidden unit, z = b1 = 1: s = 1/√2, h = 1/√2; output 0 reads it
+        // with weight 1, target 0, so δ_out = 1/√2 and δ_hidden = δ_out · s³
+        // = 1/4. With rate 0.1: w2 = 1 − 0.1 · δ_out · h = 0.95, b2 = −0.1/√2,
+        // b1 = 1 − 0.025, w1(0, j) = −0.025 u_j.
+        let mut net = zero();
+        net.b1[0] = 1.0;
+        net.w2[(0, 0)] = 1.0;
+        let u = input((0.4, -0.8), &Config::zeros());
+        net.train_step(&u, &Config::zeros(), 0.1);
+        assert!((net.w2[(0, 0)] - 0.95).abs() < 1e-15);
+        assert!((net.b2[0] + 0.1 / 2f64.sqrt()).abs() < 1e-15);
+        assert!((net.b1[0] - 0.975).abs() < 1e-15);
+        assert!((net.w1[(0, 0)] + 0.01).abs() < 1e-15);
+        assert!((net.w1[(0, 1)] - 0.02).abs() < 1e-15);
+        // Units without a path to the error are untouched.
+        assert_eq!((net.b1[1], net.w2[(1, 0)], net.b2[1]), (0.0, 0.0, 0.0));
+    }
+
+    #[test]
+    fn training_steps_bring_the_output_to_the_target() {
+        let mut rng = SimRng::seed_from(8);
+        let mut net = GoalNet::random(&mut rng);
+        let u = input((0.1, 0.3), &Config::from_fn(|_, _| rng.symmetric(0.5)));
+        let target = Config::from_fn(|_, _| rng.symmetric(0.5));
+        let before = loss(&net, &u, &target);
+        for _ in 0..50 {
+            net.train_step(&u, &target, 0.1);
+        }
+        assert!(loss(&net, &u, &target) < 0.01 * before);
+        assert!(net.validate().is_ok());
+        net.b2[0] = f64::NAN;
+        assert!(net.validate().is_err());
+    }
+}

@@ -2,7 +2,7 @@
 //! timeline bar's marks and the panel's rows, made by the ALVIS scene.
 
 use super::timeline::Timeline;
-use crate::sim::live::{LIVE, Value};
+use crate::sim::live::{self, Value};
 use crate::sim::preset::Preset;
 
 /// Columns of goal marks the worker sends; the bar resamples them to its
@@ -70,7 +70,8 @@ impl ParamView {
 
     /// The panel's rows for a run of `now`, started from `start`.
     pub fn rows(now: &Preset, start: &Preset) -> Vec<Self> {
-        LIVE.iter()
+        live::shown(now)
+            .iter()
             .map(|l| Self {
                 name: l.name,
                 value: l.value(now),

@@ -14,7 +14,7 @@ use crate::sim::preset::Preset;
 use crate::sim::reaching::Errors;
 use crate::sim::robot::{Config, Robot};
 use crate::sim::run::{GoalRecord, Run, body};
-use crate::sim::units::SphericalUnit;
+use crate::sim::units::{SphericalUnit, radius_for};
 
 /// How many recent goal times the time-per-goal pane keeps.
 pub const RECENT_GOALS: usize = 400;
@@ -119,6 +119,25 @@ impl UnitView {
             activation: unit.activation(x),
         }
     }
+
+    /// The current goal's attractor: its do-be, or in the goals-as-inputs
+    /// variant the goal network's desired configuration, drawn as a do-be
+    /// whose weights are that configuration.
+    fn attractor(run: &Run) -> Self {
+        match run.desired() {
+            None => Self::of(&run.alvis.do_be[run.goal as usize], &run.arm.x),
+            Some(_) => {
+                let (desired, strength) = run.attractor();
+                let unit = SphericalUnit {
+                    w_in: desired,
+                    w_out: desired,
+                    strength,
+                    radius: radius_for(run.preset.alvis.k_s, strength),
+                };
+                Self::of(&unit, &run.arm.x)
+            }
+        }
+    }
 }
 
 /// The ALVIS run as the arm, do-be, don't-be and time-per-goal panes draw it.
@@ -134,8 +153,11 @@ pub struct AlvisView {
     pub arm: Config,
     /// Recent tip positions, oldest first.
     pub trail: Vec<(f64, f64)>,
-    /// The current goal's do-be.
+    /// The current goal's do-be (the goal network's output when goals are
+    /// inputs).
     pub do_be: UnitView,
+    /// True when goals are inputs to the goal network.
+    pub goal_network: bool,
     /// The current goal's don't-bes.
     pub dont_bes: Vec<UnitView>,
     /// Index of the winning don't-be (step 2).
@@ -182,7 +204,8 @@ impl AlvisView {
             goal: t,
             arm: run.preset.robot.forward(&run.arm.theta),
             trail,
-            do_be: UnitView::of(&run.alvis.do_be[t], x),
+            do_be: UnitView::attractor(run),
+            goal_network: run.goal_inputs.is_some(),
             dont_bes: run.alvis.dont_bes(t).iter().map(|u| UnitView::of(u, x)).collect(),
             winner: run.winner(),
             iterations_this_goal: run.iterations_this_goal,
@@ -198,8 +221,7 @@ impl AlvisView {
             curve: tally.curve(),
             bin_width: tally.bin_width(),
             keys: tally.keys(run.preset.goals.len()),
-            forces: (run.policy == Policy::Alvis)
-                .then(|| Forces::of(&run.alvis, &run.preset.alvis, &body(&run.preset, &run.net), &run.arm, t)),
+            forces: (run.policy == Policy::Alvis).then(|| forces(run)),
         }
     }
 
@@ -208,6 +230,19 @@ impl AlvisView {
         let alvis = Self::of(run, trail, &Tally::of(&run.history), 0);
         View::still(&run.preset, SceneView::Alvis(Box::new(alvis)))
     }
+}
+
+/// What moves the arm next, towards the run's own attractor.
+fn forces(run: &Run) -> Forces {
+    let (desired, strength) = run.attractor();
+    let body = body(&run.preset, &run.net);
+    Forces::towards(
+        &run.alvis,
+        &run.preset.alvis,
+        (&body, &run.arm),
+        run.goal as usize,
+        (&desired, strength),
+    )
 }
 
 /// The last [`RECENT_GOALS`] times per goal, oldest first; interrupted goals

@@ -32,15 +32,27 @@ pub struct Forces {
 impl Forces {
     /// Steps 2 to 4 at the arm's position, without moving it.
     pub fn of(alvis: &Alvis, params: &AlvisParams, body: &Body<'_>, arm: &Arm, t: usize) -> Self {
+        let attract = &alvis.do_be[t];
+        Self::towards(alvis, params, (body, arm), t, (&attract.w_out, attract.strength))
+    }
+
+    /// The forces with the attractor `(desired, s⁺)` given: the do-be's, or
+    /// the goal network's in the goals-as-inputs variant.
+    pub fn towards(
+        alvis: &Alvis,
+        params: &AlvisParams,
+        (body, arm): (&Body<'_>, &Arm),
+        t: usize,
+        (desired, strength): (&Config, f64),
+    ) -> Self {
         let ablation = params.ablation;
         let winner = alvis.winner(t, &arm.x);
-        let error = alvis.error(t, winner, &arm.x, ablation);
-        let attract = &alvis.do_be[t];
+        let error = alvis.error_towards((desired, strength), t, winner, &arm.x, ablation);
         let repel = &alvis.dont_bes(t)[winner];
         let pull = if ablation.without_do_bes {
             Config::zeros()
         } else {
-            (attract.w_out - arm.x) * attract.strength
+            (desired - arm.x) * strength
         };
         let push = if ablation.without_dont_bes {
             Config::zeros()

@@ -110,7 +110,32 @@ pub static LIVE: &[Live] = &[
         step: 1.0,
         read: |p| flag(p.alvis.ablation.exact_jacobian),
     },
+    // The goal network's, last: shown only when goals are inputs.
+    Live {
+        name: "alvis.goal_net.rate",
+        step: 0.05,
+        read: |p| Value::Number(p.alvis.goal_net.rate),
+    },
+    Live {
+        name: "alvis.goal_net.steps",
+        step: 1.0,
+        read: |p| Value::Number(f64::from(p.alvis.goal_net.steps)),
+    },
 ];
+
+/// The goal network's rows at the end of [`LIVE`].
+const GOAL_NET_ROWS: usize = 2;
+
+/// The live parameters the panel shows for a run of `preset`: the goal
+/// network's only when goals are inputs (so a panel row's index is its
+/// index in [`LIVE`] either way).
+pub fn shown(preset: &Preset) -> &'static [Live] {
+    if preset.alvis.goals_as.is_units() {
+        &LIVE[..LIVE.len() - GOAL_NET_ROWS]
+    } else {
+        LIVE
+    }
+}
 
 impl Live {
     /// The parameter's value in `preset`.
@@ -195,6 +220,19 @@ mod tests {
         }
         assert!(VARIANTS.iter().all(|v| Variant::from_name(v).is_ok()));
         assert!(SOURCES.iter().all(|v| PositionSource::from_name(v).is_ok()));
+    }
+
+    #[test]
+    fn the_goal_networks_rows_show_only_when_goals_are_inputs() {
+        let mut p = preset();
+        assert!(shown(&p).iter().all(|l| !l.name.contains("goal_net")));
+        p.set("alvis.goals_as=inputs").unwrap();
+        let names: Vec<&str> = shown(&p).iter().map(|l| l.name).collect();
+        assert_eq!(
+            names[names.len() - 2..],
+            ["alvis.goal_net.rate", "alvis.goal_net.steps"]
+        );
+        assert_eq!(names.len(), LIVE.len());
     }
 
     #[test]

@@ -103,9 +103,10 @@ pub struct Run {
     #[serde(default, skip_serializing_if = "GoalBins::is_empty")]
     pub folded: GoalBins,
     /// The goal network, when goals are inputs (`alvis.goals_as=inputs`);
-    /// absent from files of Figure 4's ALVIS.
+    /// absent from files of Figure 4's ALVIS. Boxed: the explorer keeps many
+    /// checkpoints of a run, and its weights would grow each one by 3.7 kB.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub goal_inputs: Option<GoalInputs>,
+    pub goal_inputs: Option<Box<GoalInputs>>,
 }
 
 /// The parts of a preset and network an iteration reads.
@@ -125,7 +126,8 @@ impl Run {
         let alvis = Alvis::new(preset.goals.len(), &preset.alvis, &mut rng);
         let theta = random_angles(&preset.robot, &mut rng);
         let arm = Arm::at(&body(&preset, &net), theta);
-        let goal_inputs = (preset.alvis.goals_as == GoalsAs::Inputs).then(|| GoalInputs::new(preset.seed, &arm.x));
+        let goal_inputs =
+            (preset.alvis.goals_as == GoalsAs::Inputs).then(|| Box::new(GoalInputs::new(preset.seed, &arm.x)));
         let goal = match &preset.schedule {
             Some(schedule) => schedule.draw(0, preset.goals.len() as u32, &mut rng),
             None => rng.below(preset.goals.len() as u32),

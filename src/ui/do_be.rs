@@ -14,7 +14,10 @@ use crate::app::{AlvisView, View};
 /// Draw the do-be pane.
 pub fn render(frame: &mut Frame<'_>, area: Rect, (view, alvis): (&View, &AlvisView), theme: Theme) {
     let unit = &alvis.do_be;
-    let title = format!(" Do-be · \"touch {}\" ", view.label(alvis.goal));
+    // In the goals-as-inputs variant the pane shows the goal network's
+    // desired configuration for this goal instead, from the goal's start.
+    let unit_name = if alvis.goal_network { "Goal network" } else { "Do-be" };
+    let title = format!(" {unit_name} · \"touch {}\" ", view.label(alvis.goal));
     // Negative reinforcement wears s⁺ down during a search, so zero strength
     // does not mean nothing was recorded: the ghost arm shows what was.
     let note = if unit.strength > 0.0 { " pulls " } else { " no pull " };

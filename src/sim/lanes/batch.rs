@@ -249,6 +249,10 @@ mod tests {
             // Fewer don't-bes: lanes with unequal subnetworks search alone.
             _ => preset.alvis.m = 3,
         }
+        // The fourth bit: goals as inputs to the goal network, on top.
+        if choice & 8 != 0 {
+            preset.alvis.goals_as = crate::sim::params::GoalsAs::Inputs;
+        }
         (preset, net)
     }
 
@@ -310,6 +314,13 @@ mod tests {
     #[test]
     fn the_pincer_runs_in_lanes_as_alone() {
         lock_step_equals_alone("pincer", [0, 1, 4, 5, 0, 1, 4, 5], 3, 300).unwrap();
+    }
+
+    #[test]
+    fn the_goal_network_runs_in_lanes_as_alone() {
+        // Long enough for many successes, so that the network trains in lanes.
+        lock_step_equals_alone("paper", [8, 9, 10, 11, 12, 13, 14, 15], 7, 4000).unwrap();
+        lock_step_equals_alone("fast", [8, 8, 8, 8, 12, 12, 13, 13], 2, 3000).unwrap();
     }
 
     #[test]

@@ -124,19 +124,17 @@ impl UnitView {
     /// variant the goal network's desired configuration, drawn as a do-be
     /// whose weights are that configuration.
     fn attractor(run: &Run) -> Self {
-        match run.desired() {
-            None => Self::of(&run.alvis.do_be[run.goal as usize], &run.arm.x),
-            Some(_) => {
-                let (desired, strength) = run.attractor();
-                let unit = SphericalUnit {
-                    w_in: desired,
-                    w_out: desired,
-                    strength,
-                    radius: radius_for(run.preset.alvis.k_s, strength),
-                };
-                Self::of(&unit, &run.arm.x)
-            }
+        if run.goal_inputs.is_none() {
+            return Self::of(&run.alvis.do_be[run.goal as usize], &run.arm.x);
         }
+        let (desired, strength) = run.attractor();
+        let unit = SphericalUnit {
+            w_in: desired,
+            w_out: desired,
+            strength,
+            radius: radius_for(run.preset.alvis.k_s, strength),
+        };
+        Self::of(&unit, &run.arm.x)
     }
 }
 

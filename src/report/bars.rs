@@ -51,7 +51,8 @@ pub fn chart(title: &str, legend: [&str; 2], groups: &[Group<'_>]) -> String {
     }
     for (i, (name, colour)) in legend.iter().zip(COLOURS).enumerate() {
         let y = TOP + 8.0 + 18.0 * i as f64;
-        let x = LEFT + 12.0;
+        // Top right, above the lower bars of the later groups.
+        let x = W - RIGHT - 120.0;
         let _ = writeln!(
             s,
             r#"<rect x="{x}" y="{}" width="14" height="10" fill="{colour}"/>"#,

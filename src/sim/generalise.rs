@@ -41,7 +41,7 @@ pub fn between(pad: &Keypad) -> Vec<((f64, f64), String)> {
         for col in 0..columns.saturating_sub(1) {
             let (a, d) = (row * columns + col, (row + 1) * columns + col + 1);
             let (pa, pd) = (pad.region(a).center, pad.region(d).center);
-            let center = ((pa.0 + pd.0) / 2.0, (pa.1 + pd.1) / 2.0);
+            let center = (f64::midpoint(pa.0, pd.0), f64::midpoint(pa.1, pd.1));
             out.push((center, format!("{}/{}", pad.labels[a], pad.labels[d])));
         }
     }
@@ -186,6 +186,6 @@ mod tests {
         // rep 1 sees 2 at 60 and never 3.
         let v = first_visits(&outcome, &[2, 3], 1);
         assert_eq!((v.visits, v.capped, v.missing), (3, 1, 1));
-        assert_eq!(v.time.mean, (70.0 + 60.0) / 2.0);
+        assert_eq!(v.time.mean, 65.0);
     }
 }

@@ -141,7 +141,7 @@ impl GoalNet {
             self.b2.as_slice(),
         ];
         let limit = super::limits::WEIGHT;
-        if blocks.iter().any(|b| b.iter().any(|v| !(v.abs() <= limit))) {
+        if blocks.iter().any(|b| b.iter().any(|v| v.is_nan() || v.abs() > limit)) {
             return Err(FieldError::whole(format!("needs finite weights within ±{limit:e}")));
         }
         Ok(())

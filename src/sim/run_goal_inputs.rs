@@ -34,13 +34,11 @@ impl Run {
     /// Step 3's attractor for the current goal, (desired, s⁺): the goal
     /// network's, or the do-be's w⁺ and strength.
     pub fn attractor(&self) -> (Config, f64) {
-        match (&self.goal_inputs, self.desired()) {
-            (Some(g), Some(desired)) => (desired, g.strength),
-            _ => {
-                let do_be = &self.alvis.do_be[self.goal as usize];
-                (do_be.w_out, do_be.strength)
-            }
+        if let (Some(g), Some(desired)) = (&self.goal_inputs, self.desired()) {
+            return (desired, g.strength);
         }
+        let do_be = &self.alvis.do_be[self.goal as usize];
+        (do_be.w_out, do_be.strength)
     }
 
     /// Before the arm first moves on a goal, X₀ is the configuration it

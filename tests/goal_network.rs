@@ -1,0 +1,97 @@
+//! The goals-as-inputs variant in the explorer and on the command line: the
+//! goal network's pane (its desired configuration as a ghost arm), its live
+//! rows, and the generalisation experiment's outputs.
+
+mod common;
+
+use alvis_tui::app::{AlvisView, App, Panel};
+use alvis_tui::sim::run::{Event, Run};
+use alvis_tui::ui::render_to_string;
+
+/// The paper run with goals as inputs, after `goals` achieved goals and
+/// `more` iterations of the next.
+fn variant(goals: usize, more: u64) -> Run {
+    let (mut preset, net) = common::preset("paper");
+    preset.set("alvis.goals_as=inputs").unwrap();
+    let mut run = Run::new(preset, net);
+    let mut achieved = 0;
+    while achieved < goals {
+        if let Event::Achieved(_) = run.step() {
+            achieved += 1;
+        }
+    }
+    for _ in 0..more {
+        run.step();
+    }
+    run
+}
+
+fn app_of(run: &Run) -> App {
+    let mut app = App::new(false);
+    app.view = Some(AlvisView::still(run, Vec::new()));
+    app
+}
+
+#[test]
+fn the_do_be_pane_shows_the_goal_networks_desired_configuration() {
+    let run = variant(5, 10);
+    let app = app_of(&run);
+    let view = app.view.as_ref().and_then(|v| v.alvis()).unwrap();
+    assert!(view.goal_network);
+    assert_eq!(Some(view.do_be.ghost), run.desired());
+    assert_eq!(view.do_be.strength, run.goal_inputs.as_ref().unwrap().strength);
+    let screen = render_to_string(&app, 120, 40);
+    assert!(screen.contains("Goal network"), "{screen}");
+    insta::assert_snapshot!("goal_network_120x40", screen);
+}
+
+#[test]
+fn the_live_panel_lists_the_goal_networks_parameters() {
+    let mut app = app_of(&variant(1, 0));
+    app.panel = Some(Panel::default());
+    let screen = render_to_string(&app, 120, 40);
+    assert!(
+        screen.contains("alvis.goal_net.rate") && screen.contains("alvis.goal_net.steps"),
+        "{screen}"
+    );
+    insta::assert_snapshot!("goal_network_panel_120x40", screen);
+    // Figure 4's run has neither row.
+    let mut plain = app_of(&common::run("paper"));
+    plain.panel = Some(Panel::default());
+    assert!(!render_to_string(&plain, 120, 40).contains("goal_net"));
+}
+
+#[test]
+fn the_generalisation_experiment_writes_its_table_and_plot() {
+    let dir = common::temp_dir("generalise");
+    let out = common::alvis(
+        &[
+            "--headless",
+            "--generalise",
+            "--reps",
+            "3",
+            "--goals",
+            "40",
+            "--out",
+            "g.md",
+            "--plot",
+            "g.svg",
+        ],
+        &dir,
+    );
+    assert!(out.status.success(), "{}", common::stderr(&out));
+    let text = common::stdout(&out);
+    assert!(text.contains("training on 24 goals"), "{text}");
+    let table = std::fs::read_to_string(dir.join("g.md")).unwrap();
+    assert_eq!(table.lines().count(), 2 + 9, "{table}");
+    assert!(table.contains("held-out keys \"3\" \"5\" \"*\", first time"));
+    let svg = std::fs::read_to_string(dir.join("g.svg")).unwrap();
+    assert_eq!(svg.matches("<svg").count(), 3, "two panels in one document");
+    let json = common::alvis(
+        &["--headless", "--generalise", "--reps", "2", "--goals", "20", "--json"],
+        &dir,
+    );
+    let rows: serde_json::Value = serde_json::from_str(&common::stdout(&json)).unwrap();
+    assert_eq!(rows.as_array().unwrap().len(), 9);
+    assert!(rows[1]["network"]["mean"].is_number());
+}

@@ -71,7 +71,6 @@ impl ParamView {
     /// The panel's rows for a run of `now`, started from `start`.
     pub fn rows(now: &Preset, start: &Preset) -> Vec<Self> {
         live::shown(now)
-            .iter()
             .map(|l| Self {
                 name: l.name,
                 value: l.value(now),

@@ -60,7 +60,10 @@ impl App {
                 Edited::Done(value) => Some(value),
             };
             panel.typing = None;
-            let name = live::LIVE[panel.selected].name;
+            let Some(live) = live::row(panel.selected) else {
+                return Taken::Command(None);
+            };
+            let name = live.name;
             return Taken::Command(done.map(|value| Command::SetParam(format!("{name}={}", value.trim()))));
         }
         let command = match key.code {
@@ -79,7 +82,10 @@ impl App {
             KeyCode::Char(c @ ('+' | '=' | '-')) => {
                 let selected = panel.selected;
                 let value = self.params().get(selected).map(|p| p.value);
-                value.map(|v| Command::SetParam(live::LIVE[selected].nudged(v, c != '-')))
+                let live = live::row(selected);
+                value
+                    .zip(live)
+                    .map(|(v, live)| Command::SetParam(live.nudged(v, c != '-')))
             }
             KeyCode::Enter => {
                 let selected = panel.selected;

@@ -110,7 +110,11 @@ pub static LIVE: &[Live] = &[
         step: 1.0,
         read: |p| flag(p.alvis.ablation.exact_jacobian),
     },
-    // The goal network's, last: shown only when goals are inputs.
+];
+
+/// The goal network's live parameters, shown after [`LIVE`] only when goals
+/// are inputs.
+pub static GOAL_NET: &[Live] = &[
     Live {
         name: "alvis.goal_net.rate",
         step: 0.05,
@@ -123,18 +127,26 @@ pub static LIVE: &[Live] = &[
     },
 ];
 
-/// The goal network's rows at the end of [`LIVE`].
-const GOAL_NET_ROWS: usize = 2;
+/// Every live parameter, [`LIVE`] then [`GOAL_NET`].
+pub fn all() -> impl Iterator<Item = &'static Live> {
+    LIVE.iter().chain(GOAL_NET)
+}
 
-/// The live parameters the panel shows for a run of `preset`: the goal
-/// network's only when goals are inputs (so a panel row's index is its
-/// index in [`LIVE`] either way).
-pub fn shown(preset: &Preset) -> &'static [Live] {
-    if preset.alvis.goals_as.is_units() {
-        &LIVE[..LIVE.len() - GOAL_NET_ROWS]
+/// The live parameters the panel shows for a run of `preset`, in order:
+/// the goal network's only when goals are inputs, after the others, so a
+/// row's index is its index in [`all`] either way.
+pub fn shown(preset: &Preset) -> impl Iterator<Item = &'static Live> {
+    let rows = if preset.alvis.goals_as.is_units() {
+        0
     } else {
-        LIVE
-    }
+        GOAL_NET.len()
+    };
+    LIVE.iter().chain(&GOAL_NET[..rows])
+}
+
+/// The panel's row `i` (see [`shown`]).
+pub fn row(i: usize) -> Option<&'static Live> {
+    all().nth(i)
 }
 
 impl Live {
@@ -170,7 +182,7 @@ impl Live {
 
 /// The live parameter named `name`.
 pub fn find(name: &str) -> Option<&'static Live> {
-    LIVE.iter().find(|l| l.name == name)
+    all().find(|l| l.name == name)
 }
 
 /// Check that `assignment` names a live parameter (the rest of the checking
@@ -180,7 +192,7 @@ pub fn check(assignment: &str) -> Result<(), FieldError> {
     if find(name).is_some() {
         return Ok(());
     }
-    let names: Vec<&str> = LIVE.iter().map(|l| l.name).collect();
+    let names: Vec<&str> = all().map(|l| l.name).collect();
     Err(FieldError::new(
         name,
         format!(
@@ -193,7 +205,7 @@ pub fn check(assignment: &str) -> Result<(), FieldError> {
 /// The assignments that bring every live parameter of `now` back to its
 /// value in `preset`, in the panel's order.
 pub fn restoring(now: &Preset, preset: &Preset) -> Vec<String> {
-    LIVE.iter()
+    all()
         .filter(|l| l.value(now) != l.value(preset))
         .map(|l| format!("{}={}", l.name, l.value(preset).text()))
         .collect()
@@ -213,7 +225,7 @@ mod tests {
     #[test]
     fn every_live_name_is_a_set_name_and_reads_back_what_was_set() {
         let mut p = preset();
-        for live in LIVE {
+        for live in all() {
             let up = live.nudged(live.value(&p), true);
             p.set(&up).unwrap_or_else(|e| panic!("{up}: {e}"));
             assert_eq!(format!("{}={}", live.name, live.value(&p).text()), up);
@@ -225,14 +237,11 @@ mod tests {
     #[test]
     fn the_goal_networks_rows_show_only_when_goals_are_inputs() {
         let mut p = preset();
-        assert!(shown(&p).iter().all(|l| !l.name.contains("goal_net")));
+        assert_eq!(shown(&p).count(), LIVE.len());
         p.set("alvis.goals_as=inputs").unwrap();
-        let names: Vec<&str> = shown(&p).iter().map(|l| l.name).collect();
-        assert_eq!(
-            names[names.len() - 2..],
-            ["alvis.goal_net.rate", "alvis.goal_net.steps"]
-        );
-        assert_eq!(names.len(), LIVE.len());
+        let names: Vec<&str> = shown(&p).map(|l| l.name).collect();
+        assert_eq!(names[LIVE.len()..], ["alvis.goal_net.rate", "alvis.goal_net.steps"]);
+        assert_eq!(row(LIVE.len()).unwrap().name, "alvis.goal_net.rate");
     }
 
     #[test]

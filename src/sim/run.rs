@@ -17,6 +17,7 @@ use super::preset::Preset;
 use super::random_walk;
 use super::rng::SimRng;
 use super::robot::{Angles, Config};
+use super::schedule;
 
 /// How one goal ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -102,9 +103,8 @@ pub struct Run {
     /// [`super::goal_bins::KEEP`] records; absent from files while empty.
     #[serde(default, skip_serializing_if = "GoalBins::is_empty")]
     pub folded: GoalBins,
-    /// The goal network, when goals are inputs (`alvis.goals_as=inputs`);
-    /// absent from files of Figure 4's ALVIS. Boxed: the explorer keeps many
-    /// checkpoints of a run, and its weights would grow each one by 3.7 kB.
+    /// The goal network when goals are inputs, absent from files otherwise;
+    /// boxed, as the explorer keeps many checkpoints of a run.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub goal_inputs: Option<Box<GoalInputs>>,
 }
@@ -128,10 +128,7 @@ impl Run {
         let arm = Arm::at(&body(&preset, &net), theta);
         let goal_inputs =
             (preset.alvis.goals_as == GoalsAs::Inputs).then(|| Box::new(GoalInputs::new(preset.seed, &arm.x)));
-        let goal = match &preset.schedule {
-            Some(schedule) => schedule.draw(0, preset.goals.len() as u32, &mut rng),
-            None => rng.below(preset.goals.len() as u32),
-        };
+        let goal = schedule::step_one(preset.schedule.as_ref(), 0, preset.goals.len() as u32, &mut rng);
         Self {
             policy: preset.policy,
             preset,
@@ -166,10 +163,7 @@ impl Run {
             Some(stream) => stream,
             None => &mut self.rng,
         };
-        match &self.preset.schedule {
-            Some(schedule) => schedule.draw(self.history.len(), n, stream),
-            None => stream.below(n),
-        }
+        schedule::step_one(self.preset.schedule.as_ref(), self.history.len(), n, stream)
     }
 
     /// One iteration of the current policy, then the bookkeeping of a goal's

@@ -19,6 +19,15 @@ pub struct Schedule {
     pub held_out: Vec<u32>,
 }
 
+/// Step 1 after `ended` goals of `n`: by the schedule when there is one,
+/// else uniform, as Figure 4.
+pub fn step_one(schedule: Option<&Schedule>, ended: usize, n: u32, rng: &mut SimRng) -> u32 {
+    match schedule {
+        Some(schedule) => schedule.draw(ended, n, rng),
+        None => rng.below(n),
+    }
+}
+
 impl Schedule {
     /// Step 1 after `ended` goals of `n`: uniform over the training goals
     /// while training lasts, then over all `n`.

@@ -112,6 +112,43 @@ pub static LIVE: &[Live] = &[
     },
 ];
 
+/// The goal network's live parameters, shown after [`LIVE`] only when goals
+/// are inputs.
+pub static GOAL_NET: &[Live] = &[
+    Live {
+        name: "alvis.goal_net.rate",
+        step: 0.05,
+        read: |p| Value::Number(p.alvis.goal_net.rate),
+    },
+    Live {
+        name: "alvis.goal_net.steps",
+        step: 1.0,
+        read: |p| Value::Number(f64::from(p.alvis.goal_net.steps)),
+    },
+];
+
+/// Every live parameter, [`LIVE`] then [`GOAL_NET`].
+pub fn all() -> impl Iterator<Item = &'static Live> {
+    LIVE.iter().chain(GOAL_NET)
+}
+
+/// The live parameters the panel shows for a run of `preset`, in order:
+/// the goal network's only when goals are inputs, after the others, so a
+/// row's index is its index in [`all`] either way.
+pub fn shown(preset: &Preset) -> impl Iterator<Item = &'static Live> {
+    let rows = if preset.alvis.goals_as.is_units() {
+        0
+    } else {
+        GOAL_NET.len()
+    };
+    LIVE.iter().chain(&GOAL_NET[..rows])
+}
+
+/// The panel's row `i` (see [`shown`]).
+pub fn row(i: usize) -> Option<&'static Live> {
+    all().nth(i)
+}
+
 impl Live {
     /// The parameter's value in `preset`.
     pub fn value(&self, preset: &Preset) -> Value {
@@ -145,7 +182,7 @@ impl Live {
 
 /// The live parameter named `name`.
 pub fn find(name: &str) -> Option<&'static Live> {
-    LIVE.iter().find(|l| l.name == name)
+    all().find(|l| l.name == name)
 }
 
 /// Check that `assignment` names a live parameter (the rest of the checking
@@ -155,7 +192,7 @@ pub fn check(assignment: &str) -> Result<(), FieldError> {
     if find(name).is_some() {
         return Ok(());
     }
-    let names: Vec<&str> = LIVE.iter().map(|l| l.name).collect();
+    let names: Vec<&str> = all().map(|l| l.name).collect();
     Err(FieldError::new(
         name,
         format!(
@@ -168,7 +205,7 @@ pub fn check(assignment: &str) -> Result<(), FieldError> {
 /// The assignments that bring every live parameter of `now` back to its
 /// value in `preset`, in the panel's order.
 pub fn restoring(now: &Preset, preset: &Preset) -> Vec<String> {
-    LIVE.iter()
+    all()
         .filter(|l| l.value(now) != l.value(preset))
         .map(|l| format!("{}={}", l.name, l.value(preset).text()))
         .collect()
@@ -188,13 +225,23 @@ mod tests {
     #[test]
     fn every_live_name_is_a_set_name_and_reads_back_what_was_set() {
         let mut p = preset();
-        for live in LIVE {
+        for live in all() {
             let up = live.nudged(live.value(&p), true);
             p.set(&up).unwrap_or_else(|e| panic!("{up}: {e}"));
             assert_eq!(format!("{}={}", live.name, live.value(&p).text()), up);
         }
         assert!(VARIANTS.iter().all(|v| Variant::from_name(v).is_ok()));
         assert!(SOURCES.iter().all(|v| PositionSource::from_name(v).is_ok()));
+    }
+
+    #[test]
+    fn the_goal_networks_rows_show_only_when_goals_are_inputs() {
+        let mut p = preset();
+        assert_eq!(shown(&p).count(), LIVE.len());
+        p.set("alvis.goals_as=inputs").unwrap();
+        let names: Vec<&str> = shown(&p).map(|l| l.name).collect();
+        assert_eq!(names[LIVE.len()..], ["alvis.goal_net.rate", "alvis.goal_net.steps"]);
+        assert_eq!(row(LIVE.len()).unwrap().name, "alvis.goal_net.rate");
     }
 
     #[test]

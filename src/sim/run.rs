@@ -10,11 +10,14 @@ use super::arm::{Arm, Body};
 use super::fk_net::FkNet;
 use super::fk_train::random_angles;
 use super::goal_bins::GoalBins;
+use super::goal_inputs::{GoalInputs, Judged};
+use super::params::GoalsAs;
 use super::policy::Policy;
 use super::preset::Preset;
 use super::random_walk;
 use super::rng::SimRng;
 use super::robot::{Angles, Config};
+use super::schedule;
 
 /// How one goal ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -100,6 +103,10 @@ pub struct Run {
     /// [`super::goal_bins::KEEP`] records; absent from files while empty.
     #[serde(default, skip_serializing_if = "GoalBins::is_empty")]
     pub folded: GoalBins,
+    /// The goal network when goals are inputs, absent from files otherwise;
+    /// boxed, as the explorer keeps many checkpoints of a run.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub goal_inputs: Option<Box<GoalInputs>>,
 }
 
 /// The parts of a preset and network an iteration reads.
@@ -119,7 +126,9 @@ impl Run {
         let alvis = Alvis::new(preset.goals.len(), &preset.alvis, &mut rng);
         let theta = random_angles(&preset.robot, &mut rng);
         let arm = Arm::at(&body(&preset, &net), theta);
-        let goal = rng.below(preset.goals.len() as u32);
+        let goal_inputs =
+            (preset.alvis.goals_as == GoalsAs::Inputs).then(|| Box::new(GoalInputs::new(preset.seed, &arm.x)));
+        let goal = schedule::step_one(preset.schedule.as_ref(), 0, preset.goals.len() as u32, &mut rng);
         Self {
             policy: preset.policy,
             preset,
@@ -133,6 +142,7 @@ impl Run {
             rng,
             goal_stream: None,
             folded: GoalBins::default(),
+            goal_inputs,
         }
     }
 
@@ -149,10 +159,11 @@ impl Run {
     /// Step 1: choose the next goal at random.
     fn next_goal(&mut self) -> u32 {
         let n = self.preset.goals.len() as u32;
-        match &mut self.goal_stream {
-            Some(stream) => stream.below(n),
-            None => self.rng.below(n),
-        }
+        let stream = match &mut self.goal_stream {
+            Some(stream) => stream,
+            None => &mut self.rng,
+        };
+        schedule::step_one(self.preset.schedule.as_ref(), self.history.len(), n, stream)
     }
 
     /// One iteration of the current policy, then the bookkeeping of a goal's
@@ -174,8 +185,16 @@ impl Run {
     /// ALVIS's steps 2 and 3 for the current goal: the winning don't-be and
     /// the error it forms with the do-be.
     pub(crate) fn search(&self) -> (usize, Config) {
-        self.alvis
-            .search(self.goal as usize, &self.arm.x, self.preset.alvis.ablation)
+        let (t, ablation) = (self.goal as usize, self.preset.alvis.ablation);
+        match &self.goal_inputs {
+            None => self.alvis.search(t, &self.arm.x, ablation),
+            Some(g) => g.search(
+                &self.alvis,
+                (t, self.target(), self.goal_start()),
+                &self.arm.x,
+                ablation,
+            ),
+        }
     }
 
     /// The random baseline's move.
@@ -197,15 +216,26 @@ impl Run {
     /// (ALVIS's steps 5 and 6, with the don't-be that won), then the
     /// bookkeeping.
     pub(crate) fn settle(&mut self, winner: Option<usize>, arm: Arm) -> Event {
+        self.record_goal_start();
         self.arm = arm;
         let t = self.goal as usize;
         let satisfied = self
             .preset
             .goals
             .satisfied(t, &self.arm.real(&body(&self.preset, &self.net)));
-        if let Some(winner) = winner {
-            self.alvis
-                .reinforce(&self.preset.alvis, t, winner, satisfied, &self.arm.x, &mut self.rng);
+        match winner {
+            Some(winner) if self.goal_inputs.is_some() => {
+                self.reinforce_goal_inputs(Judged {
+                    goal: t,
+                    winner,
+                    satisfied,
+                });
+            }
+            Some(winner) => {
+                self.alvis
+                    .reinforce(&self.preset.alvis, t, winner, satisfied, &self.arm.x, &mut self.rng);
+            }
+            None => {}
         }
         self.conclude(satisfied)
     }
@@ -252,6 +282,7 @@ impl Run {
             rng: self.rng.clone(),
             goal_stream: self.goal_stream.clone(),
             folded: self.folded.clone(),
+            goal_inputs: self.goal_inputs.clone(),
         }
     }
 

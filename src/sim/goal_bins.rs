@@ -175,6 +175,15 @@ pub fn to_fold(kept: usize, keep: usize) -> usize {
 }
 
 impl Run {
+    /// Goals ended so far, folded ones included (what a schedule counts, so
+    /// that folding never changes the goals a run is posed).
+    pub fn goals_ended(&self) -> usize {
+        let folded = self.folded.total().map_or(0, |t| t.goals);
+        usize::try_from(folded)
+            .unwrap_or(usize::MAX)
+            .saturating_add(self.history.len())
+    }
+
     /// Fold the oldest records into bins while more than `keep` +
     /// [`FOLD`] − 1 are kept (the explorer keeps [`KEEP`]); returns the
     /// records folded, oldest first.

@@ -159,11 +159,12 @@ impl Run {
     /// Step 1: choose the next goal at random.
     fn next_goal(&mut self) -> u32 {
         let n = self.preset.goals.len() as u32;
+        let ended = self.goals_ended();
         let stream = match &mut self.goal_stream {
             Some(stream) => stream,
             None => &mut self.rng,
         };
-        schedule::step_one(self.preset.schedule.as_ref(), self.history.len(), n, stream)
+        schedule::step_one(self.preset.schedule.as_ref(), ended, n, stream)
     }
 
     /// One iteration of the current policy, then the bookkeeping of a goal's

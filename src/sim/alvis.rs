@@ -104,28 +104,29 @@ impl Alvis {
     }
 
     /// Steps 5 and 6 for goal `t` once the arm stands at X' and the goal has
-    /// been judged: reinforce the do-be (step 5) or the winning don't-be (step 6).
+    /// been judged: reinforce the do-be (step 5) or the winning don't-be (step
+    /// 6). `satisfied` carries the depth of a configuration in the goal's keys
+    /// when the goal was achieved (see [`super::depth::depth`]).
     pub fn reinforce(
         &mut self,
         params: &AlvisParams,
-        t: usize,
-        winner: usize,
-        satisfied: bool,
+        (t, winner): (usize, usize),
+        satisfied: Option<&dyn Fn(&Config) -> f64>,
         x: &Config,
         rng: &mut SimRng,
     ) {
-        if satisfied {
-            self.reinforce_positive(params, t, x);
-        } else {
-            self.reinforce_negative(params, t, winner, x, rng);
+        match satisfied {
+            Some(depth) => self.reinforce_positive(params, t, x, depth),
+            None => self.reinforce_negative(params, t, winner, x, rng),
         }
     }
 
-    /// Step 5.1–5.4: record X' in the do-be, strengthen it, weaken every
-    /// don't-be of the goal.
-    pub fn reinforce_positive(&mut self, params: &AlvisParams, t: usize, x: &Config) {
+    /// Step 5.1–5.4: record X' in the do-be (by the preset's recording rule),
+    /// strengthen it, weaken every don't-be of the goal.
+    pub fn reinforce_positive(&mut self, params: &AlvisParams, t: usize, x: &Config, depth: &dyn Fn(&Config) -> f64) {
         let do_be = &mut self.do_be[t];
-        do_be.record(x);
+        let rule = (params.recording, params.record_margin, params.record_rate);
+        super::recording::record(do_be, rule, x, depth);
         do_be.grow(params.p_plus, params.strength_cap, params.k_s);
         for i in 0..self.m() {
             self.dont_be_mut(t, i).shrink(params.p_plus, params.k_s);
@@ -180,6 +181,7 @@ impl Alvis {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sim::recording::Recording;
     use crate::sim::units::radius_for;
 
     fn params() -> AlvisParams {
@@ -196,6 +198,9 @@ mod tests {
             init_weight_scale: 0.0,
             variant: Variant::Figure4Literal,
             ablation: Ablation::default(),
+            recording: Recording::Replace,
+            record_margin: 0.5,
+            record_rate: 0.5,
         }
     }
 
@@ -287,7 +292,9 @@ mod tests {
         net.dont_be[2].strength = 1.5;
         net.dont_be[3].strength = 0.5;
         let x = Config::repeat(0.7);
-        net.reinforce_positive(&params(), 1, &x);
+        net.reinforce_positive(&params(), 1, &x, &|_| {
+            unreachable!("step 5.1 as printed needs no depth")
+        });
         assert_eq!(net.do_be[1].w_in, x);
         assert_eq!(net.do_be[1].w_out, x);
         assert_eq!(net.do_be[1].strength, 1.0); // 5.2: 0 + 1 / (1 + 0)
@@ -298,6 +305,29 @@ mod tests {
         assert_eq!(net.dont_be[3].radius, radius_for(0.5, 0.0));
         // Goal 0 is untouched.
         assert_eq!(net.do_be[0].strength, 0.0);
+    }
+
+    #[test]
+    fn a_remedy_changes_only_what_step_5_1_records() {
+        // The tip's depth 1 - |x₀|; the do-be of goal 1 records at depth 0.6,
+        // then succeeds at depth 0.1 (x₀ = 0.9) with a margin of 0.5.
+        let depth = |x: &Config| 1.0 - x[0].abs();
+        let mut p = params();
+        p.recording = Recording::InsideMargin;
+        let mut net = tiny();
+        net.dont_be[2].strength = 1.5;
+        let deep = Config::repeat(0.4);
+        net.reinforce_positive(&p, 1, &deep, &depth);
+        assert_eq!(net.do_be[1].w_out, deep, "a margin inside: recorded");
+        net.reinforce_positive(&p, 1, &Config::repeat(0.9), &depth);
+        assert_eq!(net.do_be[1].w_out, deep, "shallower and under the margin: kept");
+        assert_eq!(net.do_be[1].strength, 1.5); // 5.2 still: 1 + 1 / (1 + 1)
+        assert_eq!(net.dont_be[2].strength, 0.0); // 5.4 still: max(0, 1.5 - 1 - 1)
+        // Moving towards it at rate 0.5: 0.4 + 0.5 (0.9 - 0.4) = 0.65.
+        p.recording = Recording::MoveTowards;
+        net.reinforce_positive(&p, 1, &Config::repeat(0.9), &depth);
+        assert_eq!(net.do_be[1].w_in, Config::repeat(0.65));
+        assert_eq!(net.do_be[1].w_out, Config::repeat(0.65));
     }
 
     #[test]

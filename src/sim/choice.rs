@@ -64,6 +64,7 @@ mod tests {
     use crate::sim::policy::Policy;
     use crate::sim::preset::RunMode;
     use crate::sim::reaching::Errors;
+    use crate::sim::recording::Recording;
     use crate::sim::robot::Kind;
 
     /// The name is the kebab-case of the serde name, and serde takes it back.
@@ -86,6 +87,7 @@ mod tests {
         one_spelling::<PositionSource>();
         one_spelling::<Errors>();
         one_spelling::<Kind>();
+        one_spelling::<Recording>();
     }
 
     #[test]

@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 use super::choice::Choice;
 use super::error::FieldError;
 use super::limits;
+use super::recording::{self, Recording};
 use super::validate::{at_most, count, in_range, positive};
 
 /// Which reading of Figure 4 runs.
@@ -70,6 +71,23 @@ pub struct AlvisParams {
     /// Parts of ALVIS left out or replaced, to see which part does the work.
     #[serde(default)]
     pub ablation: Ablation,
+    /// How step 5.1 records a success: as printed, or a remedy for hitting
+    /// the very edge of the key (see [`super::recording`]).
+    #[serde(default, skip_serializing_if = "Recording::is_replace")]
+    pub recording: Recording,
+    /// `inside-margin`'s margin: the depth in the key, as a fraction of the
+    /// half-width, at which a success is always recorded.
+    #[serde(
+        default = "recording::default_margin",
+        skip_serializing_if = "recording::is_default_margin"
+    )]
+    pub record_margin: f64,
+    /// `move-towards`'s rate: the fraction of the way to each success.
+    #[serde(
+        default = "recording::default_rate",
+        skip_serializing_if = "recording::is_default_rate"
+    )]
+    pub record_rate: f64,
 }
 
 /// Ablations: ALVIS with a part left out or replaced. All off is Figure 4.
@@ -100,6 +118,7 @@ impl AlvisParams {
         at_most("p_minus", self.p_minus, limits::STRENGTH)?;
         in_range("xi", self.xi, 0.0, 1.0)?;
         at_most("strength_cap", self.strength_cap, limits::STRENGTH)?;
-        in_range("init_weight_scale", self.init_weight_scale, 0.0, 100.0)
+        in_range("init_weight_scale", self.init_weight_scale, 0.0, 100.0)?;
+        recording::validate(self.record_margin, self.record_rate)
     }
 }

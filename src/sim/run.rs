@@ -204,8 +204,11 @@ impl Run {
             .goals
             .satisfied(t, &self.arm.real(&body(&self.preset, &self.net)));
         if let Some(winner) = winner {
+            let goals = &self.preset.goals;
+            let depth = |x: &Config| super::depth::depth(goals, t, x);
+            let judged = satisfied.then_some(&depth as &dyn Fn(&Config) -> f64);
             self.alvis
-                .reinforce(&self.preset.alvis, t, winner, satisfied, &self.arm.x, &mut self.rng);
+                .reinforce(&self.preset.alvis, (t, winner), judged, &self.arm.x, &mut self.rng);
         }
         self.conclude(satisfied)
     }

@@ -230,6 +230,7 @@ mod tests {
 
     use super::*;
     use crate::sim::preset::Preset;
+    use crate::sim::recording::Recording;
     use crate::sim::snapshot;
 
     /// A shipped preset changed the way a comparison or a sweep changes it.
@@ -238,7 +239,7 @@ mod tests {
         let net = preset.load_network(&origin).unwrap();
         preset.seed = seed;
         let ablation = &mut preset.alvis.ablation;
-        match choice % 8 {
+        match choice % 10 {
             0 => {}
             1 => preset.policy = Policy::Random,
             2 => ablation.without_dont_bes = true,
@@ -247,7 +248,13 @@ mod tests {
             5 => preset.position_source = PositionSource::Network,
             6 => preset.robot.segment_lengths[4] *= 1.5,
             // Fewer don't-bes: lanes with unequal subnetworks search alone.
-            _ => preset.alvis.m = 3,
+            7 => preset.alvis.m = 3,
+            // The remedies for the edge of the target change step 5.1 only.
+            8 => preset.alvis.recording = Recording::InsideMargin,
+            _ => {
+                preset.alvis.recording = Recording::MoveTowards;
+                preset.alvis.record_rate = 0.3;
+            }
         }
         (preset, net)
     }
@@ -305,6 +312,13 @@ mod tests {
     fn runs_without_dont_bes_skip_the_channel_as_alone() {
         // Every strength starts at zero: the error is zero until a first success.
         lock_step_equals_alone("paper", [2; LANES], 5, 800).unwrap();
+    }
+
+    #[test]
+    fn the_recording_remedies_run_in_lanes_as_alone() {
+        // Long enough for every lane to achieve goals, so step 5.1's rule runs.
+        lock_step_equals_alone("paper", [8, 9, 8, 9, 0, 8, 9, 1], 7, 3000).unwrap();
+        lock_step_equals_alone("fast", [8, 9, 8, 9, 8, 9, 8, 9], 2, 600).unwrap();
     }
 
     #[test]

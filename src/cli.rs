@@ -59,6 +59,15 @@ fn choice<T: Choice + Send + Sync + Clone>() -> impl TypedValueParser<Value = T>
     PossibleValuesParser::new(values).map(|name| T::from_name(&name).expect("clap checked the name"))
 }
 
+/// The names of `--compare`'s sets of contenders.
+fn contender_sets() -> PossibleValuesParser {
+    PossibleValuesParser::new(
+        crate::report::compare::SETS
+            .iter()
+            .map(|set| PossibleValue::new(set.name)),
+    )
+}
+
 /// Choosing the preset and changing it for one run.
 #[derive(Debug, Args)]
 pub struct SetupArgs {
@@ -122,6 +131,18 @@ pub struct HeadlessArgs {
     /// every N iterations, N chosen so the run plays in about a minute).
     #[arg(long, value_name = "FILE.cast")]
     pub cast: Option<PathBuf>,
+    /// Headless: the edge of the target per key (steady time per goal, how
+    /// far inside its key the do-be's recorded tip lies, relapses), as a
+    /// table (--json, --out FILE.csv, --plot-keys).
+    #[arg(long, requires = "headless", conflicts_with_all = ["steps", "load", "render", "compare", "plot", "shard"])]
+    pub per_key: bool,
+    /// With --per-key: the keypad as an SVG heat map.
+    #[arg(long, value_name = "FILE.svg", requires = "per_key")]
+    pub plot_keys: Option<PathBuf>,
+    /// With --headless --compare: which contenders (ablations: the default;
+    /// edge: step 5.1's recording rules, with a per-key table).
+    #[arg(long, value_name = "SET", requires = "compare", requires = "headless", value_parser = contender_sets())]
+    pub contenders: Option<String>,
     /// Screen size for --render and --cast, WIDTHxHEIGHT.
     #[arg(long, default_value = "120x40", value_name = "WxH", value_parser = parse_size, requires = "screens")]
     pub size: (u16, u16),
@@ -205,6 +226,10 @@ const EXAMPLES: &[(&str, &str)] = &[
     (
         "alvis-tui --headless --steps 3000 --cast run.cast",
         "an asciinema recording",
+    ),
+    (
+        "alvis-tui --headless --per-key --plot-keys keys.svg",
+        "the edge of the target, per key",
     ),
     (
         "alvis-tui sweep --grid alvis.k_r=0.5,1,2 --reps 20",

@@ -80,6 +80,7 @@ pub fn run(cli: &Cli) -> Result<(), Error> {
                     headless::steps(&setup, h, &cli.snapshot)
                 }
                 RunMode::Alvis if let Some(part) = cli.shard.shard => report::shard::experiment(&setup, h, part),
+                RunMode::Alvis if h.per_key => headless::per_key(&setup, h),
                 RunMode::Alvis if h.compare => headless::compare(&setup, h),
                 RunMode::Alvis => headless::experiment(&setup, h),
             }

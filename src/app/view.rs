@@ -7,11 +7,13 @@ use super::pace::Speed;
 use super::protocol::{Mode, SceneKind};
 use super::tally::{KeyTimes, Tally};
 use crate::sim::alvis::Variant;
+use crate::sim::depth::depth;
 use crate::sim::forces::Forces;
 use crate::sim::goals::Keypad;
 use crate::sim::policy::Policy;
 use crate::sim::preset::Preset;
 use crate::sim::reaching::Errors;
+use crate::sim::recording::Recording;
 use crate::sim::robot::{Config, Robot};
 use crate::sim::run::{GoalRecord, Run, body};
 use crate::sim::units::SphericalUnit;
@@ -168,6 +170,17 @@ pub struct AlvisView {
     pub bin_width: u64,
     /// Each goal's first and later times.
     pub keys: Vec<KeyTimes>,
+    /// Under a remedy for the edge of the target (a recording rule other
+    /// than step 5.1 as printed): the rule, and how far inside the key the
+    /// do-be's recorded tip lies (see [`crate::sim::depth`]).
+    pub recorded_depth: Option<(Recording, f64)>,
+}
+
+/// The recording rule and the depth of goal `t`'s recorded tip, when the
+/// rule is a remedy.
+fn recorded_depth(run: &Run, t: usize) -> Option<(Recording, f64)> {
+    let rule = run.preset.alvis.recording;
+    (!rule.is_replace()).then(|| (rule, depth(&run.preset.goals, t, &run.alvis.do_be[t].w_out)))
 }
 
 impl AlvisView {
@@ -198,6 +211,7 @@ impl AlvisView {
             curve: tally.curve(),
             bin_width: tally.bin_width(),
             keys: tally.keys(run.preset.goals.len()),
+            recorded_depth: recorded_depth(run, t),
             forces: (run.policy == Policy::Alvis)
                 .then(|| Forces::of(&run.alvis, &run.preset.alvis, &body(&run.preset, &run.net), &run.arm, t)),
         }

@@ -6,10 +6,12 @@ use super::{bar, plan, run_with_bar};
 use crate::cli::HeadlessArgs;
 use crate::error::Result;
 use crate::report::outputs::Outputs;
+use crate::report::per_key::PerKey;
+use crate::report::per_key_table;
 use crate::report::summary::{Summary, counted};
 use crate::report::{compare as comparison, csv, figure7, svg};
 use crate::setup::Setup;
-use crate::sim::experiment::Outcome;
+use crate::sim::experiment::{Outcome, Plan};
 use crate::sim::policy::Policy;
 
 /// `--headless` without `--steps`: the experiment, its summary, CSV and plot.
@@ -47,14 +49,20 @@ fn plot(setup: &Setup, outcome: &Outcome) -> String {
 pub(crate) fn compare(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
     let outputs = Outputs::check(&[args.out.as_deref(), args.plot.as_deref()])?;
     let plan = plan(setup, args.reps, args.goals, args.threads);
-    let total = comparison::CONTENDERS.len() as u64 * u64::from(plan.reps) * u64::from(plan.goals);
+    let set = args.contenders.as_deref().map_or(&comparison::SETS[0], |name| {
+        comparison::SETS
+            .iter()
+            .find(|s| s.name == name)
+            .expect("clap checked the name")
+    });
+    let total = set.runs.len() as u64 * u64::from(plan.reps) * u64::from(plan.goals);
     let progress = bar(total, "comparing");
-    let rows = comparison::run(&setup.preset, &setup.net, plan, &mut |name, done, _| {
+    let rows = comparison::run_set(set, &setup.preset, &setup.net, plan, &mut |name, done, _| {
         progress.set_message(name.to_string());
         progress.set_position(done);
     });
     progress.finish_and_clear();
-    let table = comparison::markdown(&rows);
+    let table = comparison::markdown(&rows) + &per_key_tables(&rows);
     let written_table = args.out.as_ref().map(|path| {
         if path.extension().is_some_and(|e| e == "md") {
             table.clone()
@@ -62,7 +70,7 @@ pub(crate) fn compare(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
             comparison::csv(&rows)
         }
     });
-    let figure = args.plot.as_ref().map(|_| compare_plot(&rows, plan.reps, plan.goals));
+    let figure = args.plot.as_ref().map(|_| compare_plot(&rows, set, plan));
     let text = if args.json {
         let summaries: Vec<Named<'_>> = rows
             .iter()
@@ -91,15 +99,36 @@ pub(crate) fn compare(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
     Ok(outputs.finish(&text, &contents)?)
 }
 
+/// The per-key comparison, for a set whose rows carry per-key reports.
+fn per_key_tables(rows: &[comparison::Row]) -> String {
+    let reports: Vec<(&str, &PerKey)> = rows
+        .iter()
+        .filter_map(|r| Some((r.name, r.per_key.as_ref()?)))
+        .collect();
+    if reports.is_empty() {
+        return String::new();
+    }
+    format!(
+        "\n{}\n{}",
+        per_key_table::comparison(&reports),
+        per_key_table::definitions()
+    )
+}
+
 /// Every contender's curve on a log axis, binned by ten goals.
-fn compare_plot(rows: &[comparison::Row], reps: u32, goals: u32) -> String {
+fn compare_plot(rows: &[comparison::Row], set: &comparison::Contenders, Plan { reps, goals, .. }: Plan) -> String {
     let binned: Vec<_> = rows.iter().map(|r| r.outcome.binned(10)).collect();
     let series: Vec<svg::Series<'_>> = rows
         .iter()
         .zip(&binned)
         .map(|(r, points)| svg::Series { label: r.name, points })
         .collect();
-    let title = format!("Average time per goal over {reps} runs: ALVIS and its ablations (log scale)");
+    let what = if set.per_key {
+        "step 5.1's recording rules"
+    } else {
+        "ALVIS and its ablations"
+    };
+    let title = format!("Average time per goal over {reps} runs: {what} (log scale)");
     svg::figure7_log(&title, goals, &series, &[])
 }
 

@@ -4,12 +4,14 @@
 
 mod cast;
 mod experiment;
+mod per_key;
 mod replay;
 mod steps;
 mod sweep;
 mod train;
 
 pub(crate) use experiment::{compare, experiment};
+pub(crate) use per_key::per_key;
 pub(crate) use steps::{reach, steps};
 pub(crate) use sweep::sweep;
 pub(crate) use train::train;

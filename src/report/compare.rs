@@ -1,15 +1,19 @@
 //! The comparison run: the random baseline, ALVIS and each ablation on the
 //! same seeds, so that "which part of ALVIS does the work?" has an answer
-//! with confidence intervals.
+//! with confidence intervals; or another named set of contenders (the
+//! remedies for the edge of the target), with their per-key reports.
 
 use std::fmt::Write;
 
+use super::per_key::PerKey;
 use super::summary::Summary;
 use crate::sim::arm::PositionSource;
 use crate::sim::experiment::{self, Outcome, Plan};
 use crate::sim::fk_net::FkNet;
 use crate::sim::policy::Policy;
 use crate::sim::preset::Preset;
+use crate::sim::recorded;
+use crate::sim::recording::Recording;
 
 type Change = fn(&mut Preset);
 
@@ -35,6 +39,51 @@ pub const CONTENDERS: &[(&str, Change)] = &[
     }),
 ];
 
+/// The remedies for the edge of the target (issue 14): step 5.1's recording
+/// rules against ALVIS as printed.
+pub const EDGE: &[(&str, Change)] = &[
+    ("ALVIS", |p| p.policy = Policy::Alvis),
+    ("inside-margin 0.25", |p| edge(p, Recording::InsideMargin, 0.25)),
+    ("inside-margin 0.5", |p| edge(p, Recording::InsideMargin, 0.5)),
+    ("move-towards 0.25", |p| edge(p, Recording::MoveTowards, 0.25)),
+    ("move-towards 0.5", |p| edge(p, Recording::MoveTowards, 0.5)),
+];
+
+/// ALVIS with step 5.1's `rule` at margin or rate `value`.
+fn edge(p: &mut Preset, rule: Recording, value: f64) {
+    p.policy = Policy::Alvis;
+    p.alvis.recording = rule;
+    match rule {
+        Recording::InsideMargin => p.alvis.record_margin = value,
+        _ => p.alvis.record_rate = value,
+    }
+}
+
+/// A named set of contenders, and whether each also gets the per-key
+/// report (which watches every goal's do-be).
+pub struct Contenders {
+    /// Its `--contenders` name.
+    pub name: &'static str,
+    /// The contenders.
+    pub runs: &'static [(&'static str, Change)],
+    /// Whether each row carries its per-key report.
+    pub per_key: bool,
+}
+
+/// Every set `--contenders` names; the first is `--compare`'s default.
+pub const SETS: &[Contenders] = &[
+    Contenders {
+        name: "ablations",
+        runs: CONTENDERS,
+        per_key: false,
+    },
+    Contenders {
+        name: "edge",
+        runs: EDGE,
+        per_key: true,
+    },
+];
+
 /// One contender's result.
 pub struct Row {
     /// Its name.
@@ -43,25 +92,46 @@ pub struct Row {
     pub summary: Summary,
     /// Its curve, for the plot.
     pub outcome: Outcome,
+    /// Its per-key report, when its set asks for one.
+    pub per_key: Option<PerKey>,
 }
 
 /// Run every contender on the same plan. `progress(name, done, total)`
 /// hears the contender running and the goals done over all contenders.
 pub fn run(base: &Preset, net: &FkNet, plan: Plan, progress: &mut dyn FnMut(&str, u64, u64)) -> Vec<Row> {
+    run_set(&SETS[0], base, net, plan, progress)
+}
+
+/// [`run`] for the contenders of `set`.
+pub fn run_set(
+    set: &Contenders,
+    base: &Preset,
+    net: &FkNet,
+    plan: Plan,
+    progress: &mut dyn FnMut(&str, u64, u64),
+) -> Vec<Row> {
     let each = u64::from(plan.reps) * u64::from(plan.goals);
-    let total = each * CONTENDERS.len() as u64;
-    CONTENDERS
+    let total = each * set.runs.len() as u64;
+    set.runs
         .iter()
         .enumerate()
         .map(|(i, (name, change))| {
             let mut preset = base.clone();
             change(&mut preset);
             let before = each * i as u64;
-            let outcome = experiment::run(&preset, net, plan, &mut |done, _| progress(name, before + done, total));
+            let mut tick = |done, _| progress(name, before + done, total);
+            let (outcome, per_key) = if set.per_key {
+                let (outcome, recorded) = recorded::run(&preset, net, plan, &mut tick);
+                let report = PerKey::new(&preset, &outcome, &recorded);
+                (outcome, Some(report))
+            } else {
+                (experiment::run(&preset, net, plan, &mut tick), None)
+            };
             Row {
                 name,
                 summary: Summary::new(&preset, &outcome),
                 outcome,
+                per_key,
             }
         })
         .collect()
@@ -162,5 +232,28 @@ mod tests {
             }
         }
         assert_eq!(variants[1], base, "plain ALVIS is the preset itself");
+    }
+
+    #[test]
+    fn every_set_has_alvis_as_printed_for_reference_and_distinct_contenders() {
+        let (base, _) = Preset::load("paper").unwrap();
+        for set in SETS {
+            let presets: Vec<Preset> = set
+                .runs
+                .iter()
+                .map(|(_, change)| {
+                    let mut p = base.clone();
+                    change(&mut p);
+                    p.validate().unwrap();
+                    p
+                })
+                .collect();
+            let alvis = set.runs.iter().position(|(n, _)| *n == "ALVIS");
+            assert_eq!(alvis.map(|i| &presets[i]), Some(&base), "{}", set.name);
+            for (i, a) in presets.iter().enumerate() {
+                assert!(presets[i + 1..].iter().all(|b| a != b), "{}", set.name);
+            }
+        }
+        assert_eq!(SETS[0].runs.len(), CONTENDERS.len());
     }
 }

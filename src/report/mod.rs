@@ -5,8 +5,11 @@
 pub mod compare;
 pub mod csv;
 pub mod figure7;
+pub mod keypad_svg;
 pub mod merge;
 pub mod outputs;
+pub mod per_key;
+pub mod per_key_table;
 pub mod printable;
 pub mod progress;
 pub mod shard;

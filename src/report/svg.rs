@@ -222,7 +222,7 @@ fn legend(s: &mut String, i: usize, label: &str, colour: &str, dashed: bool) {
 }
 
 /// XML text, with control characters (which XML cannot hold) escaped first.
-fn escape(text: &str) -> String {
+pub(crate) fn escape(text: &str) -> String {
     super::printable::line(text)
         .replace('&', "&amp;")
         .replace('<', "&lt;")

@@ -6,6 +6,7 @@
 //! stored at index `i`, so the outcome does not depend on how many threads run
 //! or which thread ran which repetition.
 
+use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::{Mutex, PoisonError};
 use std::time::{Duration, Instant};
@@ -78,17 +79,32 @@ pub struct Ran {
     pub wall: Duration,
 }
 
+/// What a repetition keeps besides its records: for each goal that ended,
+/// what `watch` reads of the run just after (the per-key report reads the
+/// goal's do-be there).
+pub type Watch<'a, T> = &'a (dyn Fn(&Run) -> T + Sync);
+
+/// One repetition's result and what was watched of it.
+type Watched<T> = (RepResult, Vec<T>);
+
 /// What the workers share: the next job, progress, and the results by job.
-struct Shared {
+struct Shared<T> {
     next: AtomicUsize,
     goals_done: AtomicU64,
-    results: Mutex<Vec<Option<RepResult>>>,
+    results: Mutex<Vec<Option<Watched<T>>>>,
 }
 
 /// One worker: repetitions in lock-step, a finished lane taking the next
 /// repetition, until none is left (or another worker has panicked).
-fn lock_step(jobs: &[Preset], net: &FkNet, goals: u32, shared: &Shared, stop: &Stop) {
+fn lock_step<T: Send>(
+    jobs: &[Preset],
+    net: &FkNet,
+    (goals, watch): (u32, Watch<'_, T>),
+    shared: &Shared<T>,
+    stop: &Stop,
+) {
     let mut batch = Batch::new(net);
+    let mut watched: BTreeMap<usize, Vec<T>> = BTreeMap::new();
     let mut more = true;
     loop {
         while let (true, Some(lane)) = (more, batch.free_lane()) {
@@ -104,10 +120,17 @@ fn lock_step(jobs: &[Preset], net: &FkNet, goals: u32, shared: &Shared, stop: &S
         let ended = batch.step();
         if ended > 0 {
             shared.goals_done.fetch_add(u64::from(ended), Ordering::Relaxed);
+            for slot in batch.slots() {
+                let kept = watched.entry(slot.job).or_default();
+                if kept.len() < slot.run.history.len() {
+                    kept.push(watch(&slot.run));
+                }
+            }
         }
         for slot in batch.take(|run| run.history.len() >= goals as usize) {
+            let kept = watched.remove(&slot.job).unwrap_or_default();
             let mut results = shared.results.lock().unwrap_or_else(PoisonError::into_inner);
-            results[slot.job] = Some((slot.run.history, slot.run.total_iterations));
+            results[slot.job] = Some(((slot.run.history, slot.run.total_iterations), kept));
         }
     }
 }
@@ -117,25 +140,39 @@ fn lock_step(jobs: &[Preset], net: &FkNet, goals: u32, shared: &Shared, stop: &S
 /// lanes. `tick(goals_done, goals_total)` is called from the calling thread a
 /// few times a second and once at the end.
 pub fn run_jobs(jobs: &[Preset], net: &FkNet, goals: u32, threads: u32, tick: &mut dyn FnMut(u64, u64)) -> Ran {
+    run_jobs_watching(jobs, net, (goals, &|_| ()), threads, tick).0
+}
+
+/// [`run_jobs`], keeping besides each repetition's records what `watch`
+/// reads after each of its goals ended, in goal order.
+pub fn run_jobs_watching<T: Send>(
+    jobs: &[Preset],
+    net: &FkNet,
+    (goals, watch): (u32, Watch<'_, T>),
+    threads: u32,
+    tick: &mut dyn FnMut(u64, u64),
+) -> (Ran, Vec<Vec<T>>) {
     let start = Instant::now();
     let shared = Shared {
         next: AtomicUsize::new(0),
         goals_done: AtomicU64::new(0),
-        results: Mutex::new(vec![None; jobs.len()]),
+        results: Mutex::new((0..jobs.len()).map(|_| None).collect()),
     };
     let total = jobs.len() as u64 * u64::from(goals);
     let threads = pool::run(
         threads.clamp(1, (jobs.len() as u32).max(1)),
-        &|stop| lock_step(jobs, net, goals, &shared, stop),
+        &|stop| lock_step(jobs, net, (goals, watch), &shared, stop),
         &mut || tick(shared.goals_done.load(Ordering::Relaxed).min(total), total),
     );
     let wall = start.elapsed();
     let results = shared.results.into_inner().unwrap_or_else(PoisonError::into_inner);
-    Ran {
-        results: results.into_iter().flatten().collect(),
+    let (results, watched) = results.into_iter().flatten().unzip();
+    let ran = Ran {
+        results,
         threads: threads.max(1),
         wall,
-    }
+    };
+    (ran, watched)
 }
 
 /// The jobs of a plan: `preset` with each repetition's seed.

@@ -1,6 +1,7 @@
 //! The parameters a run may change while it goes: those Figure 4 reads on
 //! every iteration (k_r, q, η, p⁺, p⁻, ξ, the strength cap), the reading of
-//! the figure, the position source and the ablations. What a run fixed at
+//! the figure, the position source, the ablations and step 5.1's recording
+//! rule. What a run fixed at
 //! step 0 (the unit counts, the goals, the trunk, the seed) is not among
 //! them. Each is changed by the same `name=value` text `--set` takes, so it
 //! is validated by the same code with the same words.
@@ -43,6 +44,7 @@ pub struct Live {
 const BOOLS: &[&str] = &["false", "true"];
 const VARIANTS: &[&str] = &["figure4-literal", "dont-be-output-noise"];
 const SOURCES: &[&str] = &["arm", "network"];
+const RECORDINGS: &[&str] = &["replace", "inside-margin", "move-towards"];
 
 fn flag(on: bool) -> Value {
     Value::Named(BOOLS[usize::from(on)], BOOLS)
@@ -109,6 +111,11 @@ pub static LIVE: &[Live] = &[
         name: "alvis.ablation.exact_jacobian",
         step: 1.0,
         read: |p| flag(p.alvis.ablation.exact_jacobian),
+    },
+    Live {
+        name: "alvis.recording",
+        step: 1.0,
+        read: |p| Value::Named(p.alvis.recording.name(), RECORDINGS),
     },
 ];
 
@@ -195,6 +202,7 @@ mod tests {
         }
         assert!(VARIANTS.iter().all(|v| Variant::from_name(v).is_ok()));
         assert!(SOURCES.iter().all(|v| PositionSource::from_name(v).is_ok()));
+        assert_eq!(RECORDINGS, crate::sim::recording::Recording::names().as_slice());
     }
 
     #[test]

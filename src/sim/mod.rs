@@ -30,6 +30,7 @@ pub mod pool;
 pub mod preset;
 pub mod random_walk;
 pub mod reaching;
+pub mod recorded;
 pub mod recording;
 pub mod rng;
 pub mod robot;

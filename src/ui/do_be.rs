@@ -1,6 +1,7 @@
 //! The do-be map (the left display of Figures 5 and 6): the current goal's
 //! do-be unit drawn as the arm configuration its weight vector encodes, with
-//! its strength and radius.
+//! its strength and radius; under a remedy for the edge of the target, how
+//! far inside the key its recorded tip lies.
 
 use ratatui::Frame;
 use ratatui::layout::Rect;
@@ -17,8 +18,13 @@ pub fn render(frame: &mut Frame<'_>, area: Rect, (view, alvis): (&View, &AlvisVi
     let title = format!(" Do-be · \"touch {}\" ", view.label(alvis.goal));
     // Negative reinforcement wears s⁺ down during a search, so zero strength
     // does not mean nothing was recorded: the ghost arm shows what was.
-    let note = if unit.strength > 0.0 { " pulls " } else { " no pull " };
-    let text_area = unit_pane::render(frame, area, ((title, note), 3), (view, alvis.goal), theme, |ctx| {
+    let pull = if unit.strength > 0.0 { " pulls " } else { " no pull " };
+    let note = match alvis.recorded_depth {
+        Some((_, depth)) if depth < 0.0 => format!("{pull}· tip not in the key "),
+        Some((_, depth)) => format!("{pull}· tip depth {depth:.2} "),
+        None => pull.to_string(),
+    };
+    let text_area = unit_pane::render(frame, area, ((title, &note), 3), (view, alvis.goal), theme, |ctx| {
         shapes::arm(ctx, &unit.ghost, theme.do_be());
         shapes::joints(ctx, &unit.ghost, theme.do_be());
     });

@@ -88,6 +88,11 @@ impl<'n> Batch<'n> {
         self.slots[l] = Some(Slot { job, run });
     }
 
+    /// The runs in the lanes.
+    pub fn slots(&self) -> impl Iterator<Item = &Slot> {
+        self.slots.iter().flatten()
+    }
+
     /// Take out every run for which `done` holds, freeing its lane.
     pub fn take(&mut self, done: impl Fn(&Run) -> bool) -> Vec<Slot> {
         self.slots

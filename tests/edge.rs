@@ -28,7 +28,7 @@ fn per_key_prints_a_row_per_key_and_writes_csv_and_a_heat_map() {
     let out = alvis(&[&SMALL[..], &extra[..]].concat(), &dir);
     assert!(out.status.success(), "{}", stderr(&out));
     let text = stdout(&out);
-    assert!(text.starts_with("per key, preset 'paper' (recording replace): 3 repetitions x 40 goals"));
+    assert!(text.starts_with("per key, preset 'paper' (recording replace, p_minus 0.03): 3 repetitions x 40 goals"));
     assert!(
         text.contains("\n  all ") && text.contains("relapse: a steady-state goal"),
         "{text}"
@@ -41,6 +41,18 @@ fn per_key_prints_a_row_per_key_and_writes_csv_and_a_heat_map() {
     assert_eq!(svg.matches(r##"stroke="#555555""##).count(), 24);
     assert!(svg.contains("relapse rate") && svg.contains("anchor"));
     assert!(svg.matches("<circle").count() > 24);
+}
+
+#[test]
+fn the_random_baseline_has_relapses_but_no_recorded_tips() {
+    let dir = temp_dir("per-key-random");
+    let out = alvis(&[&SMALL[..], &["--per-key", "--policy", "random"][..]].concat(), &dir);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(
+        !text.contains("NaN") && text.contains("on the edge: - (0 of 0)"),
+        "{text}"
+    );
 }
 
 #[test]

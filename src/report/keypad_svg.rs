@@ -85,8 +85,14 @@ pub fn heat_map(report: &PerKey, goals: &Keypad, anchor: (f64, f64)) -> String {
     );
     let _ = writeln!(s, r#"<rect width="{width}" height="{height}" fill="white"/>"#);
     let title = format!(
-        "Per key: preset '{}', recording {}, {} x {}, goals {}-{}; dots: the do-be's recorded tip at the end of each run",
-        report.preset, report.recording, report.reps, report.goals, report.steady_from_goal, report.goals
+        "Per key: preset '{}', recording {}, p⁻ {}, {} x {}, goals {}-{}; dots: each run's last recorded tip",
+        report.preset,
+        report.recording,
+        report.p_minus,
+        report.reps,
+        report.goals,
+        report.steady_from_goal,
+        report.goals
     );
     let _ = writeln!(
         s,

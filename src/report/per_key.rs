@@ -14,9 +14,13 @@
 
 use serde::Serialize;
 
+use crate::sim::alvis::AlvisParams;
+use crate::sim::choice::Choice;
 use crate::sim::experiment::Outcome;
+use crate::sim::policy::Policy;
 use crate::sim::preset::Preset;
 use crate::sim::recorded::Recorded;
+use crate::sim::recording::Recording;
 use crate::sim::run::GoalRecord;
 
 /// A relapse takes more than this many times its key's median.
@@ -72,8 +76,10 @@ pub struct ByDepth {
 pub struct PerKey {
     /// The preset's name.
     pub preset: String,
-    /// Step 5.1's rule.
+    /// Step 5.1's rule, with its margin or rate.
     pub recording: String,
+    /// The negative reinforcement p⁻, which wears the do-be down during a search.
+    pub p_minus: f64,
     /// Repetitions, goals and base seed.
     pub reps: u32,
     /// Goals per repetition.
@@ -127,8 +133,9 @@ fn medians(outcome: &Outcome, keys: usize) -> Vec<f64> {
         .collect()
 }
 
-/// Every steady-state presentation of one repetition, judged.
-fn posed(rep: &[GoalRecord], recorded: &[Recorded], from: usize, medians: &[f64]) -> Vec<Posed> {
+/// Every steady-state presentation of one repetition, judged; `records`
+/// says whether a success records the do-be (not under the random policy).
+fn posed(rep: &[GoalRecord], (recorded, records): (&[Recorded], bool), from: usize, medians: &[f64]) -> Vec<Posed> {
     let mut last_depth = vec![None; medians.len()];
     let mut fast = vec![false; medians.len()];
     let mut out = Vec::new();
@@ -144,7 +151,7 @@ fn posed(rep: &[GoalRecord], recorded: &[Recorded], from: usize, medians: &[f64]
             });
         }
         fast[k] |= !record.capped && time <= medians[k];
-        last_depth[k] = (!record.capped || last_depth[k].is_some()).then_some(after.depth);
+        last_depth[k] = (records && (!record.capped || last_depth[k].is_some())).then_some(after.depth);
     }
     out
 }
@@ -176,20 +183,21 @@ impl PerKey {
     /// The report of an experiment of `preset` and its recorded do-bes.
     pub fn new(preset: &Preset, outcome: &Outcome, recorded: &[Vec<Recorded>]) -> Self {
         let keys = preset.goals.len();
+        let records = preset.policy == Policy::Alvis;
         let medians = medians(outcome, keys);
         let from = (outcome.steady_from() - 1) as usize;
         let all: Vec<Posed> = outcome
             .runs
             .iter()
             .zip(recorded)
-            .flat_map(|(rep, rec)| posed(rep, rec, from, &medians))
+            .flat_map(|(rep, rec)| posed(rep, (rec, records), from, &medians))
             .collect();
         let finals: Vec<Vec<Recorded>> = (0..keys)
             .map(|k| {
                 recorded
                     .iter()
                     .zip(&outcome.runs)
-                    .filter_map(|(rec, rep)| last_of(k, rep, rec))
+                    .filter_map(|(rec, rep)| last_of(k, rep, rec).filter(|_| records))
                     .collect()
             })
             .collect();
@@ -207,7 +215,8 @@ impl PerKey {
         let final_depths: Vec<f64> = finals.iter().flatten().map(|r| r.depth).collect();
         Self {
             preset: preset.name.clone(),
-            recording: crate::sim::choice::Choice::name(preset.alvis.recording).to_string(),
+            recording: recording(&preset.alvis),
+            p_minus: preset.alvis.p_minus,
             reps: outcome.plan.reps,
             goals: outcome.plan.goals,
             seed: outcome.plan.seed,
@@ -216,6 +225,16 @@ impl PerKey {
             all: stats("all", &every, Vec::new(), &final_depths),
             by_depth: by_depth(&all),
         }
+    }
+}
+
+/// Step 5.1's rule as the reports name it: `replace`, `inside-margin 0.5`.
+fn recording(alvis: &AlvisParams) -> String {
+    let name = alvis.recording.name();
+    match alvis.recording {
+        Recording::Replace => name.to_string(),
+        Recording::InsideMargin => format!("{name} {}", alvis.record_margin),
+        Recording::MoveTowards => format!("{name} {}", alvis.record_rate),
     }
 }
 
@@ -248,11 +267,46 @@ mod tests {
     use super::*;
     use crate::sim::experiment::Plan;
 
-    /// One repetition of ten goals on two keys (the steady state from goal 3),
-    /// each goal's do-be left at depth index / 10.
-    fn report() -> PerKey {
-        let mut preset = Preset::load("paper").unwrap().0;
-        preset.goals.labels = vec!["a".into(), "b".into()];
+    fn record((goal, iterations): (u32, u64)) -> GoalRecord {
+        GoalRecord {
+            goal,
+            iterations,
+            capped: false,
+            interrupted: false,
+        }
+    }
+
+    /// One repetition of `times` (key, iterations) on the first `keys` keys
+    /// of `preset`, each goal's do-be left where `depth(i)` says.
+    fn report(mut preset: Preset, keys: usize, times: &[(u32, u64)], depth: fn(usize) -> f64) -> PerKey {
+        preset.goals.labels.truncate(keys);
+        let recorded: Vec<Recorded> = (0..times.len())
+            .map(|i| Recorded {
+                tip: (i as f64, 0.0),
+                depth: depth(i),
+            })
+            .collect();
+        let outcome = Outcome {
+            plan: Plan {
+                reps: 1,
+                goals: times.len() as u32,
+                seed: 0,
+                threads: 1,
+            },
+            runs: vec![times.iter().copied().map(record).collect()],
+            total_iterations: times.iter().map(|t| t.1).sum(),
+            wall: Duration::ZERO,
+        };
+        PerKey::new(&preset, &outcome, &[recorded])
+    }
+
+    fn paper() -> Preset {
+        Preset::load("paper").unwrap().0
+    }
+
+    /// Ten goals on two keys (the steady state from goal 3), each goal's
+    /// do-be left at depth index / 10.
+    fn two_keys() -> PerKey {
         let times = [
             (0, 4),
             (1, 50),
@@ -265,44 +319,18 @@ mod tests {
             (1, 400),
             (1, 25),
         ];
-        let records: Vec<GoalRecord> = times
-            .iter()
-            .map(|&(goal, iterations)| GoalRecord {
-                goal,
-                iterations,
-                capped: false,
-                interrupted: false,
-            })
-            .collect();
-        let recorded: Vec<Recorded> = (0..10)
-            .map(|i| Recorded {
-                tip: (f64::from(i), 0.0),
-                depth: f64::from(i) / 10.0,
-            })
-            .collect();
-        let outcome = Outcome {
-            plan: Plan {
-                reps: 1,
-                goals: 10,
-                seed: 0,
-                threads: 1,
-            },
-            runs: vec![records],
-            total_iterations: 624,
-            wall: Duration::ZERO,
-        };
-        PerKey::new(&preset, &outcome, &[recorded])
+        report(paper(), 2, &times, |i| i as f64 / 10.0)
     }
 
     #[test]
     fn a_slow_goal_after_a_fast_success_is_a_relapse() {
-        let r = report();
+        let r = two_keys();
         let (a, b) = (&r.keys[0], &r.keys[1]);
-        // Key a, steady: 6 4 80 5, median 5.5; 80 > 55 after the fast 4 of goal 1.
+        // Key 1, steady: 6 4 80 5, median 5.5; 80 > 55 after the fast 4 of goal 1.
         assert_eq!((a.presentations, a.median, a.relapses), (4, 5.5, 1));
         assert_eq!(a.steady_iterations_per_goal, 95.0 / 4.0);
         assert_eq!(a.relapse_share_of_time, 80.0 / 95.0);
-        // Key b, steady: 20 30 400 25, median 27.5; 400 > 275 after the fast 20.
+        // Key 2, steady: 20 30 400 25, median 27.5; 400 > 275 after the fast 20.
         assert_eq!((b.presentations, b.median, b.relapses), (4, 27.5, 1));
         assert_eq!(r.all.relapses, 2);
         assert_eq!(r.all.relapse_rate, 0.25);
@@ -310,8 +338,8 @@ mod tests {
 
     #[test]
     fn depths_are_those_the_key_was_posed_with() {
-        let r = report();
-        // Key a posed after goals 1, 3, 4, 6 (depths 0, .2, .3, .5); key b after 2, 5, 7, 9.
+        let r = two_keys();
+        // Key 1 posed after goals 1, 3, 4, 6 (depths 0, .2, .3, .5); key 2 after 2, 5, 7, 9.
         assert!((r.keys[0].depth_when_posed - 0.25).abs() < 1e-12);
         assert!((r.keys[1].depth_when_posed - 0.475).abs() < 1e-12);
         assert_eq!(r.keys[0].posed_on_edge, 0.25);
@@ -326,34 +354,17 @@ mod tests {
 
     #[test]
     fn without_a_fast_success_first_a_slow_goal_is_no_relapse() {
-        let mut preset = Preset::load("paper").unwrap().0;
-        preset.goals.labels = vec!["a".into()];
-        let record = |iterations| GoalRecord {
-            goal: 0,
-            iterations,
-            capped: false,
-            interrupted: false,
-        };
         // Learning 50; steady 900, 10, 12, 11: median 11.5, and 900 came before any fast success.
-        let rep: Vec<GoalRecord> = [50, 900, 10, 12, 11].map(record).to_vec();
-        let recorded = vec![
-            Recorded {
-                tip: (0.0, 0.0),
-                depth: 0.5
-            };
-            5
-        ];
-        let outcome = Outcome {
-            plan: Plan {
-                reps: 1,
-                goals: 5,
-                seed: 0,
-                threads: 1,
-            },
-            runs: vec![rep],
-            total_iterations: 983,
-            wall: Duration::ZERO,
-        };
-        assert_eq!(PerKey::new(&preset, &outcome, &[recorded]).all.relapses, 0);
+        let times = [(0, 50), (0, 900), (0, 10), (0, 12), (0, 11)];
+        assert_eq!(report(paper(), 1, &times, |_| 0.5).all.relapses, 0);
+    }
+
+    #[test]
+    fn the_random_policy_records_no_do_be() {
+        let mut preset = paper();
+        preset.policy = Policy::Random;
+        let r = report(preset, 1, &[(0, 5), (0, 6), (0, 7), (0, 8), (0, 9)], |_| -4.0);
+        assert!(r.all.depth_when_posed.is_nan() && r.keys[0].final_tips.is_empty());
+        assert_eq!(r.by_depth, ByDepth::default());
     }
 }

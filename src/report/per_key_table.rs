@@ -7,13 +7,24 @@ use std::fmt::Write;
 use super::per_key::{EDGE_DEPTH, KeyStats, PerKey, RELAPSE_FACTOR};
 use super::summary::counted;
 
+/// A share as a percentage; a dash where there is nothing to share (no
+/// do-be recorded under the random policy).
 fn percent(v: f64) -> String {
-    format!("{:.1}%", 100.0 * v)
+    if v.is_nan() {
+        "-".to_string()
+    } else {
+        format!("{:.1}%", 100.0 * v)
+    }
+}
+
+/// A depth to two places, or a dash where none was recorded.
+fn depth(v: f64) -> String {
+    if v.is_nan() { "-".to_string() } else { format!("{v:.2}") }
 }
 
 fn text_row(s: &KeyStats) -> String {
     format!(
-        "  {:<5} {:>6} {:>9.1} {:>7.1} {:>8} {:>7} {:>8} {:>8.2} {:>8} {:>8.2}\n",
+        "  {:<5} {:>6} {:>9.1} {:>7.1} {:>8} {:>7} {:>8} {:>8} {:>8} {:>8}\n",
         s.label,
         s.presentations,
         s.steady_iterations_per_goal,
@@ -21,9 +32,9 @@ fn text_row(s: &KeyStats) -> String {
         s.relapses,
         percent(s.relapse_rate),
         percent(s.relapse_share_of_time),
-        s.depth_when_posed,
+        depth(s.depth_when_posed),
         percent(s.posed_on_edge),
-        s.final_depth
+        depth(s.final_depth)
     )
 }
 
@@ -39,9 +50,10 @@ pub fn definitions() -> String {
 /// The report for people.
 pub fn text(r: &PerKey) -> String {
     let mut out = format!(
-        "per key, preset '{}' (recording {}): {} x {}, seed {}; steady state goals {}-{}\n\n",
+        "per key, preset '{}' (recording {}, p_minus {}): {} x {}, seed {}; steady state goals {}-{}\n\n",
         r.preset,
         r.recording,
+        r.p_minus,
         counted(u64::from(r.reps), "repetition"),
         counted(u64::from(r.goals), "goal"),
         r.seed,

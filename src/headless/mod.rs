@@ -5,6 +5,7 @@
 mod cast;
 mod experiment;
 mod generalise;
+mod per_key;
 mod replay;
 mod steps;
 mod sweep;
@@ -12,6 +13,7 @@ mod train;
 
 pub(crate) use experiment::{compare, experiment};
 pub(crate) use generalise::generalise;
+pub(crate) use per_key::per_key;
 pub(crate) use steps::{reach, steps};
 pub(crate) use sweep::sweep;
 pub(crate) use train::train;

@@ -158,6 +158,9 @@ mod tests {
             ablation: Ablation::default(),
             goals_as: GoalsAs::Inputs,
             goal_net: GoalNetParams { rate: 0.5, steps: 1 },
+            recording: crate::sim::recording::Recording::Replace,
+            record_margin: 0.5,
+            record_rate: 0.5,
         }
     }
 

@@ -233,8 +233,11 @@ impl Run {
                 });
             }
             Some(winner) => {
+                let goals = &self.preset.goals;
+                let depth = |x: &Config| super::depth::depth(goals, t, x);
+                let judged = satisfied.then_some(&depth as &dyn Fn(&Config) -> f64);
                 self.alvis
-                    .reinforce(&self.preset.alvis, t, winner, satisfied, &self.arm.x, &mut self.rng);
+                    .reinforce(&self.preset.alvis, (t, winner), judged, &self.arm.x, &mut self.rng);
             }
             None => {}
         }

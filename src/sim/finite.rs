@@ -26,6 +26,27 @@ pub struct NonFinite {
 }
 
 impl Run {
+    /// Step until `goals` goals have ended (achieved or capped).
+    ///
+    /// # Panics
+    /// When the state stops being finite: the validated ranges rule that
+    /// out, so it is a bug, reported with the run's parameters.
+    pub fn run_goals(&mut self, goals: usize) {
+        if let Err(e) = self.run_goals_checked(goals) {
+            panic!("{e} (validation should have refused these parameters)");
+        }
+    }
+
+    /// Step until `goals` goals have ended, checking the state as
+    /// [`Run::check_after`] does; stops at the first failed check.
+    pub fn run_goals_checked(&mut self, goals: usize) -> Result<(), NonFinite> {
+        while self.history.len() < goals {
+            let event = self.step();
+            self.check_after(&event)?;
+        }
+        Ok(())
+    }
+
     fn non_finite(&self, problem: FieldError) -> NonFinite {
         let a = &self.preset.alvis;
         let parameters = [

@@ -290,27 +290,6 @@ impl Run {
         }
     }
 
-    /// Step until `goals` goals have ended (achieved or capped).
-    ///
-    /// # Panics
-    /// When the state stops being finite: the validated ranges rule that
-    /// out, so it is a bug, reported with the run's parameters.
-    pub fn run_goals(&mut self, goals: usize) {
-        if let Err(e) = self.run_goals_checked(goals) {
-            panic!("{e} (validation should have refused these parameters)");
-        }
-    }
-
-    /// Step until `goals` goals have ended, checking the state as
-    /// [`Run::check_after`] does; stops at the first failed check.
-    pub fn run_goals_checked(&mut self, goals: usize) -> Result<(), super::finite::NonFinite> {
-        while self.history.len() < goals {
-            let event = self.step();
-            self.check_after(&event)?;
-        }
-        Ok(())
-    }
-
     /// The real tip `a` of the arm now (no extra kinematics when X is read
     /// from the arm).
     pub fn tip(&self) -> (f64, f64) {

@@ -177,6 +177,9 @@ pub enum Command {
         #[arg(long, default_value_t = 500, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
         goals: u32,
     },
+    /// Which open values move the steady ratio: each varied one at a time
+    /// around each base, then a grid over the top two, as a table and a chart.
+    Sensitivity(crate::headless::Request),
     /// Combine the JSON lines of `--shard` runs into one run's summary, CSV and plot, or sweep table.
     Merge(MergeArgs),
 }
@@ -209,6 +212,10 @@ const EXAMPLES: &[(&str, &str)] = &[
     (
         "alvis-tui sweep --grid alvis.k_r=0.5,1,2 --reps 20",
         "a parameter sweep",
+    ),
+    (
+        "alvis-tui sensitivity --out s.md --plot s.svg",
+        "what moves the steady ratio",
     ),
 ];
 

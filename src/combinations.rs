@@ -31,8 +31,28 @@ pub fn check_command(cli: &Cli) -> Result<()> {
             "--mode",
             "does nothing to `sweep`, which always runs the ALVIS experiment",
         ),
+        Some(Command::Sensitivity(_)) => sensitivity(cli),
         _ => Ok(()),
     }
+}
+
+/// `sensitivity` takes its bases from `--around` and runs both policies in
+/// one process.
+fn sensitivity(cli: &Cli) -> Result<()> {
+    let setup = &cli.setup;
+    if setup.preset != crate::sim::preset::DEFAULT_PRESET {
+        return refuse("--preset", "does nothing to `sensitivity`: name the base presets with --around");
+    }
+    for (given, option) in [
+        (setup.policy.is_some(), "--policy"),
+        (setup.mode.is_some(), "--mode"),
+        (cli.shard.shard.is_some(), "--shard"),
+    ] {
+        if given {
+            return refuse(option, "does nothing to `sensitivity`, which runs ALVIS and the random baseline at every point");
+        }
+    }
+    Ok(())
 }
 
 /// Refuse a comparison it cannot make, and headless outputs that a preset

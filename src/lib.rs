@@ -63,6 +63,7 @@ pub fn run(cli: &Cli) -> Result<(), Error> {
             h.threads,
             cli.shard.shard,
         ),
+        Some(Command::Sensitivity(request)) => headless::sensitivity(&cli.setup, request, h.threads),
         Some(Command::Merge(args)) => report::merge::run(args),
         None => {
             let setup = Setup::from_args(&cli.setup)?;

@@ -1,15 +1,17 @@
 //! The headless front end: the Figure 7 experiment and the comparison
-//! (`experiment`), single runs and reaches (`steps`), training (`train`) and
-//! sweeps (`sweep`), writing to stdout and files instead of a terminal.
+//! (`experiment`), single runs and reaches (`steps`), training (`train`),
+//! sweeps (`sweep`) and the sensitivity study (`sensitivity`), writing to stdout and files instead of a terminal.
 
 mod cast;
 mod experiment;
 mod replay;
+mod sensitivity;
 mod steps;
 mod sweep;
 mod train;
 
 pub(crate) use experiment::{compare, experiment};
+pub(crate) use sensitivity::{Request, sensitivity};
 pub(crate) use steps::{reach, steps};
 pub(crate) use sweep::sweep;
 pub(crate) use train::train;

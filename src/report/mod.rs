@@ -1,6 +1,6 @@
 //! Headless outputs over the same simulation: the text and JSON summary of an
 //! experiment, its curve as CSV, Figure 7 as SVG, a sweep table, the shards
-//! of a run spread over many machines; where they go, and text from files
+//! of a run spread over many machines, the sensitivity study; where they go, and text from files
 //! made safe to print.
 pub mod compare;
 pub mod csv;
@@ -9,6 +9,7 @@ pub mod merge;
 pub mod outputs;
 pub mod printable;
 pub mod progress;
+pub mod sensitivity;
 pub mod shard;
 pub mod steps;
 pub mod summary;

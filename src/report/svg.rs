@@ -42,7 +42,7 @@ fn linear_ticks(y_max: f64) -> Vec<f64> {
 }
 
 /// 1, 2 and 5 times each power of ten between `lo` and `hi`.
-fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
+pub(crate) fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
     let mut ticks = Vec::new();
     let mut decade = 10f64.powf(lo.log10().floor());
     while decade <= hi {
@@ -222,7 +222,7 @@ fn legend(s: &mut String, i: usize, label: &str, colour: &str, dashed: bool) {
 }
 
 /// XML text, with control characters (which XML cannot hold) escaped first.
-fn escape(text: &str) -> String {
+pub(crate) fn escape(text: &str) -> String {
     super::printable::line(text)
         .replace('&', "&amp;")
         .replace('<', "&lt;")

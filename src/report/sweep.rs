@@ -90,9 +90,19 @@ pub fn run(
     axes: &[Axis],
     tick: &mut dyn FnMut(u64, u64),
 ) -> String {
+    table(points, &outcomes(points, net, plan, tick), axes)
+}
+
+/// Every point's outcome, in point order, from one pool (as [`run`]).
+pub fn outcomes(
+    points: &[(Vec<String>, Preset)],
+    net: &FkNet,
+    plan: Plan,
+    tick: &mut dyn FnMut(u64, u64),
+) -> Vec<Outcome> {
     let ran = experiment::run_jobs(&jobs(points, &plan), net, plan.goals, plan.threads, tick);
     let mut results = ran.results.into_iter();
-    let outcomes: Vec<Outcome> = points
+    points
         .iter()
         .map(|_| {
             let reps = results.by_ref().take(plan.reps as usize).collect();
@@ -105,8 +115,7 @@ pub fn run(
                 },
             )
         })
-        .collect();
-    table(points, &outcomes, axes)
+        .collect()
 }
 
 /// The Markdown table: a row per grid point.

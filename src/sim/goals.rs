@@ -19,7 +19,8 @@ pub struct Keypad {
     pub center: (f64, f64),
     /// Distance between the centres of neighbouring keys.
     pub pitch: f64,
-    /// Side of each square key (at most the pitch, so keys never overlap).
+    /// Side of each square key (at most the pitch, so keys never overlap,
+    /// unless goals need both hands).
     pub key_size: f64,
     /// Keys per row.
     pub columns: u32,
@@ -56,7 +57,16 @@ impl Keypad {
         within("center.x", self.center.0, limits::COORDINATE)?;
         within("center.y", self.center.1, limits::COORDINATE)?;
         at_most("pitch", self.pitch, limits::COORDINATE)?;
-        in_range("key_size", self.key_size, f64::MIN_POSITIVE, self.pitch)
+        in_range("key_size", self.key_size, f64::MIN_POSITIVE, self.largest_key())
+    }
+
+    /// The largest key the layout takes: one key a hand keeps to the pitch,
+    /// so keys never overlap; a two-handed goal is told apart by its pair of
+    /// keys and which hand goes where, so its keys may overlap (the pincer's
+    /// calibration needs keys larger than the pitch: README, "The two-handed
+    /// pincer").
+    fn largest_key(&self) -> f64 {
+        if self.both_hands { limits::COORDINATE } else { self.pitch }
     }
 
     /// The number of goals n = |G|.

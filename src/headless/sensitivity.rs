@@ -1,0 +1,140 @@
+//! `sensitivity`: the study of which open values move the steady ratio
+//! (README, "What matters"), as a Markdown table and a tornado chart.
+
+use std::path::PathBuf;
+
+use super::{bar, plan};
+use crate::cli::SetupArgs;
+use crate::error::{Error, Result};
+use crate::report::outputs::Outputs;
+use crate::report::sensitivity::table::{self, Around, Grid};
+use crate::report::sensitivity::tornado::{Panel, tornado};
+use crate::report::sensitivity::{self as study, DEFAULT_VARY, Measured, Point};
+use crate::report::sweep::Axis;
+use crate::setup::Setup;
+
+/// `sensitivity`'s options.
+#[derive(Debug, Clone, clap::Args)]
+pub struct Request {
+    /// A base preset (repeatable; the first is also the grid's).
+    #[arg(long, value_name = "PRESET", default_values_t = ["paper".to_string(), "fast".to_string()])]
+    pub around: Vec<String>,
+    /// One parameter and its values, `name=v1,v2,...` (repeatable; `x0.5`
+    /// is half the base preset's value, a list scaled element by element)
+    /// [default: the study's nine, k_r to the segment lengths].
+    #[arg(long, value_name = "NAME=V1,V2")]
+    pub vary: Vec<Axis>,
+    /// Repetitions per point.
+    #[arg(long, default_value_t = 20, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    pub reps: u32,
+    /// Goals per repetition.
+    #[arg(long, default_value_t = 500, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    pub goals: u32,
+    /// Leave out the grid over the two parameters that move the first base's ratio most.
+    #[arg(long)]
+    pub no_grid: bool,
+    /// Write the tables as Markdown (they are printed in any case).
+    #[arg(long, value_name = "FILE.md")]
+    pub out: Option<PathBuf>,
+    /// Draw the tornado chart as SVG.
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<PathBuf>,
+}
+
+/// `sensitivity`: one-at-a-time around each base, the grid over the top
+/// two around the first, then the table and the chart.
+pub(crate) fn sensitivity(setup: &SetupArgs, request: &Request, threads: Option<u32>) -> Result<()> {
+    let outputs = Outputs::check(&[request.out.as_deref(), request.plot.as_deref()])?;
+    let vary: Vec<Axis> = if request.vary.is_empty() {
+        DEFAULT_VARY.iter().map(|v| v.parse().expect("the default axes parse")).collect()
+    } else {
+        request.vary.clone()
+    };
+    let bases = request
+        .around
+        .iter()
+        .map(|name| base(setup, name))
+        .collect::<Result<Vec<Setup>>>()?;
+    // Every point is checked before any runs.
+    let mut plans = Vec::new();
+    for (name, setup) in request.around.iter().zip(&bases) {
+        let mut points = vec![study::base_point(&setup.preset)];
+        for axis in &vary {
+            points.extend(study::one_at_a_time(&setup.preset, axis).map_err(Error::Set)?);
+        }
+        plans.push((name.clone(), setup, points));
+    }
+    let arounds: Vec<Around> = plans
+        .into_iter()
+        .map(|(name, setup, points)| around(name, setup, points, request, threads))
+        .collect();
+    let grid = match (request.no_grid, arounds.first(), bases.first()) {
+        (false, Some(first), Some(setup)) => Some(top_two(first, setup, &vary, request, threads)?),
+        _ => None,
+    };
+    let markdown = table::markdown(&arounds, grid.as_ref());
+    let swings: Vec<_> = arounds.iter().map(Around::swings).collect();
+    let panels: Vec<Panel<'_>> = arounds
+        .iter()
+        .zip(&swings)
+        .map(|(a, s)| Panel {
+            name: &a.name,
+            base: a.base.ratio(),
+            swings: s,
+        })
+        .collect();
+    let title = format!("What moves the steady ratio ({} x {} per point)", request.reps, request.goals);
+    let chart = outputs.wanted(1).then(|| tornado(&title, &panels));
+    Ok(outputs.finish(&markdown, &[Some(markdown.as_bytes()), chart.as_deref().map(str::as_bytes)])?)
+}
+
+/// A base preset with the command line's `--seed` and `--set`.
+fn base(args: &SetupArgs, name: &str) -> Result<Setup> {
+    Setup::from_args(&SetupArgs {
+        preset: name.to_string(),
+        seed: args.seed,
+        policy: None,
+        mode: args.mode,
+        set: args.set.clone(),
+    })
+}
+
+/// Measure `points` of one base with a progress bar.
+fn run(setup: &Setup, points: Vec<Point>, request: &Request, threads: Option<u32>, what: &str) -> Vec<Measured> {
+    let plan = plan(setup, request.reps, request.goals, threads);
+    // Each point runs twice: ALVIS and the random baseline.
+    let total = 2 * points.len() as u64 * u64::from(plan.reps) * u64::from(plan.goals);
+    let progress = bar(total, what);
+    let measured = study::measure(points, &setup.net, plan, &mut |done, _| progress.set_position(done));
+    progress.finish_and_clear();
+    measured
+}
+
+/// One base's points, measured: the base first, then the rest.
+fn around(name: String, setup: &Setup, points: Vec<Point>, request: &Request, threads: Option<u32>) -> Around {
+    let mut measured = run(setup, points, request, threads, &format!("around {name}"));
+    let base = measured.remove(0);
+    Around {
+        name,
+        base,
+        rows: measured,
+    }
+}
+
+/// The grid over the two parameters that move the first base's ratio most.
+fn top_two(first: &Around, setup: &Setup, vary: &[Axis], request: &Request, threads: Option<u32>) -> Result<Grid> {
+    let swings = first.swings();
+    let axis = |i: usize| swings.get(i).and_then(|s| vary.iter().find(|a| a.name == s.name));
+    let (Some(a), Some(b)) = (axis(0), axis(1)) else {
+        return Err(Error::Set(crate::sim::error::FieldError::new(
+            "--vary",
+            "the grid needs at least two parameters",
+        )));
+    };
+    let points = study::grid(&setup.preset, a, b).map_err(Error::Set)?;
+    Ok(Grid {
+        base: first.name.clone(),
+        names: (a.name.clone(), b.name.clone()),
+        points: run(setup, points, request, threads, "grid"),
+    })
+}

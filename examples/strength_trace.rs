@@ -1,7 +1,9 @@
 //! The strength traces behind the pincer's diagnosis (README, "The two-handed
 //! pincer"): for each goal of a few repetitions, the do-be's strength s⁺ and
 //! the strongest don't-be's strength s⁻ of the goal posed, when the goal is
-//! posed and at their peak during its search, summarised over goal ranges.
+//! posed and at their peak during its search, how often the winning
+//! don't-be pushes harder than the do-be pulls and how often the arm rests
+//! with two joints against their limits, summarised over goal ranges.
 //!
 //! ```sh
 //! cargo run --release --example strength_trace -- pincer 8 300 [--set NAME=VALUE ...]
@@ -25,6 +27,7 @@ struct Goal {
     dont_be_peak: f64,
     saturated: f64,
     push_wins: f64,
+    at_limit: f64,
 }
 
 impl Goal {
@@ -36,6 +39,7 @@ impl Goal {
         self.dont_be_peak += other.dont_be_peak;
         self.saturated += other.saturated;
         self.push_wins += other.push_wins;
+        self.at_limit += other.at_limit;
     }
 }
 
@@ -56,8 +60,10 @@ fn one_goal(run: &mut Run) -> Goal {
         dont_be_peak: dont_be,
         ..Goal::default()
     };
-    let mut pushed = 0u64;
+    let (mut pushed, mut pinned) = (0u64, 0u64);
+    let (lo, hi) = (run.preset.robot.min_angle(), run.preset.robot.max_angle());
     loop {
+        pinned += u64::from(run.arm.theta.iter().filter(|t| **t == lo || **t == hi).count() >= 2);
         let (s_plus, _) = strengths(run, t);
         let winner = run.alvis.dont_bes(t)[run.alvis.winner(t, &run.arm.x)].strength;
         pushed += u64::from(winner > s_plus);
@@ -69,6 +75,7 @@ fn one_goal(run: &mut Run) -> Goal {
             goal.capped = f64::from(u8::from(matches!(event, Event::Capped(_))));
             goal.saturated = f64::from(u8::from(goal.dont_be_peak >= cap));
             goal.push_wins = pushed as f64 / goal.iterations;
+            goal.at_limit = pinned as f64 / goal.iterations;
             return goal;
         }
     }
@@ -111,19 +118,20 @@ fn main() {
         }
     }
     println!("preset {preset_name}, {reps} repetitions x {goals} goals (means per goal)");
-    println!("| goals | iterations | capped | s+ when posed | max s- when posed | max s- peak | searches saturating | iterations pushed harder than pulled |");
-    println!("|---|---|---|---|---|---|---|---|");
+    println!("| goals | iterations | capped | s+ when posed | max s- when posed | max s- peak | searches saturating | iterations pushed harder than pulled | iterations with two joints at a limit |");
+    println!("|---|---|---|---|---|---|---|---|---|");
     for (sum, (lo, hi)) in sums.iter().zip(ranges).filter(|(_, (lo, _))| *lo <= goals) {
         let n = f64::from(reps) * (hi + 1 - lo) as f64;
         println!(
-            "| {lo}-{hi} | {:.0} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} |",
+            "| {lo}-{hi} | {:.0} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} |",
             sum.iterations / n,
             sum.capped / n,
             sum.do_be_at_start / n,
             sum.dont_be_at_start / n,
             sum.dont_be_peak / n,
             sum.saturated / n,
-            sum.push_wins / n
+            sum.push_wins / n,
+            sum.at_limit / n
         );
     }
     let per_key: Vec<String> = keys

@@ -36,5 +36,8 @@ fn main() {
     let any: u32 = hits.iter().sum();
     println!("{JOINTS} joints, {SAMPLES} random legal configurations");
     println!("{}", odds.join(", "));
-    println!("mean over goals: 1 in {:.0}", f64::from(SAMPLES) * pad.len() as f64 / f64::from(any.max(1)));
+    println!(
+        "mean over goals: 1 in {:.0}",
+        f64::from(SAMPLES) * pad.len() as f64 / f64::from(any.max(1))
+    );
 }

@@ -118,7 +118,9 @@ fn main() {
         }
     }
     println!("preset {preset_name}, {reps} repetitions x {goals} goals (means per goal)");
-    println!("| goals | iterations | capped | s+ when posed | max s- when posed | max s- peak | searches saturating | iterations pushed harder than pulled | iterations with two joints at a limit |");
+    println!(
+        "| goals | iterations | capped | s+ when posed | max s- when posed | max s- peak | searches saturating | iterations pushed harder than pulled | iterations with two joints at a limit |"
+    );
     println!("|---|---|---|---|---|---|---|---|---|");
     for (sum, (lo, hi)) in sums.iter().zip(ranges).filter(|(_, (lo, _))| *lo <= goals) {
         let n = f64::from(reps) * (hi + 1 - lo) as f64;

@@ -41,7 +41,10 @@ pub fn check_command(cli: &Cli) -> Result<()> {
 fn sensitivity(cli: &Cli) -> Result<()> {
     let setup = &cli.setup;
     if setup.preset != crate::sim::preset::DEFAULT_PRESET {
-        return refuse("--preset", "does nothing to `sensitivity`: name the base presets with --around");
+        return refuse(
+            "--preset",
+            "does nothing to `sensitivity`: name the base presets with --around",
+        );
     }
     for (given, option) in [
         (setup.policy.is_some(), "--policy"),
@@ -49,7 +52,10 @@ fn sensitivity(cli: &Cli) -> Result<()> {
         (cli.shard.shard.is_some(), "--shard"),
     ] {
         if given {
-            return refuse(option, "does nothing to `sensitivity`, which runs ALVIS and the random baseline at every point");
+            return refuse(
+                option,
+                "does nothing to `sensitivity`, which runs ALVIS and the random baseline at every point",
+            );
         }
     }
     Ok(())

@@ -7,7 +7,10 @@ use std::fs;
 
 /// The ratio column of the row that starts with `lead`.
 fn ratio_of(table: &str, lead: &str) -> f64 {
-    let row = table.lines().find(|l| l.starts_with(lead)).unwrap_or_else(|| panic!("no row {lead}:\n{table}"));
+    let row = table
+        .lines()
+        .find(|l| l.starts_with(lead))
+        .unwrap_or_else(|| panic!("no row {lead}:\n{table}"));
     row.split('|').map(str::trim).nth(7).unwrap().parse().unwrap()
 }
 
@@ -43,7 +46,12 @@ fn the_study_writes_its_table_and_chart() {
     assert_eq!(table, common::stdout(&out), "the table is printed as written");
     // One row per point, each ratio its steady state over the random
     // baseline re-run at that point.
-    for lead in ["| (base) | x1 |", "| `k_r` | x0.5 |", "| `k_r` | x4 |", "| `segment_lengths` | x1.25 |"] {
+    for lead in [
+        "| (base) | x1 |",
+        "| `k_r` | x0.5 |",
+        "| `k_r` | x4 |",
+        "| `segment_lengths` | x1.25 |",
+    ] {
         assert!(ratio_of(&table, lead) > 0.0, "{lead}");
     }
     // k_r leaves the random walk alone; a longer trunk does not.
@@ -52,7 +60,16 @@ fn the_study_writes_its_table_and_chart() {
     assert_ne!(base, random_of(&table, "| `segment_lengths` |"));
     // The base's baseline is the random policy's own experiment on the same plan.
     let random = common::alvis(
-        &["--headless", "--policy", "random", "--reps", "3", "--goals", "30", "--json"],
+        &[
+            "--headless",
+            "--policy",
+            "random",
+            "--reps",
+            "3",
+            "--goals",
+            "30",
+            "--json",
+        ],
         &dir,
     );
     let json: serde_json::Value = serde_json::from_slice(&random.stdout).unwrap();

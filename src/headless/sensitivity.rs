@@ -46,7 +46,10 @@ pub struct Request {
 pub(crate) fn sensitivity(setup: &SetupArgs, request: &Request, threads: Option<u32>) -> Result<()> {
     let outputs = Outputs::check(&[request.out.as_deref(), request.plot.as_deref()])?;
     let vary: Vec<Axis> = if request.vary.is_empty() {
-        DEFAULT_VARY.iter().map(|v| v.parse().expect("the default axes parse")).collect()
+        DEFAULT_VARY
+            .iter()
+            .map(|v| v.parse().expect("the default axes parse"))
+            .collect()
     } else {
         request.vary.clone()
     };
@@ -72,7 +75,7 @@ pub(crate) fn sensitivity(setup: &SetupArgs, request: &Request, threads: Option<
         (false, Some(first), Some(setup)) => Some(top_two(first, setup, &vary, request, threads)?),
         _ => None,
     };
-    let markdown = table::markdown(&arounds, grid.as_ref());
+    let markdown = table::markdown(&arounds, grid.as_ref(), (request.reps, request.goals));
     let swings: Vec<_> = arounds.iter().map(Around::swings).collect();
     let panels: Vec<Panel<'_>> = arounds
         .iter()
@@ -83,9 +86,15 @@ pub(crate) fn sensitivity(setup: &SetupArgs, request: &Request, threads: Option<
             swings: s,
         })
         .collect();
-    let title = format!("What moves the steady ratio ({} x {} per point)", request.reps, request.goals);
+    let title = format!(
+        "What moves the steady ratio ({} x {} per point)",
+        request.reps, request.goals
+    );
     let chart = outputs.wanted(1).then(|| tornado(&title, &panels));
-    Ok(outputs.finish(&markdown, &[Some(markdown.as_bytes()), chart.as_deref().map(str::as_bytes)])?)
+    Ok(outputs.finish(
+        &markdown,
+        &[Some(markdown.as_bytes()), chart.as_deref().map(str::as_bytes)],
+    )?)
 }
 
 /// A base preset with the command line's `--seed` and `--set`.

@@ -105,17 +105,7 @@ fn plot(title: &str, goals: u32, (series, levels): (&[Series<'_>], &[Level<'_>])
     } else {
         linear_ticks(y_max)
     };
-    let mut s = String::new();
-    let _ = writeln!(
-        s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{W}" height="{H}" viewBox="0 0 {W} {H}" font-family="sans-serif" font-size="12">"#
-    );
-    let _ = writeln!(s, r#"<rect width="{W}" height="{H}" fill="white"/>"#);
-    let _ = writeln!(
-        s,
-        r#"<text x="{}" y="22" text-anchor="middle" font-size="14">{title}</text>"#,
-        W / 2.0
-    );
+    let mut s = open((W, H), title, 22.0);
     axes(&mut s, x_max, &ticks, &px, &py);
     for (i, series) in series.iter().enumerate() {
         let colour = COLOURS[i % COLOURS.len()];
@@ -134,6 +124,23 @@ fn plot(title: &str, goals: u32, (series, levels): (&[Series<'_>], &[Level<'_>])
         legend(&mut s, i, level.label, colour, true);
     }
     s.push_str("</svg>\n");
+    s
+}
+
+/// An SVG document of `(width, height)` on white, its title centred at
+/// height `title_y` (the caller closes it with `</svg>`).
+pub(crate) fn open((width, height): (f64, f64), title: &str, title_y: f64) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" viewBox="0 0 {width} {height}" font-family="sans-serif" font-size="12">"#
+    );
+    let _ = writeln!(s, r#"<rect width="{width}" height="{height}" fill="white"/>"#);
+    let _ = writeln!(
+        s,
+        r#"<text x="{}" y="{title_y}" text-anchor="middle" font-size="14">{title}</text>"#,
+        width / 2.0
+    );
     s
 }
 

@@ -66,7 +66,11 @@ impl Keypad {
     /// calibration needs keys larger than the pitch: README, "The two-handed
     /// pincer").
     fn largest_key(&self) -> f64 {
-        if self.both_hands { limits::COORDINATE } else { self.pitch }
+        if self.both_hands {
+            limits::COORDINATE
+        } else {
+            self.pitch
+        }
     }
 
     /// The number of goals n = |G|.

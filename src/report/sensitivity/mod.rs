@@ -240,7 +240,10 @@ mod tests {
                 )],
                 preset: Preset::load("paper").unwrap().0,
             },
-            steady: Estimate { mean: steady, ci95: 0.0 },
+            steady: Estimate {
+                mean: steady,
+                ci95: 0.0,
+            },
             random,
             capped: 0,
         }

@@ -3,6 +3,7 @@
 
 use std::fmt::Write;
 
+use super::vary::shown;
 use super::{BASE, Measured, Swing, swings};
 
 /// Everything measured around one base preset.
@@ -34,9 +35,23 @@ pub struct Grid {
     pub points: Vec<Measured>,
 }
 
-/// The whole study.
-pub fn markdown(arounds: &[Around], grid: Option<&Grid>) -> String {
-    let mut s = ranking(arounds);
+/// What every table below measured, and how.
+fn intro(arounds: &[Around], (reps, goals): (u32, u32)) -> String {
+    let names: Vec<String> = arounds.iter().map(|a| format!("`{}`", a.name)).collect();
+    format!(
+        "# What moves the steady ratio\n\nEach parameter varied one at a time around {}, {reps} repetitions x {goals} goals per point on the base's seeds. \
+         A point's ratio is ALVIS's steady state (goals {}-{goals}) over the random baseline's mean time per goal, the baseline re-run at the same point on the same seeds \
+         (`q` and the segment lengths change the random walk too). `xF` is F times the base's value (every segment, for the lengths); \
+         \"highest / lowest\" ranks the parameters. Made by `alvis-tui sensitivity` (README, \"What matters\").\n\n",
+        names.join(" and "),
+        goals / 5 + 1
+    )
+}
+
+/// The whole study, on a plan of `(reps, goals)`.
+pub fn markdown(arounds: &[Around], grid: Option<&Grid>, plan: (u32, u32)) -> String {
+    let mut s = intro(arounds, plan);
+    s.push_str(&ranking(arounds));
     for around in arounds {
         s.push('\n');
         s.push_str(&points(around));
@@ -95,8 +110,10 @@ fn points(around: &Around) -> String {
     let base = [String::from("(base)"), BASE.into(), String::from("-")];
     let _ = writeln!(s, "| {} |", [&base[..], &cells(&around.base)].concat().join(" | "));
     for m in &around.rows {
-        let Some((name, level)) = m.point.levels.first() else { continue };
-        let lead = [format!("`{}`", short(name)), level.label.clone(), level.value.clone()];
+        let Some((name, level)) = m.point.levels.first() else {
+            continue;
+        };
+        let lead = [format!("`{}`", short(name)), level.label.clone(), shown(&level.value)];
         let _ = writeln!(s, "| {} |", [&lead[..], &cells(m)].concat().join(" | "));
     }
     s
@@ -119,14 +136,18 @@ fn grid_table(grid: &Grid) -> String {
     );
     for c in &columns {
         let level = &c.point.levels[1].1;
-        let _ = write!(s, " {} ({}) |", level.label, level.value);
+        let _ = write!(s, " {} ({}) |", level.label, shown(&level.value));
     }
     let _ = writeln!(s, "\n|{}", "---|".repeat(columns.len() + 1));
     for row in grid.points.chunks(columns.len().max(1)) {
         let level = &row[0].point.levels[0].1;
-        let _ = write!(s, "| {} ({}) |", level.label, level.value);
+        let _ = write!(s, "| {} ({}) |", level.label, shown(&level.value));
         for m in row {
-            let capped = if m.capped > 0 { format!(" [{}]", m.capped) } else { String::new() };
+            let capped = if m.capped > 0 {
+                format!(" [{}]", m.capped)
+            } else {
+                String::new()
+            };
             let _ = write!(s, " {:.3}{capped} |", m.ratio());
         }
         s.push('\n');
@@ -158,7 +179,10 @@ mod tests {
                     .collect(),
                 preset: Preset::load("paper").unwrap().0,
             },
-            steady: Estimate { mean: steady, ci95: 5.0 },
+            steady: Estimate {
+                mean: steady,
+                ci95: 5.0,
+            },
             random: 500.0,
             capped,
         }
@@ -169,17 +193,22 @@ mod tests {
         let around = Around {
             name: "paper".into(),
             base: m(&[], 300.0, 0),
-            rows: vec![
-                m(&[("alvis.k_r", "x2")], 100.0, 0),
-                m(&[("alvis.m", "1")], 290.0, 3),
-            ],
+            rows: vec![m(&[("alvis.k_r", "x2")], 100.0, 0), m(&[("alvis.m", "1")], 290.0, 3)],
         };
-        let text = markdown(&[around], None);
+        let text = markdown(&[around], None, (2, 40));
+        assert!(text.starts_with("# What moves the steady ratio\n\nEach parameter varied one at a time around `paper`, 2 repetitions x 40 goals"), "{text}");
+        assert!(text.contains("steady state (goals 9-40)"), "{text}");
         // k_r swings 0.2..0.6 (3x) and comes first; m 0.58..0.6.
         let k_r = text.find("| `alvis.k_r` | 0.200 (x2) | 0.600 (x1) | 3.00 |").unwrap();
         assert!(k_r < text.find("| `alvis.m` |").unwrap(), "{text}");
-        assert!(text.contains("| (base) | x1 | - | 300.0 | 5.0 | 500.0 | 0.600 | 0 |"), "{text}");
-        assert!(text.contains("| `m` | 1 | 1 | 290.0 | 5.0 | 500.0 | 0.580 | 3 |"), "{text}");
+        assert!(
+            text.contains("| (base) | x1 | - | 300.0 | 5.0 | 500.0 | 0.600 | 0 |"),
+            "{text}"
+        );
+        assert!(
+            text.contains("| `m` | 1 | 1 | 290.0 | 5.0 | 500.0 | 0.580 | 3 |"),
+            "{text}"
+        );
     }
 
     #[test]

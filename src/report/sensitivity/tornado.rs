@@ -5,7 +5,7 @@
 use std::fmt::Write;
 
 use super::Swing;
-use crate::report::svg::{escape, log_ticks};
+use crate::report::svg::{escape, log_ticks, open};
 
 /// One panel: the swings around one base.
 pub struct Panel<'a> {
@@ -33,23 +33,13 @@ pub fn tornado(title: &str, panels: &[Panel<'_>]) -> String {
             .flat_map(|p| p.swings.iter().flat_map(|s| [s.low.1, s.high.1]).chain([p.base]))
             .filter(|v| v.is_finite() && *v > 0.0)
     };
-    let lo = values().fold(f64::INFINITY, f64::min).min(1.0) / 1.3;
+    // Room on the left for the lowest bar's label.
+    let lo = values().fold(f64::INFINITY, f64::min).min(1.0) / 2.0;
     let hi = values().fold(0.0, f64::max).max(1.0) * 1.3;
     let px = |v: f64| LEFT + (v.max(lo).log10() - lo.log10()) / (hi.log10() - lo.log10()) * (W - LEFT - RIGHT);
     let heights: Vec<f64> = panels.iter().map(|p| ROW * p.swings.len() as f64 + PANEL_GAP).collect();
     let h = PANEL_TOP + heights.iter().sum::<f64>();
-    let mut s = String::new();
-    let _ = writeln!(
-        s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{W}" height="{h}" viewBox="0 0 {W} {h}" font-family="sans-serif" font-size="12">"#
-    );
-    let _ = writeln!(s, r#"<rect width="{W}" height="{h}" fill="white"/>"#);
-    let _ = writeln!(
-        s,
-        r#"<text x="{}" y="24" text-anchor="middle" font-size="14">{}</text>"#,
-        W / 2.0,
-        escape(title)
-    );
+    let mut s = open((W, h), &escape(title), 24.0);
     let mut top = PANEL_TOP;
     for (i, (panel, height)) in panels.iter().zip(&heights).enumerate() {
         draw_panel(&mut s, panel, top, COLOURS[i % COLOURS.len()], &px);
@@ -97,6 +87,11 @@ fn draw_panel(s: &mut String, panel: &Panel<'_>, top: f64, colour: &str, px: &dy
             );
         }
     }
+    let one = px(1.0);
+    let _ = writeln!(
+        s,
+        r##"<line x1="{one:.1}" y1="{top:.1}" x2="{one:.1}" y2="{bottom:.1}" stroke="#999999"/>"##
+    );
     let xb = px(panel.base);
     let _ = writeln!(
         s,
@@ -113,8 +108,16 @@ fn axis(s: &mut String, y: f64, (lo, hi): (f64, f64), px: &dyn Fn(f64) -> f64) {
     );
     for t in log_ticks(lo, hi) {
         let x = px(t);
-        let _ = writeln!(s, r#"<line x1="{x:.1}" y1="{y:.1}" x2="{x:.1}" y2="{:.1}" stroke="black"/>"#, y + 4.0);
-        let _ = writeln!(s, r#"<text x="{x:.1}" y="{:.1}" text-anchor="middle">{t}</text>"#, y + 17.0);
+        let _ = writeln!(
+            s,
+            r#"<line x1="{x:.1}" y1="{y:.1}" x2="{x:.1}" y2="{:.1}" stroke="black"/>"#,
+            y + 4.0
+        );
+        let _ = writeln!(
+            s,
+            r#"<text x="{x:.1}" y="{:.1}" text-anchor="middle">{t}</text>"#,
+            y + 17.0
+        );
     }
     let _ = writeln!(
         s,

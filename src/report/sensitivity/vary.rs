@@ -56,8 +56,38 @@ fn times(value: &Value, by: f64) -> Option<String> {
 
 /// A value's size for ordering a grid: the number, or a list's first.
 pub(crate) fn magnitude(value: &str) -> f64 {
-    let first = value.trim_start_matches(['[', '(']).split([',', ']', ')']).next().unwrap_or("");
+    let first = value
+        .trim_start_matches(['[', '('])
+        .split([',', ']', ')'])
+        .next()
+        .unwrap_or("");
     first.trim().parse().unwrap_or(f64::NAN)
+}
+
+/// A value as the tables show it: every number to at most six decimals
+/// (`0.11624999999999999`, three quarters of 0.155, is shown `0.11625`;
+/// the run used the value itself).
+pub(crate) fn shown(value: &str) -> String {
+    let number = |t: &str| match t.parse::<f64>() {
+        Ok(v) if t.contains('.') => {
+            let fixed = format!("{v:.6}");
+            fixed.trim_end_matches('0').trim_end_matches('.').to_string()
+        }
+        _ => t.to_string(),
+    };
+    let mut out = String::new();
+    let mut token = String::new();
+    for c in value.chars() {
+        if matches!(c, '[' | ']' | '(' | ')' | ',') {
+            out.push_str(&number(&token));
+            token.clear();
+            out.push(c);
+        } else {
+            token.push(c);
+        }
+    }
+    out.push_str(&number(&token));
+    out
 }
 
 /// Resolve an axis's values against `base`, checking that each makes a
@@ -68,9 +98,9 @@ pub fn levels(base: &Preset, axis: &Axis) -> Result<Vec<Level>, FieldError> {
         .iter()
         .map(|label| {
             let value = match factor(label) {
-                Some(by) => node(&tree, &axis.name)
-                    .and_then(|v| times(v, by))
-                    .ok_or_else(|| FieldError::new(&axis.name, "a factor (x0.5) needs a number or a list of numbers"))?,
+                Some(by) => node(&tree, &axis.name).and_then(|v| times(v, by)).ok_or_else(|| {
+                    FieldError::new(&axis.name, "a factor (x0.5) needs a number or a list of numbers")
+                })?,
                 None => label.clone(),
             };
             base.clone().set(&format!("{}={value}", axis.name))?;
@@ -121,6 +151,10 @@ mod tests {
         assert_eq!(magnitude("0.5"), 0.5);
         assert_eq!(magnitude("[0.6,0.5]"), 0.6);
         assert!(magnitude("figure4-literal").is_nan());
+        assert_eq!(shown("0.11624999999999999"), "0.11625");
+        assert_eq!(shown("[0.24,0.16000000000000003,2]"), "[0.24,0.16,2]");
+        assert_eq!(shown("4"), "4");
+        assert_eq!(shown("figure4-literal"), "figure4-literal");
     }
 
     #[test]

@@ -178,6 +178,28 @@ mod tests {
     }
 
     #[test]
+    fn only_two_handed_keys_may_overlap() {
+        let big = Keypad {
+            key_size: 0.3,
+            ..keypad()
+        };
+        // One hand: a key larger than the pitch (0.2) would overlap its
+        // neighbours and is refused; two hands tell goals apart by the pair.
+        assert!(big.validate().is_err());
+        let two = Keypad {
+            both_hands: true,
+            ..big
+        };
+        assert!(two.validate().is_ok());
+        assert!(two.satisfied(4, &{
+            let mut x = tip_at(two.region(4).center);
+            (x[10], x[11]) = two.region(7).center;
+            x
+        }));
+        assert!(Keypad { key_size: 0.0, ..two }.validate().is_err());
+    }
+
+    #[test]
     fn both_hands_need_the_opposite_key_too() {
         let pad = Keypad {
             both_hands: true,

@@ -1,6 +1,6 @@
 //! Headless outputs over the same simulation: the text and JSON summary of an
 //! experiment, its curve as CSV, Figure 7 as SVG, a sweep table, the shards
-//! of a run spread over many machines; where they go, and text from files
+//! of a run spread over many machines, the sensitivity study; where they go, and text from files
 //! made safe to print.
 pub mod bars;
 pub mod compare;
@@ -14,6 +14,7 @@ pub mod per_key;
 pub mod per_key_table;
 pub mod printable;
 pub mod progress;
+pub mod sensitivity;
 pub mod shard;
 pub mod steps;
 pub mod summary;

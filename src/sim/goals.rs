@@ -19,7 +19,8 @@ pub struct Keypad {
     pub center: (f64, f64),
     /// Distance between the centres of neighbouring keys.
     pub pitch: f64,
-    /// Side of each square key (at most the pitch, so keys never overlap).
+    /// Side of each square key (at most the pitch, so keys never overlap,
+    /// unless goals need both hands).
     pub key_size: f64,
     /// Keys per row.
     pub columns: u32,
@@ -61,7 +62,7 @@ impl Keypad {
         within("center.x", self.center.0, limits::COORDINATE)?;
         within("center.y", self.center.1, limits::COORDINATE)?;
         at_most("pitch", self.pitch, limits::COORDINATE)?;
-        in_range("key_size", self.key_size, f64::MIN_POSITIVE, self.pitch)?;
+        in_range("key_size", self.key_size, f64::MIN_POSITIVE, self.largest_key())?;
         self.validate_extra()
     }
 
@@ -87,6 +88,19 @@ impl Keypad {
     /// The keys of the grid (the goals before the extra targets).
     pub fn grid_len(&self) -> usize {
         self.labels.len() - self.extra.len().min(self.labels.len())
+    }
+
+    /// The largest key the layout takes: one key a hand keeps to the pitch,
+    /// so keys never overlap; a two-handed goal is told apart by its pair of
+    /// keys and which hand goes where, so its keys may overlap (the pincer's
+    /// calibration needs keys larger than the pitch: README, "The two-handed
+    /// pincer").
+    fn largest_key(&self) -> f64 {
+        if self.both_hands {
+            limits::COORDINATE
+        } else {
+            self.pitch
+        }
     }
 
     /// The number of goals n = |G|.
@@ -198,6 +212,28 @@ mod tests {
         assert_eq!(pad.goal_at((0.0, 1.1)), Some(4));
         assert_eq!(pad.goal_at((0.2, 0.7)), Some(11));
         assert_eq!(pad.goal_at((0.1, 0.7)), None);
+    }
+
+    #[test]
+    fn only_two_handed_keys_may_overlap() {
+        let big = Keypad {
+            key_size: 0.3,
+            ..keypad()
+        };
+        // One hand: a key larger than the pitch (0.2) would overlap its
+        // neighbours and is refused; two hands tell goals apart by the pair.
+        assert!(big.validate().is_err());
+        let two = Keypad {
+            both_hands: true,
+            ..big
+        };
+        assert!(two.validate().is_ok());
+        assert!(two.satisfied(4, &{
+            let mut x = tip_at(two.region(4).center);
+            (x[10], x[11]) = two.region(7).center;
+            x
+        }));
+        assert!(Keypad { key_size: 0.0, ..two }.validate().is_err());
     }
 
     #[test]

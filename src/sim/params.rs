@@ -128,6 +128,28 @@ impl AlvisParams {
         at_most("strength_cap", self.strength_cap, limits::STRENGTH)?;
         in_range("init_weight_scale", self.init_weight_scale, 0.0, 100.0)?;
         self.goal_net.validate().map_err(|e| e.under("goal_net"))?;
+        if !self.goals_as.is_units() && !self.recording.is_replace() {
+            // Step 5.1 then trains the goal network: there is no do-be to record in.
+            return Err(FieldError::new(
+                "recording",
+                "applies to do-be units; with goals_as=inputs the goal network learns each success",
+            ));
+        }
         recording::validate(self.record_margin, self.record_rate)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::sim::preset::Preset;
+
+    #[test]
+    fn a_recording_rule_needs_do_be_units() {
+        let (mut preset, _) = Preset::load("paper").unwrap();
+        preset.set("alvis.recording=inside-margin").unwrap();
+        let err = preset.set("alvis.goals_as=inputs").unwrap_err();
+        assert!(err.to_string().contains("recording"), "{err}");
+        preset.set("alvis.recording=replace").unwrap();
+        preset.set("alvis.goals_as=inputs").unwrap();
     }
 }

@@ -203,12 +203,13 @@ impl Alvis {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::sim::recording::Recording;
     use crate::sim::units::radius_for;
 
-    fn params() -> AlvisParams {
+    /// Figure 4's parameters for the tiny worked cases: two don't-bes.
+    pub(crate) fn params() -> AlvisParams {
         AlvisParams {
             m: 2,
             k_r: 1.0,

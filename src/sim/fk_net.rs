@@ -17,11 +17,10 @@
 //! million times a second.
 
 use nalgebra::{SMatrix, SVector};
-use serde::{Deserialize, Serialize};
 
-use super::error::FieldError;
+use super::mlp::{Mlp, Pass};
 use super::rng::SimRng;
-use super::robot::{Angles, COORDS, Config, JOINTS};
+use super::robot::{COORDS, JOINTS};
 
 /// Hidden units (the paper: sixty).
 pub const HIDDEN: usize = 60;
@@ -33,111 +32,25 @@ pub type W2 = SMatrix<f64, COORDS, HIDDEN>;
 /// A hidden-layer vector.
 pub type Hidden = SVector<f64, HIDDEN>;
 
-/// The 5-60-12 network's weights and biases.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct FkNet {
-    /// Input-to-hidden weights (column-major).
-    pub w1: W1,
-    /// Hidden biases.
-    pub b1: Hidden,
-    /// Hidden-to-output weights (column-major).
-    pub w2: W2,
-    /// Output biases.
-    pub b2: Config,
-}
+/// The 5-60-12 network (the algorithm of [`super::mlp`]).
+pub type FkNet = Mlp<JOINTS, HIDDEN, COORDS>;
 
 /// What one forward pass leaves behind for the backward pass.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Forward {
-    /// `1 / √(1 + z²)` per hidden unit: σ(z) = z·s and σ'(z) = s³.
-    pub slope_root: Hidden,
-    /// Hidden activations σ(z).
-    pub hidden: Hidden,
-    /// The predicted configuration.
-    pub output: Config,
-}
+pub type Forward = Pass<HIDDEN, COORDS>;
 
 impl FkNet {
     /// A network with small random weights, ready for training.
     pub fn random(rng: &mut SimRng) -> Self {
         // Inputs span about three radians: weights of order one put the hidden
         // units' knees inside the input range.
-        let w1 = W1::from_fn(|_, _| rng.symmetric(1.0));
-        let b1 = Hidden::from_fn(|_, _| rng.symmetric(2.0));
-        let scale = 1.0 / (HIDDEN as f64).sqrt();
-        let w2 = W2::from_fn(|_, _| rng.symmetric(scale));
-        Self {
-            w1,
-            b1,
-            w2,
-            b2: Config::zeros(),
-        }
-    }
-
-    /// Forward propagation of activations.
-    pub fn forward(&self, theta: &Angles) -> Forward {
-        let mut z = self.b1;
-        z.gemv(1.0, &self.w1, theta, 1.0);
-        let slope_root = z.map(|z| 1.0 / (1.0 + z * z).sqrt());
-        let hidden = z.component_mul(&slope_root);
-        let mut output = self.b2;
-        output.gemv(1.0, &self.w2, &hidden, 1.0);
-        Forward {
-            slope_root,
-            hidden,
-            output,
-        }
-    }
-
-    /// The error channel run backwards: the output error `e(X)` propagated
-    /// through the trained weights to the inputs, giving `e(θ) = Jᵀ e(X)` for the
-    /// network's Jacobian J at the point of `fwd`. The weights do not change.
-    pub fn input_gradient(&self, fwd: &Forward, output_error: &Config) -> Angles {
-        let delta = self.hidden_delta(fwd, output_error);
-        self.w1.tr_mul(&delta)
-    }
-
-    /// The error arriving at the hidden units' net inputs.
-    pub(crate) fn hidden_delta(&self, fwd: &Forward, output_error: &Config) -> Hidden {
-        let back = self.w2.tr_mul(output_error);
-        back.zip_map(&fwd.slope_root, |b, s| b * s * s * s)
-    }
-
-    /// True when every weight and bias is a finite number.
-    pub fn is_finite(&self) -> bool {
-        self.w1.iter().all(|v| v.is_finite())
-            && self.b1.iter().all(|v| v.is_finite())
-            && self.w2.iter().all(|v| v.is_finite())
-            && self.b2.iter().all(|v| v.is_finite())
-    }
-
-    /// The network's invariant: every weight finite, and within
-    /// [`super::limits::WEIGHT`] so that the error channel cannot overflow
-    /// (trained weights are a few units).
-    pub fn validate(&self) -> Result<(), FieldError> {
-        if !self.is_finite() {
-            return Err(FieldError::whole("contains a NaN or infinite weight"));
-        }
-        let blocks = [
-            self.w1.as_slice(),
-            self.b1.as_slice(),
-            self.w2.as_slice(),
-            self.b2.as_slice(),
-        ];
-        if blocks.iter().any(|b| b.iter().any(|v| v.abs() > super::limits::WEIGHT)) {
-            return Err(FieldError::whole(format!(
-                "contains a weight above {:e} in magnitude",
-                super::limits::WEIGHT
-            )));
-        }
-        Ok(())
+        Self::random_with(rng, 2.0)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sim::robot::{Angles, Config};
 
     #[test]
     fn input_gradient_matches_central_differences() {

@@ -140,27 +140,14 @@ impl GoalInputs {
 mod tests {
     use super::*;
     use crate::sim::goal_net::{Hidden, W1, W2};
-    use crate::sim::params::{GoalNetParams, GoalsAs, Variant};
+    use crate::sim::params::{GoalNetParams, GoalsAs};
 
     fn params() -> AlvisParams {
         AlvisParams {
-            m: 2,
-            k_r: 1.0,
-            q: 0.1,
-            k_s: 0.5,
-            eta: 0.5,
-            p_plus: 1.0,
-            p_minus: 0.25,
             xi: 0.0,
-            strength_cap: 5.0,
-            init_weight_scale: 0.0,
-            variant: Variant::Figure4Literal,
-            ablation: Ablation::default(),
             goals_as: GoalsAs::Inputs,
             goal_net: GoalNetParams { rate: 0.5, steps: 1 },
-            recording: crate::sim::recording::Recording::Replace,
-            record_margin: 0.5,
-            record_rate: 0.5,
+            ..crate::sim::alvis::tests::params()
         }
     }
 

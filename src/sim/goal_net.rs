@@ -9,9 +9,8 @@
 //! so the bits are the same everywhere); the outputs are linear.
 
 use nalgebra::{SMatrix, SVector};
-use serde::{Deserialize, Serialize};
 
-use super::error::FieldError;
+use super::mlp::{Mlp, Pass};
 use super::rng::SimRng;
 use super::robot::{COORDS, Config};
 
@@ -29,43 +28,11 @@ pub type W1 = SMatrix<f64, HIDDEN, INPUTS>;
 /// Hidden-to-output weights.
 pub type W2 = SMatrix<f64, COORDS, HIDDEN>;
 
-/// The 14-16-12 network's weights and biases.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct GoalNet {
-    /// Input-to-hidden weights (column-major).
-    pub w1: W1,
-    /// Hidden biases.
-    pub b1: Hidden,
-    /// Hidden-to-output weights (column-major).
-    pub w2: W2,
-    /// Output biases.
-    pub b2: Config,
-}
+/// The 14-16-12 network (the algorithm of [`super::mlp`]).
+pub type GoalNet = Mlp<INPUTS, HIDDEN, COORDS>;
 
 /// What one forward pass leaves behind for the backward pass.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Forward {
-    /// `1 / √(1 + z²)` per hidden unit: σ(z) = z·s and σ'(z) = s³.
-    pub slope_root: Hidden,
-    /// Hidden activations σ(z).
-    pub hidden: Hidden,
-    /// The desired configuration.
-    pub output: Config,
-}
-
-/// The gradient of ½|output − target|² with respect to every weight.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Gradient {
-    /// ∂/∂w1.
-    pub w1: W1,
-    /// ∂/∂b1.
-    pub b1: Hidden,
-    /// ∂/∂w2.
-    pub w2: W2,
-    /// ∂/∂b2.
-    pub b2: Config,
-}
+pub type Forward = Pass<HIDDEN, COORDS>;
 
 /// The network's input for target `target` from configuration `x`.
 pub fn input(target: (f64, f64), x: &Config) -> Input {
@@ -82,44 +49,7 @@ impl GoalNet {
     /// the hidden units' knees fall inside their range), output weights in
     /// ±1/√hidden, output biases zero.
     pub fn random(rng: &mut SimRng) -> Self {
-        let w1 = W1::from_fn(|_, _| rng.symmetric(1.0));
-        let b1 = Hidden::from_fn(|_, _| rng.symmetric(1.0));
-        let scale = 1.0 / (HIDDEN as f64).sqrt();
-        let w2 = W2::from_fn(|_, _| rng.symmetric(scale));
-        Self {
-            w1,
-            b1,
-            w2,
-            b2: Config::zeros(),
-        }
-    }
-
-    /// Forward propagation: the desired configuration for `u`.
-    pub fn forward(&self, u: &Input) -> Forward {
-        let mut z = self.b1;
-        z.gemv(1.0, &self.w1, u, 1.0);
-        let slope_root = z.map(|z| 1.0 / (1.0 + z * z).sqrt());
-        let hidden = z.component_mul(&slope_root);
-        let mut output = self.b2;
-        output.gemv(1.0, &self.w2, &hidden, 1.0);
-        Forward {
-            slope_root,
-            hidden,
-            output,
-        }
-    }
-
-    /// Backpropagation of ½|output − `target`|² from the pass `fwd` at `u`.
-    pub fn gradient(&self, u: &Input, fwd: &Forward, target: &Config) -> Gradient {
-        let delta_out = fwd.output - target;
-        let back = self.w2.tr_mul(&delta_out);
-        let delta_hidden = back.zip_map(&fwd.slope_root, |b, s| b * s * s * s);
-        Gradient {
-            w1: delta_hidden * u.transpose(),
-            b1: delta_hidden,
-            w2: delta_out * fwd.hidden.transpose(),
-            b2: delta_out,
-        }
+        Self::random_with(rng, 1.0)
     }
 
     /// One plain gradient step of rate `rate` towards output `target` at `u`.
@@ -129,22 +59,6 @@ impl GoalNet {
         self.b1 -= g.b1 * rate;
         self.w2 -= g.w2 * rate;
         self.b2 -= g.b2 * rate;
-    }
-
-    /// The invariant a loaded network keeps: every weight finite and within
-    /// [`super::limits::WEIGHT`].
-    pub fn validate(&self) -> Result<(), FieldError> {
-        let blocks = [
-            self.w1.as_slice(),
-            self.b1.as_slice(),
-            self.w2.as_slice(),
-            self.b2.as_slice(),
-        ];
-        let limit = super::limits::WEIGHT;
-        if blocks.iter().any(|b| b.iter().any(|v| v.is_nan() || v.abs() > limit)) {
-            return Err(FieldError::whole(format!("needs finite weights within ±{limit:e}")));
-        }
-        Ok(())
     }
 }
 

@@ -26,6 +26,7 @@ pub mod kind;
 pub mod lanes;
 pub mod limits;
 pub mod live;
+pub mod mlp;
 pub mod net_file;
 pub mod overrides;
 pub mod params;

@@ -2,6 +2,7 @@
 //! timeline bar's marks and the panel's rows, made by the ALVIS scene.
 
 use super::timeline::Timeline;
+use crate::sim::goal_bins::share;
 use crate::sim::live::{self, Value};
 use crate::sim::preset::Preset;
 
@@ -33,8 +34,8 @@ impl TimelineView {
             let columns = (last - first + 1) as u64;
             let goals = folded.goals - folded.capped - folded.interrupted;
             for (i, column) in achieved[first..=last].iter_mut().enumerate() {
-                let share = goals * (i as u64 + 1) / columns - goals * i as u64 / columns;
-                *column = column.saturating_add(u32::try_from(share).unwrap_or(u32::MAX));
+                let mine = share(goals, i as u64 + 1, columns) - share(goals, i as u64, columns);
+                *column = column.saturating_add(u32::try_from(mine).unwrap_or(u32::MAX));
             }
         }
         for (at, goal) in timeline.ends() {

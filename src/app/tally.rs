@@ -5,7 +5,7 @@
 //! totals and the curve exactly as their bins hold them; which keys they
 //! were is not kept, so after them no visit counts as a key's first.
 
-use crate::sim::goal_bins::GoalBin;
+use crate::sim::goal_bins::{GoalBin, GoalBins, share};
 use crate::sim::run::{GoalRecord, Run};
 
 /// Goals per bin of the whole-run curve at the start, as in Figure 7's
@@ -65,12 +65,18 @@ impl Tally {
         tally
     }
 
-    /// The statistics of a run: its folded goals, then its records.
-    pub fn of_run(run: &Run) -> Self {
+    /// The statistics of folded goals alone.
+    pub fn of_bins(bins: &GoalBins) -> Self {
         let mut tally = Self::default();
-        for bin in &run.folded.0 {
+        for bin in &bins.0 {
             tally.add_bin(bin);
         }
+        tally
+    }
+
+    /// The statistics of a run: its folded goals, then its records.
+    pub fn of_run(run: &Run) -> Self {
+        let mut tally = Self::of_bins(&run.folded);
         for record in &run.history {
             tally.add(record);
         }
@@ -119,7 +125,7 @@ impl Tally {
     /// Put `goals` goals that took `iterations` in all on the curve, each
     /// bin its share of the iterations.
     fn bin_goals(&mut self, goals: u64, iterations: u64) {
-        let share = |done: u64| (u128::from(iterations) * u128::from(done) / u128::from(goals)) as u64;
+        let share = |done: u64| share(iterations, done, goals);
         let mut done = 0;
         while done < goals {
             self.bin_width = self.bin_width.max(FIRST_BIN);

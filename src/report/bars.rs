@@ -4,6 +4,7 @@
 
 use std::fmt::Write;
 
+use super::svg::COLOURS;
 use crate::sim::experiment::Estimate;
 
 const W: f64 = 520.0;
@@ -12,7 +13,6 @@ const LEFT: f64 = 70.0;
 const RIGHT: f64 = 20.0;
 const TOP: f64 = 40.0;
 const BOTTOM: f64 = 90.0;
-const COLOURS: [&str; 2] = ["#1f4e9c", "#b8461b"];
 
 /// One group: its label and an estimate per contender.
 pub struct Group<'a> {
@@ -107,19 +107,7 @@ fn y_axis(s: &mut String, top: f64, py: &dyn Fn(f64) -> f64) {
     let step = super::svg::tick_step(top);
     let mut y = 0.0;
     while y <= top {
-        let _ = writeln!(
-            s,
-            r##"<line x1="{LEFT}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="#dddddd"/>"##,
-            py(y),
-            W - RIGHT,
-            py(y)
-        );
-        let _ = writeln!(
-            s,
-            r#"<text x="{:.1}" y="{:.1}" text-anchor="end">{y}</text>"#,
-            LEFT - 6.0,
-            py(y) + 4.0
-        );
+        super::svg::gridline(s, (LEFT, W - RIGHT), py(y), y);
         y += step;
     }
     let _ = writeln!(

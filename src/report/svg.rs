@@ -27,7 +27,8 @@ const LEFT: f64 = 70.0;
 const RIGHT: f64 = 20.0;
 const TOP: f64 = 40.0;
 const BOTTOM: f64 = 60.0;
-const COLOURS: [&str; 6] = ["#1f4e9c", "#b8461b", "#2c7f3f", "#7a3c99", "#8a6d1a", "#444444"];
+/// The series' colours, in legend order (every chart draws from them).
+pub(crate) const COLOURS: [&str; 6] = ["#1f4e9c", "#b8461b", "#2c7f3f", "#7a3c99", "#8a6d1a", "#444444"];
 
 /// 0, a nice step, ... up to `y_max`.
 fn linear_ticks(y_max: f64) -> Vec<f64> {
@@ -168,6 +169,21 @@ fn curve(s: &mut String, series: &Series<'_>, colour: &str, (px, py): (&dyn Fn(f
     );
 }
 
+/// A light horizontal grid line across `x0..x1` at height `y`, labelled
+/// `value` at its left end.
+pub(crate) fn gridline(s: &mut String, (x0, x1): (f64, f64), y: f64, value: impl std::fmt::Display) {
+    let _ = writeln!(
+        s,
+        r##"<line x1="{x0}" y1="{y:.1}" x2="{x1:.1}" y2="{y:.1}" stroke="#dddddd"/>"##
+    );
+    let _ = writeln!(
+        s,
+        r#"<text x="{:.1}" y="{:.1}" text-anchor="end">{value}</text>"#,
+        x0 - 6.0,
+        y + 4.0
+    );
+}
+
 fn axes(s: &mut String, x_max: f64, ticks: &[f64], px: &dyn Fn(f64) -> f64, py: &dyn Fn(f64) -> f64) {
     let (x0, y0) = (px(0.0), py(0.0));
     let _ = writeln!(
@@ -188,19 +204,7 @@ fn axes(s: &mut String, x_max: f64, ticks: &[f64], px: &dyn Fn(f64) -> f64, py: 
         x += xs;
     }
     for &y in ticks {
-        let _ = writeln!(
-            s,
-            r##"<line x1="{x0}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="#dddddd"/>"##,
-            py(y),
-            W - RIGHT,
-            py(y)
-        );
-        let _ = writeln!(
-            s,
-            r#"<text x="{:.1}" y="{:.1}" text-anchor="end">{y}</text>"#,
-            x0 - 6.0,
-            py(y) + 4.0
-        );
+        gridline(s, (x0, W - RIGHT), py(y), y);
     }
     let _ = writeln!(
         s,

@@ -106,13 +106,8 @@ impl Run {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::preset::{DEFAULT_PRESET, Preset};
 
-    fn run() -> Run {
-        let (preset, origin) = Preset::load(DEFAULT_PRESET).unwrap();
-        let net = preset.load_network(&origin).unwrap();
-        Run::new(preset, net)
-    }
+    use crate::sim::run::tests::fresh as run;
 
     #[test]
     fn a_healthy_run_passes_every_check() {

@@ -167,6 +167,13 @@ impl GoalBins {
     }
 }
 
+/// The first `part` of `parts` equal shares of `total`, rounded down: the
+/// even spreading of a bin's goals or iterations over whatever draws it
+/// (`share(t, k, n) − share(t, k − 1, n)` is the k-th share; they sum to t).
+pub fn share(total: u64, part: u64, parts: u64) -> u64 {
+    (u128::from(total) * u128::from(part) / u128::from(parts)) as u64
+}
+
 /// How many of `kept` records [`Run::fold_history`] folds when it keeps
 /// `keep` of them: whole [`FOLD`]s of the excess.
 pub fn to_fold(kept: usize, keep: usize) -> usize {

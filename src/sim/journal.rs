@@ -208,13 +208,8 @@ fn settle(run: &mut Run) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::preset::DEFAULT_PRESET;
 
-    fn run() -> Run {
-        let (preset, origin) = Preset::load(DEFAULT_PRESET).unwrap();
-        let net = preset.load_network(&origin).unwrap();
-        Run::new(preset, net)
-    }
+    use crate::sim::run::tests::fresh as run;
 
     #[test]
     fn a_fresh_runs_journal_starts_it_again_exactly() {

@@ -304,11 +304,19 @@ impl Run {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::sim::preset::DEFAULT_PRESET;
 
-    fn run(policy: Policy, seed: u64) -> Run {
+    /// A fresh run of the default preset with its shipped network.
+    pub(crate) fn fresh() -> Run {
+        let (preset, origin) = Preset::load(DEFAULT_PRESET).unwrap();
+        let net = preset.load_network(&origin).unwrap();
+        Run::new(preset, net)
+    }
+
+    /// A fresh run of the default preset under `policy` from `seed`.
+    pub(crate) fn run(policy: Policy, seed: u64) -> Run {
         let (mut preset, origin) = Preset::load(DEFAULT_PRESET).unwrap();
         let net = preset.load_network(&origin).unwrap();
         preset.seed = seed;

@@ -42,17 +42,8 @@ impl Run {
 
 #[cfg(test)]
 mod tests {
-    use super::*;
     use crate::sim::policy::Policy;
-    use crate::sim::preset::{DEFAULT_PRESET, Preset};
-
-    fn run(policy: Policy, seed: u64) -> Run {
-        let (mut preset, origin) = Preset::load(DEFAULT_PRESET).unwrap();
-        let net = preset.load_network(&origin).unwrap();
-        preset.seed = seed;
-        preset.policy = policy;
-        Run::new(preset, net)
-    }
+    use crate::sim::run::tests::run;
 
     #[test]
     fn a_posed_goal_interrupts_the_current_one_without_a_draw() {

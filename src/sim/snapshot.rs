@@ -182,12 +182,9 @@ pub fn read(text: &str, path: &Path, allow_edited: bool) -> Result<Saved, LoadEr
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::preset::{DEFAULT_PRESET, Preset};
 
     fn run() -> Run {
-        let (preset, origin) = Preset::load(DEFAULT_PRESET).unwrap();
-        let net = preset.load_network(&origin).unwrap();
-        let mut run = Run::new(preset, net);
+        let mut run = crate::sim::run::tests::fresh();
         for _ in 0..777 {
             run.step();
         }

@@ -88,10 +88,7 @@ impl Timeline {
     pub fn new(run: Run, journal: Journal) -> Self {
         let at = run.total_iterations;
         let next = journal.applied_by(at);
-        let mut prefix = Tally::default();
-        for bin in &run.folded.0 {
-            prefix.add_bin(bin);
-        }
+        let prefix = Tally::of_bins(&run.folded);
         let mut timeline = Self {
             goals: run.history.clone(),
             prefix,

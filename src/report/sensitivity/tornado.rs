@@ -5,7 +5,7 @@
 use std::fmt::Write;
 
 use super::Swing;
-use crate::report::svg::{escape, log_ticks, open};
+use crate::report::svg::{COLOURS, escape, log_ticks, open};
 
 /// One panel: the swings around one base.
 pub struct Panel<'a> {
@@ -23,7 +23,6 @@ const RIGHT: f64 = 30.0;
 const ROW: f64 = 26.0;
 const PANEL_TOP: f64 = 56.0;
 const PANEL_GAP: f64 = 70.0;
-const COLOURS: [&str; 2] = ["#1f4e9c", "#b8461b"];
 
 /// The chart: every panel shares one log axis of the ratio.
 pub fn tornado(title: &str, panels: &[Panel<'_>]) -> String {
@@ -42,7 +41,7 @@ pub fn tornado(title: &str, panels: &[Panel<'_>]) -> String {
     let mut s = open((W, h), &escape(title), 24.0);
     let mut top = PANEL_TOP;
     for (i, (panel, height)) in panels.iter().zip(&heights).enumerate() {
-        draw_panel(&mut s, panel, top, COLOURS[i % COLOURS.len()], &px);
+        draw_panel(&mut s, panel, top, COLOURS[i % 2], &px);
         axis(&mut s, top + ROW * panel.swings.len() as f64 + 6.0, (lo, hi), &px);
         top += height;
     }

@@ -118,7 +118,7 @@ pub struct HeadlessArgs {
     /// Headless: train on nine keys, then time the first success on the other
     /// three and on targets between keys, local ALVIS against the goal network
     /// (alvis.goals_as=inputs), as a table (--out FILE.md or FILE.csv; --plot draws it).
-    #[arg(long, requires = "headless", conflicts_with_all = ["compare", "load", "steps", "render", "replay"])]
+    #[arg(long, requires = "headless", conflicts_with_all = ["compare", "load", "steps", "render", "replay", "per_key", "shard"])]
     pub generalise: bool,
     /// Write the time-per-goal curve (goal, mean, 95% band) as CSV; with --compare, the table (.md or .csv).
     #[arg(long, value_name = "FILE.csv", requires = "headless", conflicts_with_all = ["steps", "load", "render"])]

@@ -71,6 +71,12 @@ pub fn check_run(cli: &Cli, preset: &Preset) -> Result<()> {
             "does nothing to --compare, which runs both policies (and, headless, every ablation)",
         );
     }
+    if h.generalise && cli.setup.policy.is_some() {
+        return refuse(
+            "--policy",
+            "does nothing to --generalise, which runs local ALVIS and the goal network",
+        );
+    }
     if h.compare && preset.mode == RunMode::Reach {
         return refuse(
             "--compare",
@@ -87,6 +93,8 @@ pub fn check_run(cli: &Cli, preset: &Preset) -> Result<()> {
         (h.out.is_some(), "--out"),
         (h.plot.is_some(), "--plot"),
         (h.compare, "--compare"),
+        (h.per_key, "--per-key"),
+        (h.generalise, "--generalise"),
         (cli.snapshot.save.is_some(), "--save"),
     ] {
         if given {

@@ -440,6 +440,12 @@ fn ignored_option_combinations_are_refused() {
         &["train", "--seed", "3"],
         &["--headless", "--preset", "figure2", "--out", "c.csv"],
         &["sweep", "--grid", "alvis.k_r=1", "--mode", "reach"],
+        &["--headless", "--generalise", "--per-key"],
+        &["--headless", "--generalise", "--shard", "0/2"],
+        &["--headless", "--per-key", "--compare"],
+        &["--headless", "--generalise", "--policy", "random"],
+        &["--headless", "--preset", "figure2", "--per-key"],
+        &["--headless", "--preset", "figure3", "--generalise"],
     ];
     for args in refused {
         let out = alvis(args, &dir);

@@ -137,6 +137,10 @@ impl Pair<'_> {
 }
 
 fn cell(c: &Cell) -> String {
+    if !c.mean.is_finite() {
+        // Too few goals for the schedule to pose these targets.
+        return "not posed".to_string();
+    }
     let capped = if c.visits > 0 {
         format!(" ({}/{} capped)", c.capped, c.visits)
     } else {
@@ -150,9 +154,14 @@ pub fn markdown(rows: &[Row]) -> String {
     let mut s = String::from("| targets | local ALVIS | goal network | network / local |\n|---|---|---|---|\n");
     for r in rows {
         let ratio = r.network.mean / r.local.mean;
+        let ratio = if ratio.is_finite() {
+            format!("{ratio:.2}")
+        } else {
+            "-".to_string()
+        };
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {ratio:.2} |",
+            "| {} | {} | {} | {ratio} |",
             r.targets.trim(),
             cell(&r.local),
             cell(&r.network)

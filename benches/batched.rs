@@ -5,8 +5,8 @@
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 
-use alvis_tui::sim::experiment::{self, Plan};
-use alvis_tui::sim::preset::Preset;
+use alvis_tui::sim::lab::experiment::{self, Plan};
+use alvis_tui::sim::model::preset::Preset;
 
 /// Goals per repetition: enough for the learned regime, short enough for a
 /// benchmark sample.

@@ -2,8 +2,8 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 
-use alvis_tui::sim::experiment::{self, Plan};
-use alvis_tui::sim::preset::Preset;
+use alvis_tui::sim::lab::experiment::{self, Plan};
+use alvis_tui::sim::model::preset::Preset;
 
 fn figure7(c: &mut Criterion) {
     let (preset, origin) = Preset::load("paper").unwrap();

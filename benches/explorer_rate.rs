@@ -6,8 +6,8 @@ use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 use alvis_tui::app::{Command, Options, Speed, Update, Worker};
-use alvis_tui::sim::preset::Preset;
-use alvis_tui::sim::run::Run;
+use alvis_tui::sim::model::preset::Preset;
+use alvis_tui::sim::model::run::Run;
 
 const SECONDS: f64 = 3.0;
 

@@ -2,10 +2,10 @@
 
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
 
-use alvis_tui::sim::fk_train::{self, TrainConfig};
-use alvis_tui::sim::policy::Policy;
-use alvis_tui::sim::preset::Preset;
-use alvis_tui::sim::run::Run;
+use alvis_tui::sim::model::agent::policy::Policy;
+use alvis_tui::sim::model::net::fk_train::{self, TrainConfig};
+use alvis_tui::sim::model::preset::Preset;
+use alvis_tui::sim::model::run::Run;
 
 fn warm_run(policy: Policy) -> Run {
     let (mut preset, origin) = Preset::load("paper").unwrap();

@@ -4,11 +4,11 @@
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 
-use alvis_tui::sim::lanes::kinematics::{TrunkForward, Trunks};
-use alvis_tui::sim::lanes::net::JointError;
-use alvis_tui::sim::lanes::{LANES, Wide};
-use alvis_tui::sim::preset::Preset;
-use alvis_tui::sim::robot::{Angles, COORDS, Config, JOINTS};
+use alvis_tui::sim::lab::lanes::kinematics::{TrunkForward, Trunks};
+use alvis_tui::sim::lab::lanes::net::JointError;
+use alvis_tui::sim::lab::lanes::{LANES, Wide};
+use alvis_tui::sim::model::body::robot::{Angles, COORDS, Config, JOINTS};
+use alvis_tui::sim::model::preset::Preset;
 
 fn kernels(c: &mut Criterion) {
     let (preset, origin) = Preset::load("paper").unwrap();

@@ -5,8 +5,8 @@ use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 
 use alvis_tui::app::{AlvisView, App};
-use alvis_tui::sim::preset::Preset;
-use alvis_tui::sim::run::Run;
+use alvis_tui::sim::model::preset::Preset;
+use alvis_tui::sim::model::run::Run;
 use alvis_tui::ui;
 
 fn frame(c: &mut Criterion) {

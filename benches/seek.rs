@@ -6,9 +6,9 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 
 use alvis_tui::app::{Timeline, Trail};
-use alvis_tui::sim::journal::{Change, Journal};
-use alvis_tui::sim::preset::Preset;
-use alvis_tui::sim::run::Run;
+use alvis_tui::sim::model::preset::Preset;
+use alvis_tui::sim::model::run::Run;
+use alvis_tui::sim::model::run::journal::{Change, Journal};
 
 fn long_timeline(iterations: u64) -> Timeline {
     let (preset, origin) = Preset::load("paper").unwrap();

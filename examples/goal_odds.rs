@@ -7,9 +7,9 @@
 //! cargo run --release --example goal_odds -- pincer [--set NAME=VALUE ...]
 //! ```
 
-use alvis_tui::sim::preset::Preset;
-use alvis_tui::sim::rng::SimRng;
-use alvis_tui::sim::robot::{Angles, JOINTS};
+use alvis_tui::sim::model::body::robot::{Angles, JOINTS};
+use alvis_tui::sim::model::preset::Preset;
+use alvis_tui::sim::model::rng::SimRng;
 
 fn main() {
     const SAMPLES: u32 = 2_000_000;

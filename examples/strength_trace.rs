@@ -13,9 +13,9 @@
 //! of one don't-be raise it to about the s with s + s²/2 = n·p⁻: with the
 //! paper's p⁻ = 0.03 a unit reaches the cap 5 after 583 failed iterations.
 
-use alvis_tui::sim::experiment::{Plan, rep_seed};
-use alvis_tui::sim::preset::Preset;
-use alvis_tui::sim::run::{Event, Run};
+use alvis_tui::sim::lab::experiment::{Plan, rep_seed};
+use alvis_tui::sim::model::preset::Preset;
+use alvis_tui::sim::model::run::{Event, Run};
 
 /// One goal as the trace sees it.
 #[derive(Default, Clone, Copy)]

@@ -10,9 +10,9 @@ use crate::app::{Screen, bindings};
 use crate::report::merge::MergeArgs;
 use crate::report::shard::ShardArgs;
 use crate::report::sweep::Axis;
-use crate::sim::choice::Choice;
-use crate::sim::policy::Policy;
-use crate::sim::preset::RunMode;
+use crate::sim::model::agent::policy::Policy;
+use crate::sim::model::choice::Choice;
+use crate::sim::model::preset::RunMode;
 
 /// Watch, probe and reproduce Ackley's ALVIS (Associative Learning Via
 /// Inhibitory Search, 1988).
@@ -46,7 +46,7 @@ pub struct Cli {
 fn preset_help() -> String {
     format!(
         "A shipped preset ({}) or a preset file",
-        crate::sim::preset::builtin_names()
+        crate::sim::model::preset::builtin_names()
     )
 }
 

@@ -5,7 +5,7 @@
 
 use crate::cli::{Cli, Command};
 use crate::error::{Error, Result};
-use crate::sim::preset::{Preset, RunMode};
+use crate::sim::model::preset::{Preset, RunMode};
 
 fn refuse(option: &str, reason: &str) -> Result<()> {
     Err(Error::Options(format!("{option} {reason}")))
@@ -40,7 +40,7 @@ pub fn check_command(cli: &Cli) -> Result<()> {
 /// one process.
 fn sensitivity(cli: &Cli) -> Result<()> {
     let setup = &cli.setup;
-    if setup.preset != crate::sim::preset::DEFAULT_PRESET {
+    if setup.preset != crate::sim::model::preset::DEFAULT_PRESET {
         return refuse(
             "--preset",
             "does nothing to `sensitivity`: name the base presets with --around",

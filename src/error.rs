@@ -1,6 +1,6 @@
 //! The errors that reach the edge of the program, each printed as one line.
 
-use crate::sim::error::{FieldError, LoadError};
+use crate::sim::model::error::{FieldError, LoadError};
 
 /// Everything that can stop a command.
 #[derive(Debug, thiserror::Error)]
@@ -19,7 +19,7 @@ pub enum Error {
     NotATerminal,
     /// A run's state went bad.
     #[error(transparent)]
-    NonFinite(#[from] crate::sim::finite::NonFinite),
+    NonFinite(#[from] crate::sim::model::run::finite::NonFinite),
     /// Options given together that would not all take effect.
     #[error("{0}")]
     Options(String),

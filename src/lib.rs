@@ -42,7 +42,7 @@ pub fn error_line(error: &Error) -> String {
 
 use cli::Command;
 use setup::Setup;
-use sim::preset::RunMode;
+use sim::model::preset::RunMode;
 
 /// Carry out what the command line asks.
 pub fn run(cli: &Cli) -> Result<(), Error> {

@@ -2,8 +2,8 @@
 
 use crate::cli::SetupArgs;
 use crate::error::{Error, Result};
-use crate::sim::fk_net::FkNet;
-use crate::sim::preset::{Origin, Preset};
+use crate::sim::model::net::fk_net::FkNet;
+use crate::sim::model::preset::{Origin, Preset};
 
 /// A loaded, overridden and validated preset with its network.
 #[derive(Clone, Debug)]

@@ -15,7 +15,7 @@ use crossterm::terminal::{LeaveAlternateScreen, disable_raw_mode};
 use signal_hook::consts::{SIGHUP, SIGINT, SIGQUIT, SIGTERM};
 use signal_hook::iterator::Signals;
 
-use crate::sim::temporaries;
+use crate::sim::store::temporaries;
 
 /// The signals handled.
 pub const HANDLED: [i32; 4] = [SIGINT, SIGTERM, SIGHUP, SIGQUIT];

@@ -45,30 +45,31 @@ fn a_cast_is_asciinema_v2_and_its_frames_are_the_rendered_screens() {
 #[test]
 fn a_headless_replay_saves_what_the_session_reached() {
     let dir = temp_dir("replay-cli");
-    let journal = alvis_tui::sim::journal_file::read;
+    let journal = alvis_tui::sim::store::journal_file::read;
     // A session recorded by the library, replayed by the binary.
     let run = common::run("paper");
-    let mut timeline = alvis_tui::app::Timeline::new(run.clone(), alvis_tui::sim::journal::Journal::of(&run));
-    let mut recorder = alvis_tui::sim::journal_file::Recorder::create(&dir.join("s.journal")).unwrap();
-    let start = alvis_tui::sim::journal_file::Record::start(timeline.journal(), &run.net);
+    let mut timeline =
+        alvis_tui::app::Timeline::new(run.clone(), alvis_tui::sim::model::run::journal::Journal::of(&run));
+    let mut recorder = alvis_tui::sim::store::journal_file::Recorder::create(&dir.join("s.journal")).unwrap();
+    let start = alvis_tui::sim::store::journal_file::Record::start(timeline.journal(), &run.net);
     recorder.write(&start).unwrap();
     for (at, change) in [(300, "alvis.k_r=2"), (800, "alvis.ablation.without_do_bes=true")] {
         while timeline.run().total_iterations < at {
             timeline.step(&mut Vec::new());
         }
         timeline
-            .change(alvis_tui::sim::journal::Change::Set(change.into()))
+            .change(alvis_tui::sim::model::run::journal::Change::Set(change.into()))
             .unwrap();
         let entry = timeline.journal().entries.last().unwrap();
         recorder
-            .write(&alvis_tui::sim::journal_file::Record::change(entry))
+            .write(&alvis_tui::sim::store::journal_file::Record::change(entry))
             .unwrap();
     }
     let out = alvis(&["--headless", "--replay", "s.journal", "--save", "end.ron"], &dir);
     assert!(out.status.success(), "{}", stderr(&out));
     assert!(stdout(&out).contains("iteration 800"), "{}", stdout(&out));
     let saved = std::fs::read_to_string(dir.join("end.ron")).unwrap();
-    let expected = alvis_tui::sim::snapshot::to_ron_with(timeline.run(), Some(timeline.journal()));
+    let expected = alvis_tui::sim::store::snapshot::to_ron_with(timeline.run(), Some(timeline.journal()));
     assert!(saved == expected, "the binary's replay differs from the session");
     assert!(journal(&dir.join("s.journal")).is_ok());
     std::fs::write(dir.join("bad.journal"), "Start(format_version: 9)\n").unwrap();

@@ -158,7 +158,11 @@ fn headless_render_prints_the_explorer_screen() {
 fn bad_files(dir: &std::path::Path) -> std::os::unix::net::UnixListener {
     let (preset, _) = common::preset("paper");
     let good = ron::ser::to_string_pretty(&preset, ron::ser::PrettyConfig::new()).unwrap();
-    fs::write(dir.join("trunk-net.ron"), alvis_tui::sim::preset::BUILTIN_NETWORKS[0].1).unwrap();
+    fs::write(
+        dir.join("trunk-net.ron"),
+        alvis_tui::sim::model::preset::BUILTIN_NETWORKS[0].1,
+    )
+    .unwrap();
     fs::write(dir.join("truncated.ron"), &good[..good.len() / 2]).unwrap();
     fs::write(dir.join("nan.ron"), good.replace("k_r: 1.0", "k_r: NaN")).unwrap();
     fs::write(
@@ -411,7 +415,11 @@ fn train_writes_the_presets_own_network_by_default() {
         "the trunk's network is left alone"
     );
     // A preset file's network goes beside it.
-    fs::write(dir.join("mine.ron"), alvis_tui::sim::preset::BUILTIN_PRESETS[0].1).unwrap();
+    fs::write(
+        dir.join("mine.ron"),
+        alvis_tui::sim::model::preset::BUILTIN_PRESETS[0].1,
+    )
+    .unwrap();
     let out = common::alvis(&["train", "--preset", "mine.ron", "--steps", "20"], &dir);
     assert!(out.status.success(), "{}", common::stderr(&out));
     assert!(dir.join("trunk-net.ron").is_file());
@@ -472,7 +480,7 @@ fn impossible_counters_are_refused() {
             .success()
     );
     let good = fs::read_to_string(dir.join("s.ron")).unwrap();
-    let run = alvis_tui::sim::snapshot::parse(&good, std::path::Path::new("s.ron"), false).unwrap();
+    let run = alvis_tui::sim::store::snapshot::parse(&good, std::path::Path::new("s.ron"), false).unwrap();
     let total = format!("total_iterations: {}", run.total_iterations);
     let first = run.history[0];
     let record = format!("iterations: {},\n            capped: false", first.iterations);

@@ -7,7 +7,7 @@ mod common;
 use std::fs;
 
 use alvis_tui::app::{AlvisView, App};
-use alvis_tui::sim::run::Event;
+use alvis_tui::sim::model::run::Event;
 use alvis_tui::ui::render_to_string;
 use common::{alvis, stderr, stdout, temp_dir};
 

@@ -5,9 +5,9 @@
 mod common;
 
 use alvis_tui::app::{AlvisView, App, ChartMode, View};
-use alvis_tui::sim::forces::Forces;
-use alvis_tui::sim::policy::Policy;
-use alvis_tui::sim::run::{Run, body};
+use alvis_tui::sim::model::agent::forces::Forces;
+use alvis_tui::sim::model::agent::policy::Policy;
+use alvis_tui::sim::model::run::{Run, body};
 use alvis_tui::ui::render_to_string;
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
@@ -38,7 +38,7 @@ fn pulled_and_pushed() -> Run {
         run.step();
         let t = run.goal as usize;
         let f = Forces::of(&run.alvis, &run.preset.alvis, &body(&run.preset, &run.net), &run.arm, t);
-        let strong = |v: &alvis_tui::sim::robot::Config| v.norm() > 0.05;
+        let strong = |v: &alvis_tui::sim::model::body::robot::Config| v.norm() > 0.05;
         if run.iterations_this_goal > 2 && strong(&f.pull) && strong(&f.push) {
             return run;
         }

@@ -5,7 +5,7 @@
 mod common;
 
 use alvis_tui::app::{AlvisView, App, Panel};
-use alvis_tui::sim::run::{Event, Run};
+use alvis_tui::sim::model::run::{Event, Run};
 use alvis_tui::ui::render_to_string;
 
 /// The paper run with goals as inputs, after `goals` achieved goals and

@@ -12,10 +12,10 @@ use std::time::Duration;
 use proptest::prelude::*;
 
 use alvis_tui::app::{AlvisView, Command, Link, Notice, Options, Seek, Speed, Timeline, Trail, Update, Worker};
-use alvis_tui::sim::journal::{Change, Journal};
-use alvis_tui::sim::journal_file;
-use alvis_tui::sim::live::LIVE;
-use alvis_tui::sim::snapshot;
+use alvis_tui::sim::model::run::journal::{Change, Journal};
+use alvis_tui::sim::model::run::live::LIVE;
+use alvis_tui::sim::store::journal_file;
+use alvis_tui::sim::store::snapshot;
 
 /// One thing a user does after some iterations.
 #[derive(Clone, Debug)]
@@ -134,8 +134,14 @@ fn long_run() -> (Timeline, Journal) {
     for (at, change) in [
         (5_000, Change::Set("alvis.q=0.05".into())),
         (21_000, Change::Pose(7)),
-        (33_333, Change::Policy(alvis_tui::sim::policy::Policy::Random)),
-        (40_000, Change::Policy(alvis_tui::sim::policy::Policy::Alvis)),
+        (
+            33_333,
+            Change::Policy(alvis_tui::sim::model::agent::policy::Policy::Random),
+        ),
+        (
+            40_000,
+            Change::Policy(alvis_tui::sim::model::agent::policy::Policy::Alvis),
+        ),
         (52_000, Change::Set("alvis.variant=figure4-literal".into())),
     ] {
         while timeline.run().total_iterations < at {

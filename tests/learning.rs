@@ -2,12 +2,12 @@
 
 mod common;
 
-use alvis_tui::sim::experiment::{self, Plan};
-use alvis_tui::sim::fk_train::{self, TrainConfig, evaluate, holdout_seed};
-use alvis_tui::sim::net_file::NetworkFile;
-use alvis_tui::sim::policy::Policy;
-use alvis_tui::sim::preset::BUILTIN_NETWORKS;
-use alvis_tui::sim::run::Run;
+use alvis_tui::sim::lab::experiment::{self, Plan};
+use alvis_tui::sim::model::agent::policy::Policy;
+use alvis_tui::sim::model::net::fk_train::{self, TrainConfig, evaluate, holdout_seed};
+use alvis_tui::sim::model::preset::BUILTIN_NETWORKS;
+use alvis_tui::sim::model::run::Run;
+use alvis_tui::sim::store::net_file::NetworkFile;
 
 fn plan(reps: u32, goals: u32) -> Plan {
     Plan {
@@ -135,9 +135,9 @@ fn position_units_can_come_from_the_network() {
 /// Ablations, each by its defining behaviour.
 mod ablations {
     use super::common;
-    use alvis_tui::sim::alvis::{Ablation, Alvis};
-    use alvis_tui::sim::robot::Config;
-    use alvis_tui::sim::run::{Run, body};
+    use alvis_tui::sim::model::agent::alvis::{Ablation, Alvis};
+    use alvis_tui::sim::model::body::robot::Config;
+    use alvis_tui::sim::model::run::{Run, body};
 
     fn strong_units(run: &mut Run) {
         let t = run.goal as usize;
@@ -214,7 +214,7 @@ mod ablations {
     #[test]
     fn the_comparison_finds_alvis_faster_than_random() {
         use alvis_tui::report::compare;
-        use alvis_tui::sim::experiment::Plan;
+        use alvis_tui::sim::lab::experiment::Plan;
         let (mut preset, net) = common::preset("paper");
         // A short bound keeps the frozen ablation from dominating the test's time.
         preset.max_iterations_per_goal = 2_000;
@@ -241,11 +241,11 @@ mod ablations {
 /// The two-handed pincer runs on the same ALVIS, with its own network.
 mod pincer {
     use super::common;
-    use alvis_tui::sim::fk_train::{evaluate, holdout_seed};
-    use alvis_tui::sim::net_file::NetworkFile;
-    use alvis_tui::sim::preset::BUILTIN_NETWORKS;
-    use alvis_tui::sim::robot::{Kind, Robot};
-    use alvis_tui::sim::run::Run;
+    use alvis_tui::sim::model::body::robot::{Kind, Robot};
+    use alvis_tui::sim::model::net::fk_train::{evaluate, holdout_seed};
+    use alvis_tui::sim::model::preset::BUILTIN_NETWORKS;
+    use alvis_tui::sim::model::run::Run;
+    use alvis_tui::sim::store::net_file::NetworkFile;
 
     #[test]
     fn its_network_is_accurate_and_refused_for_the_trunk() {
@@ -271,7 +271,7 @@ mod pincer {
         let mut replay = common::run("pincer");
         while replay.history.len() < 3 {
             let goal = replay.goal as usize;
-            if let alvis_tui::sim::run::Event::Achieved(_) = replay.step() {
+            if let alvis_tui::sim::model::run::Event::Achieved(_) = replay.step() {
                 let keys = &replay.preset.goals;
                 let x = replay.arm.x;
                 assert!(keys.region(goal).contains(Robot::point(&x, 0)));

@@ -30,7 +30,7 @@ fn dash_is_standard_output_and_the_summary_moves_to_stderr() {
     assert!(stderr(&out).contains("mean time per goal"));
     let saved = alvis(&["--headless", "--steps", "40", "--save", "-"], &dir);
     assert!(saved.status.success(), "{}", stderr(&saved));
-    let run = alvis_tui::sim::snapshot::parse(&stdout(&saved), Path::new("-"), false).unwrap();
+    let run = alvis_tui::sim::store::snapshot::parse(&stdout(&saved), Path::new("-"), false).unwrap();
     assert_eq!(run.total_iterations, 40);
     assert!(stderr(&saved).contains("iteration 40"));
     assert_eq!(fs::read_dir(&dir).unwrap().count(), 0, "nothing written beside");
@@ -112,7 +112,11 @@ fn control_characters_from_a_preset_are_escaped_on_stdout() {
     preset.name = "evil\u{1b}[2J\u{1b}]0;title\u{7}".into();
     let text = ron::ser::to_string_pretty(&preset, ron::ser::PrettyConfig::new()).unwrap();
     fs::write(dir.join("evil.ron"), text).unwrap();
-    fs::write(dir.join("trunk-net.ron"), alvis_tui::sim::preset::BUILTIN_NETWORKS[0].1).unwrap();
+    fs::write(
+        dir.join("trunk-net.ron"),
+        alvis_tui::sim::model::preset::BUILTIN_NETWORKS[0].1,
+    )
+    .unwrap();
     let experiment = with(&["--preset", "evil.ron"]);
     let json = with(&["--preset", "evil.ron", "--json"]);
     let steps: Vec<String> = ["--headless", "--preset", "evil.ron", "--steps", "5"]

@@ -14,9 +14,9 @@ use proptest::prelude::*;
 use proptest::strategy::ValueTree;
 use proptest::test_runner::{Config, TestCaseError, TestRunner};
 
-use alvis_tui::sim::preset::Preset;
-use alvis_tui::sim::run::Run;
-use alvis_tui::sim::snapshot;
+use alvis_tui::sim::model::preset::Preset;
+use alvis_tui::sim::model::run::Run;
+use alvis_tui::sim::store::snapshot;
 
 /// The edges of the validated ranges and the extremes of the f64 range.
 const EXTREMES: [f64; 19] = [
@@ -84,7 +84,7 @@ fn preset() -> impl Strategy<Value = Preset> {
         (a.strength_cap, a.init_weight_scale, a.m) = (v[7], v[8], m);
         (p.goals.center.0, p.goals.pitch, p.goals.key_size, p.random_baseline) = (v[9], v[10], v[11], v[12]);
         if random {
-            p.policy = alvis_tui::sim::policy::Policy::Random;
+            p.policy = alvis_tui::sim::model::agent::policy::Policy::Random;
         }
         p
     })

@@ -3,11 +3,11 @@
 mod common;
 
 use alvis_tui::app::{App, Command, Options, ReachScene, ReachView, Screen, Speed, Worker};
-use alvis_tui::sim::reaching::{Errors, Reacher};
-use alvis_tui::sim::run::{Run, body};
+use alvis_tui::sim::model::reaching::{Errors, Reacher};
+use alvis_tui::sim::model::run::{Run, body};
 use alvis_tui::ui::render_to_string;
 
-fn reach(name: &str, errors: Option<Errors>) -> (alvis_tui::sim::preset::Preset, Reacher) {
+fn reach(name: &str, errors: Option<Errors>) -> (alvis_tui::sim::model::preset::Preset, Reacher) {
     let (mut preset, net) = common::preset(name);
     if let Some(e) = errors {
         preset.reach.errors = e;

@@ -4,7 +4,7 @@
 mod common;
 
 use alvis_tui::app::{AlvisView, App, Notice, Screen, TRAIL, Trail, Update};
-use alvis_tui::sim::run::{Event, Run};
+use alvis_tui::sim::model::run::{Event, Run};
 use alvis_tui::ui::render_to_string;
 
 fn app_of(run: &Run, trail: Vec<(f64, f64)>) -> App {
@@ -99,7 +99,7 @@ fn a_run_with_nan_weights_still_renders() {
 #[test]
 fn side_by_side_on_the_same_goals() {
     use alvis_tui::app::Command;
-    use alvis_tui::sim::policy::Policy;
+    use alvis_tui::sim::model::agent::policy::Policy;
     use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
     let paired = |policy| {
         let (mut preset, net) = common::preset("paper");

@@ -6,7 +6,7 @@ use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use alvis_tui::sim::temporaries::Temporary;
+use alvis_tui::sim::store::temporaries::Temporary;
 
 /// Set in the child copy of this test binary: the directory to write in.
 const CHILD_DIR: &str = "ALVIS_SIGNAL_CHILD_DIR";

@@ -8,9 +8,9 @@ use std::path::Path;
 
 use proptest::prelude::*;
 
-use alvis_tui::sim::policy::Policy;
-use alvis_tui::sim::run::Run;
-use alvis_tui::sim::snapshot;
+use alvis_tui::sim::model::agent::policy::Policy;
+use alvis_tui::sim::model::run::Run;
+use alvis_tui::sim::store::snapshot;
 
 fn fresh(seed: u64, policy: Policy) -> Run {
     let (mut preset, net) = common::preset("paper");

@@ -6,7 +6,7 @@ use std::thread::JoinHandle;
 
 use super::protocol::{Command, Update};
 use super::worker::{Options, Worker};
-use crate::sim::run::Run;
+use crate::sim::model::run::Run;
 
 /// A simulation thread and its channels.
 pub struct Link {

@@ -2,9 +2,9 @@
 //! timeline bar's marks and the panel's rows, made by the ALVIS scene.
 
 use super::timeline::Timeline;
-use crate::sim::goal_bins::share;
-use crate::sim::live::{self, Value};
-use crate::sim::preset::Preset;
+use crate::sim::model::preset::Preset;
+use crate::sim::model::run::bins::share;
+use crate::sim::model::run::live::{self, Value};
 
 /// Columns of goal marks the worker sends; the bar resamples them to its
 /// width.

@@ -8,7 +8,7 @@ use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use super::live_view::ParamView;
 use super::protocol::{Command, Screen, Seek};
 use super::state::App;
-use crate::sim::live;
+use crate::sim::model::run::live;
 
 /// The panel's state while it is open.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]

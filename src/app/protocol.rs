@@ -7,8 +7,8 @@
 use std::path::PathBuf;
 
 use super::view::View;
-use crate::sim::policy::Policy;
-use crate::sim::reaching::Errors;
+use crate::sim::model::agent::policy::Policy;
+use crate::sim::model::reaching::Errors;
 
 /// What the UI asks of the worker.
 #[derive(Clone, Debug, PartialEq)]

@@ -293,8 +293,8 @@ mod tests {
 
     use super::*;
     use crate::app::view::AlvisView;
-    use crate::sim::preset::Preset;
-    use crate::sim::run::Run;
+    use crate::sim::model::preset::Preset;
+    use crate::sim::model::run::Run;
 
     fn key(code: KeyCode) -> KeyEvent {
         KeyEvent::new(code, KeyModifiers::NONE)

@@ -5,8 +5,8 @@
 //! totals and the curve exactly as their bins hold them; which keys they
 //! were is not kept, so after them no visit counts as a key's first.
 
-use crate::sim::goal_bins::{GoalBin, GoalBins, share};
-use crate::sim::run::{GoalRecord, Run};
+use crate::sim::model::run::bins::{GoalBin, GoalBins, share};
+use crate::sim::model::run::{GoalRecord, Run};
 
 /// Goals per bin of the whole-run curve at the start, as in Figure 7's
 /// binning by ten.

@@ -6,17 +6,17 @@ use super::live_view::{ParamView, TimelineView};
 use super::pace::Speed;
 use super::protocol::{Mode, SceneKind};
 use super::tally::{KeyTimes, Tally};
-use crate::sim::alvis::Variant;
-use crate::sim::depth::depth;
-use crate::sim::forces::Forces;
-use crate::sim::goals::Keypad;
-use crate::sim::policy::Policy;
-use crate::sim::preset::Preset;
-use crate::sim::reaching::Errors;
-use crate::sim::recording::Recording;
-use crate::sim::robot::{Config, Robot};
-use crate::sim::run::{GoalRecord, Run, body};
-use crate::sim::units::{SphericalUnit, radius_for};
+use crate::sim::model::agent::alvis::Variant;
+use crate::sim::model::agent::forces::Forces;
+use crate::sim::model::agent::policy::Policy;
+use crate::sim::model::agent::recording::Recording;
+use crate::sim::model::agent::units::{SphericalUnit, radius_for};
+use crate::sim::model::body::robot::{Config, Robot};
+use crate::sim::model::goals::depth::depth;
+use crate::sim::model::goals::keypad::Keypad;
+use crate::sim::model::preset::Preset;
+use crate::sim::model::reaching::Errors;
+use crate::sim::model::run::{GoalRecord, Run, body};
 
 /// How many recent goal times the time-per-goal pane keeps.
 pub const RECENT_GOALS: usize = 400;
@@ -192,7 +192,7 @@ pub struct AlvisView {
     pub keys: Vec<KeyTimes>,
     /// Under a remedy for the edge of the target (a recording rule other
     /// than step 5.1 as printed): the rule, and how far inside the key the
-    /// do-be's recorded tip lies (see [`crate::sim::depth`]).
+    /// do-be's recorded tip lies (see [`crate::sim::model::goals::depth`]).
     pub recorded_depth: Option<(Recording, f64)>,
 }
 

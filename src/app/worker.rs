@@ -13,9 +13,9 @@ use super::scene::alvis::AlvisScene;
 use super::scene::files::SnapshotPlace;
 use super::scene::{Effect, Scene};
 use super::view::View;
-use crate::sim::journal::Journal;
-use crate::sim::preset::RunMode;
-use crate::sim::run::Run;
+use crate::sim::model::preset::RunMode;
+use crate::sim::model::run::Run;
+use crate::sim::model::run::journal::Journal;
 
 /// The worker's settings.
 #[derive(Clone, Debug)]
@@ -222,8 +222,8 @@ impl Worker {
 mod tests {
     use super::*;
     use crate::app::protocol::SceneKind;
-    use crate::sim::preset::Preset;
-    use crate::sim::reaching::Errors;
+    use crate::sim::model::preset::Preset;
+    use crate::sim::model::reaching::Errors;
 
     fn worker(preset: &str) -> Worker {
         let (preset, origin) = Preset::load(preset).unwrap();

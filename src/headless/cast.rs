@@ -9,7 +9,7 @@ use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
-use crate::sim::error::LoadError;
+use crate::sim::model::error::LoadError;
 
 /// Frames in a recording, at most.
 pub(crate) const FRAMES: u64 = 600;

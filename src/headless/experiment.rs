@@ -11,8 +11,8 @@ use crate::report::per_key_table;
 use crate::report::summary::{Summary, counted};
 use crate::report::{compare as comparison, csv, figure7, svg};
 use crate::setup::Setup;
-use crate::sim::experiment::{Outcome, Plan};
-use crate::sim::policy::Policy;
+use crate::sim::lab::experiment::{Outcome, Plan};
+use crate::sim::model::agent::policy::Policy;
 
 /// `--headless` without `--steps`: the experiment, its summary, CSV and plot.
 pub(crate) fn experiment(setup: &Setup, args: &HeadlessArgs) -> Result<()> {

@@ -10,8 +10,8 @@ use crate::report::generalise::{self as report, Pair};
 use crate::report::outputs::Outputs;
 use crate::report::summary::counted;
 use crate::setup::Setup;
-use crate::sim::generalise::preset;
-use crate::sim::params::GoalsAs;
+use crate::sim::lab::generalise::preset;
+use crate::sim::model::agent::params::GoalsAs;
 
 /// The share of the goals spent training: the first three fifths (300 of
 /// the paper's 500), past the paper's steady state at about goal 100.

@@ -22,7 +22,7 @@ pub(crate) use train::train;
 
 use crate::report::progress::bar;
 use crate::setup::Setup;
-use crate::sim::experiment::{self as runner, Outcome, Plan, threads};
+use crate::sim::lab::experiment::{self as runner, Outcome, Plan, threads};
 
 /// The plan of `reps` repetitions of `goals` goals from the preset's seed,
 /// on `--threads` threads or every core.

@@ -9,7 +9,7 @@ use crate::report::outputs::Outputs;
 use crate::report::per_key::PerKey;
 use crate::report::per_key_table;
 use crate::setup::Setup;
-use crate::sim::recorded;
+use crate::sim::lab::recorded;
 
 /// The experiment, watching every goal's do-be, reported per key.
 pub(crate) fn per_key(setup: &Setup, args: &HeadlessArgs) -> Result<()> {

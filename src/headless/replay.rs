@@ -5,10 +5,10 @@
 use crate::cli::{HeadlessArgs, SnapshotArgs};
 use crate::error::Result;
 use crate::setup::Setup;
-use crate::sim::journal::Journal;
-use crate::sim::journal_file;
-use crate::sim::run::Run;
-use crate::sim::snapshot;
+use crate::sim::model::run::Run;
+use crate::sim::model::run::journal::Journal;
+use crate::sim::store::journal_file;
+use crate::sim::store::snapshot;
 
 /// A run about to be stepped, with its journal and where it stops.
 pub(crate) struct Start {

@@ -135,7 +135,7 @@ fn top_two(first: &Around, setup: &Setup, vary: &[Axis], request: &Request, thre
     let swings = first.swings();
     let axis = |i: usize| swings.get(i).and_then(|s| vary.iter().find(|a| a.name == s.name));
     let (Some(a), Some(b)) = (axis(0), axis(1)) else {
-        return Err(Error::Set(crate::sim::error::FieldError::new(
+        return Err(Error::Set(crate::sim::model::error::FieldError::new(
             "--vary",
             "the grid needs at least two parameters",
         )));

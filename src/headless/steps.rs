@@ -9,9 +9,9 @@ use crate::error::Result;
 use crate::report::outputs::Outputs;
 use crate::report::steps::StepsSummary;
 use crate::setup::Setup;
-use crate::sim::choice::Choice;
-use crate::sim::reaching;
-use crate::sim::snapshot;
+use crate::sim::model::choice::Choice;
+use crate::sim::model::reaching;
+use crate::sim::store::snapshot;
 use crate::ui;
 
 /// `--headless --steps N` or `--replay FILE`: one run (fresh, from `--load`
@@ -32,7 +32,7 @@ pub(crate) fn steps(setup: &Setup, args: &HeadlessArgs, snapshots: &SnapshotArgs
         Some(path) => Some(Cast::create(path, args.size, (run.total_iterations, until), &title)?),
         None => None,
     };
-    let mut film = |run: &crate::sim::run::Run, trail: &Trail| {
+    let mut film = |run: &crate::sim::model::run::Run, trail: &Trail| {
         if let Some(cast) = cast.as_mut().filter(|c| c.wants(run.total_iterations)) {
             cast.frame(&screen(AlvisView::still(run, trail.points()), args));
         }

@@ -6,11 +6,11 @@ use std::path::Path;
 use super::bar;
 use crate::error::Result;
 use crate::report::outputs::Outputs;
-use crate::sim::error::LoadError;
-use crate::sim::fk_train::{self, TrainConfig};
-use crate::sim::net_file::{NETWORK_FORMAT, NetworkFile};
-use crate::sim::preset::Preset;
-use crate::sim::validate::all_finite;
+use crate::sim::model::error::LoadError;
+use crate::sim::model::net::fk_train::{self, TrainConfig};
+use crate::sim::model::preset::Preset;
+use crate::sim::model::validate::all_finite;
+use crate::sim::store::net_file::{NETWORK_FORMAT, NetworkFile};
 
 /// `train`: fit a network to the preset's trunk and write it.
 pub(crate) fn train(preset: &Preset, out: &Path, steps: u64) -> Result<()> {

@@ -5,7 +5,7 @@
 use std::fmt::Write;
 
 use super::svg::COLOURS;
-use crate::sim::experiment::Estimate;
+use crate::sim::lab::experiment::Estimate;
 
 const W: f64 = 520.0;
 const H: f64 = 440.0;

@@ -7,13 +7,13 @@ use std::fmt::Write;
 
 use super::per_key::PerKey;
 use super::summary::Summary;
-use crate::sim::arm::PositionSource;
-use crate::sim::experiment::{self, Outcome, Plan};
-use crate::sim::fk_net::FkNet;
-use crate::sim::policy::Policy;
-use crate::sim::preset::Preset;
-use crate::sim::recorded;
-use crate::sim::recording::Recording;
+use crate::sim::lab::experiment::{self, Outcome, Plan};
+use crate::sim::lab::recorded;
+use crate::sim::model::agent::arm::PositionSource;
+use crate::sim::model::agent::policy::Policy;
+use crate::sim::model::agent::recording::Recording;
+use crate::sim::model::net::fk_net::FkNet;
+use crate::sim::model::preset::Preset;
 
 type Change = fn(&mut Preset);
 

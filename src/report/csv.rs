@@ -2,7 +2,7 @@
 
 use std::fmt::Write;
 
-use crate::sim::experiment::Outcome;
+use crate::sim::lab::experiment::Outcome;
 
 /// `goal,mean,ci95_low,ci95_high` rows, goal numbers one-based.
 pub fn curve(outcome: &Outcome) -> String {

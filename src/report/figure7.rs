@@ -2,8 +2,8 @@
 //! goals, with the random baseline's mean on the same plan as a level.
 
 use super::svg;
-use crate::sim::experiment::Outcome;
-use crate::sim::preset::Preset;
+use crate::sim::lab::experiment::Outcome;
+use crate::sim::model::preset::Preset;
 
 /// The figure for `outcome` of `preset`, with `baseline` the random policy's
 /// outcome on the same plan (for the random policy, the outcome itself).

@@ -9,9 +9,9 @@ use serde::Serialize;
 
 use super::bars::{self, Group};
 use super::svg;
-use crate::sim::experiment::{Estimate, Outcome};
-use crate::sim::generalise::{Class, FirstVisits, first_visits, goals_of};
-use crate::sim::preset::Preset;
+use crate::sim::lab::experiment::{Estimate, Outcome};
+use crate::sim::lab::generalise::{Class, FirstVisits, first_visits, goals_of};
+use crate::sim::model::preset::Preset;
 
 /// The two contenders' outcomes on the same plan and schedule.
 pub struct Pair<'a> {

@@ -8,7 +8,7 @@ use std::fmt::Write;
 
 use super::per_key::{KeyStats, PerKey};
 use super::svg::escape;
-use crate::sim::goals::Keypad;
+use crate::sim::model::goals::keypad::Keypad;
 
 /// The pixel size of one pitch of the keypad.
 const CELL: f64 = 130.0;

@@ -11,9 +11,9 @@ use std::time::Duration;
 use super::shard::{End, Header, Kind, Line, Rep, SHARD_FORMAT, ShardError};
 use super::{csv, figure7, summary::Summary, sweep};
 use crate::error::Result;
-use crate::sim::atomic;
-use crate::sim::experiment::{Outcome, Plan, Ran, RepResult};
-use crate::sim::policy::Policy;
+use crate::sim::lab::experiment::{Outcome, Plan, Ran, RepResult};
+use crate::sim::model::agent::policy::Policy;
+use crate::sim::store::atomic;
 
 /// The `merge` command's options.
 #[derive(Debug, clap::Args)]
@@ -64,7 +64,7 @@ fn points(header: &Header) -> u64 {
 /// Read one file: a header, repetitions, an end line, each consistent.
 fn read(path: &Path) -> std::result::Result<ShardFile, ShardError> {
     // The hardened reader: a FIFO or a huge file is refused before a byte is read.
-    let text = crate::sim::input::read_text(path)?;
+    let text = crate::sim::store::input::read_text(path)?;
     let mut lines = text.lines().enumerate().map(|(n, line)| {
         serde_json::from_str::<Line>(line).map_err(|e| problem(path, format!("line {}: not a shard line: {e}", n + 1)))
     });

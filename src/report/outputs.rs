@@ -10,8 +10,8 @@ use std::io::Write;
 use std::path::Path;
 
 use crate::report::printable;
-use crate::sim::destination::Destination;
-use crate::sim::error::{FileProblem, LoadError};
+use crate::sim::model::error::{FileProblem, LoadError};
+use crate::sim::store::destination::Destination;
 
 /// Checked destinations, in the order the command names them.
 #[derive(Debug, Default)]

@@ -14,14 +14,14 @@
 
 use serde::Serialize;
 
-use crate::sim::alvis::AlvisParams;
-use crate::sim::choice::Choice;
-use crate::sim::experiment::Outcome;
-use crate::sim::policy::Policy;
-use crate::sim::preset::Preset;
-use crate::sim::recorded::Recorded;
-use crate::sim::recording::Recording;
-use crate::sim::run::GoalRecord;
+use crate::sim::lab::experiment::Outcome;
+use crate::sim::lab::recorded::Recorded;
+use crate::sim::model::agent::alvis::AlvisParams;
+use crate::sim::model::agent::policy::Policy;
+use crate::sim::model::agent::recording::Recording;
+use crate::sim::model::choice::Choice;
+use crate::sim::model::preset::Preset;
+use crate::sim::model::run::GoalRecord;
 
 /// A relapse takes more than this many times its key's median.
 pub const RELAPSE_FACTOR: f64 = 10.0;
@@ -265,7 +265,7 @@ mod tests {
     use std::time::Duration;
 
     use super::*;
-    use crate::sim::experiment::Plan;
+    use crate::sim::lab::experiment::Plan;
 
     fn record((goal, iterations): (u32, u64)) -> GoalRecord {
         GoalRecord {

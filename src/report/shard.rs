@@ -29,11 +29,11 @@ use super::sweep::{self, Axis};
 use crate::cli::HeadlessArgs;
 use crate::error::Result;
 use crate::setup::Setup;
-use crate::sim::experiment::{self, Plan, RepResult, threads};
-use crate::sim::fk_net::FkNet;
-use crate::sim::preset::Preset;
-use crate::sim::run::GoalRecord;
-use crate::sim::snapshot::fnv1a;
+use crate::sim::lab::experiment::{self, Plan, RepResult, threads};
+use crate::sim::model::net::fk_net::FkNet;
+use crate::sim::model::preset::Preset;
+use crate::sim::model::run::GoalRecord;
+use crate::sim::store::snapshot::fnv1a;
 
 /// The shard file format this build writes and reads.
 pub const SHARD_FORMAT: u32 = 1;
@@ -181,7 +181,7 @@ pub enum ShardError {
     Set(String),
     /// A shard file could not be read.
     #[error(transparent)]
-    Read(#[from] crate::sim::error::LoadError),
+    Read(#[from] crate::sim::model::error::LoadError),
 }
 
 /// FNV-1a of a network's weights and biases, as hex.

@@ -3,7 +3,7 @@
 
 use serde::Serialize;
 
-use crate::sim::run::Run;
+use crate::sim::model::run::Run;
 
 /// One run in numbers. Field names are the `--json` keys.
 #[derive(Clone, Debug, PartialEq, Serialize)]

@@ -5,8 +5,8 @@ use std::fmt::Write;
 
 use serde::Serialize;
 
-use crate::sim::experiment::Outcome;
-use crate::sim::preset::Preset;
+use crate::sim::lab::experiment::Outcome;
+use crate::sim::model::preset::Preset;
 
 /// One experiment in numbers. Field names are the `--json` keys.
 #[derive(Clone, Debug, PartialEq, Serialize)]

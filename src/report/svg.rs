@@ -3,7 +3,7 @@
 
 use std::fmt::Write;
 
-use crate::sim::experiment::Estimate;
+use crate::sim::lab::experiment::Estimate;
 
 /// One curve: points of (goals achieved, estimate).
 pub struct Series<'a> {

@@ -4,10 +4,10 @@
 
 use std::fmt::Write;
 
-use crate::sim::error::FieldError;
-use crate::sim::experiment::{self, Outcome, Plan, Ran};
-use crate::sim::fk_net::FkNet;
-use crate::sim::preset::Preset;
+use crate::sim::lab::experiment::{self, Outcome, Plan, Ran};
+use crate::sim::model::error::FieldError;
+use crate::sim::model::net::fk_net::FkNet;
+use crate::sim::model::preset::Preset;
 
 use super::summary::Summary;
 

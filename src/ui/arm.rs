@@ -14,8 +14,8 @@ use ratatui::widgets::canvas::{Context, Points};
 use super::shapes;
 use super::theme::Theme;
 use crate::app::{AlvisView, View};
-use crate::sim::forces::Forces;
-use crate::sim::robot::{POINTS, Robot};
+use crate::sim::model::agent::forces::Forces;
+use crate::sim::model::body::robot::{POINTS, Robot};
 
 /// Draw the arm pane; `who` names the run when two are side by side.
 pub fn render(frame: &mut Frame<'_>, area: Rect, (view, alvis): (&View, &AlvisView), theme: Theme, who: Option<&str>) {

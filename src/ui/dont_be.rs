@@ -11,7 +11,7 @@ use ratatui::widgets::Paragraph;
 use super::theme::Theme;
 use super::{shapes, unit_pane};
 use crate::app::{AlvisView, View};
-use crate::sim::robot::Robot;
+use crate::sim::model::body::robot::Robot;
 
 /// Draw the don't-be pane.
 pub fn render(frame: &mut Frame<'_>, area: Rect, (view, alvis): (&View, &AlvisView), theme: Theme) {
@@ -90,7 +90,7 @@ fn list(alvis: &AlvisView, rows: u16, wide: bool, theme: Theme) -> Vec<Line<'sta
 
 fn label(
     ctx: &mut ratatui::widgets::canvas::Context<'_>,
-    ghost: &crate::sim::robot::Config,
+    ghost: &crate::sim::model::body::robot::Config,
     text: String,
     style: Style,
 ) {

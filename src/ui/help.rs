@@ -9,7 +9,7 @@ use ratatui::widgets::{Block, Clear, Paragraph, Wrap};
 
 use super::theme::Theme;
 use crate::app::{App, Screen, View, bindings};
-use crate::sim::alvis::Variant;
+use crate::sim::model::agent::alvis::Variant;
 
 /// Draw the overlay centred in `area` for the app's screen.
 pub fn render(frame: &mut Frame<'_>, area: Rect, app: &App, theme: Theme) {

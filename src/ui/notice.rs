@@ -1,8 +1,8 @@
 //! The words for each notice the worker or the app raises.
 
 use crate::app::{Notice, SceneKind, Screen};
-use crate::sim::goal_bins::KEEP;
-use crate::sim::reaching::Errors;
+use crate::sim::model::reaching::Errors;
+use crate::sim::model::run::bins::KEEP;
 
 /// What the message line says for `notice`.
 pub fn text(notice: &Notice) -> String {

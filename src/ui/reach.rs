@@ -14,7 +14,7 @@ use super::areas::ReachAreas;
 use super::shapes;
 use super::theme::Theme;
 use crate::app::{ReachView, View};
-use crate::sim::reaching::Errors;
+use crate::sim::model::reaching::Errors;
 
 /// Draw the three reaching panes into their areas.
 pub fn render(frame: &mut Frame<'_>, areas: ReachAreas, view: &View, reach: &ReachView, theme: Theme) {

@@ -7,8 +7,8 @@ use ratatui::style::{Color, Modifier, Style};
 use ratatui::symbols::Marker;
 use ratatui::widgets::canvas::{Canvas, Context, Line, Points, Rectangle};
 
-use crate::sim::goals::Region;
-use crate::sim::robot::{Config, Kind, POINTS, Robot};
+use crate::sim::model::body::robot::{Config, Kind, POINTS, Robot};
+use crate::sim::model::goals::keypad::Region;
 
 /// x and y bounds that show the box `x` × `y` inside `area` (borders
 /// included) without stretching it: braille dots are square when a cell is
@@ -33,7 +33,7 @@ pub fn fit(x: [f64; 2], y: [f64; 2], area: Rect) -> ([f64; 2], [f64; 2]) {
 /// leaves its anchor upwards (its angle against the base line is within the
 /// joint limits), which bounds how low the rest can hang; the pincer's
 /// hands reach round their palm in every direction.
-pub fn workspace(trunk: &Robot, goals: &crate::sim::goals::Keypad, area: Rect) -> ([f64; 2], [f64; 2]) {
+pub fn workspace(trunk: &Robot, goals: &crate::sim::model::goals::keypad::Keypad, area: Rect) -> ([f64; 2], [f64; 2]) {
     let reach = trunk.total_length();
     let (ax, ay) = trunk.anchor;
     let low = match trunk.kind {
@@ -154,7 +154,12 @@ impl PadStyle {
 /// Every key of the pad, the current goal's (both of them, for two hands)
 /// in the second colour with a doubled outline; with labels, the current
 /// goal's in reverse video, so that it stands out without colour too.
-pub fn keypad(ctx: &mut Context<'_>, goals: &crate::sim::goals::Keypad, current: usize, style: PadStyle) {
+pub fn keypad(
+    ctx: &mut Context<'_>,
+    goals: &crate::sim::model::goals::keypad::Keypad,
+    current: usize,
+    style: PadStyle,
+) {
     let PadStyle {
         colors,
         labels,
@@ -170,7 +175,7 @@ pub fn keypad(ctx: &mut Context<'_>, goals: &crate::sim::goals::Keypad, current:
     for &g in &wanted {
         let region = goals.region(g);
         key(ctx, &region, colors.1);
-        let inner = crate::sim::goals::Region {
+        let inner = crate::sim::model::goals::keypad::Region {
             half: region.half * 0.8,
             ..region
         };
@@ -210,11 +215,11 @@ mod tests {
 
     #[test]
     fn the_whole_reach_is_in_view() {
-        let (preset, _) = crate::sim::preset::Preset::load("paper").unwrap();
+        let (preset, _) = crate::sim::model::preset::Preset::load("paper").unwrap();
         let (x, y) = workspace(&preset.robot, &preset.goals, Rect::new(0, 0, 40, 20));
-        let mut rng = crate::sim::rng::SimRng::seed_from(5);
+        let mut rng = crate::sim::model::rng::SimRng::seed_from(5);
         for _ in 0..5000 {
-            let theta = crate::sim::fk_train::random_angles(&preset.robot, &mut rng);
+            let theta = crate::sim::model::net::fk_train::random_angles(&preset.robot, &mut rng);
             let arm = preset.robot.forward(&theta);
             for i in 0..POINTS {
                 let (px, py) = Robot::point(&arm, i);

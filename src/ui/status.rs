@@ -9,7 +9,7 @@ use super::areas::Areas;
 use super::notice;
 use super::theme::Theme;
 use crate::app::{AlvisView, App, Mode, ReachView, SceneView, Tone, View, bindings};
-use crate::sim::reaching::Errors;
+use crate::sim::model::reaching::Errors;
 
 /// The status line of the ALVIS run, in a shorter form on narrow screens.
 fn status_line(view: &View, alvis: &AlvisView, theme: Theme, width: u16) -> Line<'static> {

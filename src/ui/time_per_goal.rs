@@ -15,7 +15,7 @@ use ratatui::widgets::{Axis, Block, Chart, Dataset, GraphType, Paragraph};
 
 use super::theme::Theme;
 use crate::app::{AlvisView, ChartMode, ChartView};
-use crate::sim::goals::Keypad;
+use crate::sim::model::goals::keypad::Keypad;
 
 /// The moving average's window, in goals.
 pub const AVERAGE: usize = 20;

@@ -11,8 +11,8 @@ use ratatui::widgets::{Block, Paragraph};
 
 use super::theme::Theme;
 use crate::app::AlvisView;
-use crate::sim::forces::Forces;
-use crate::sim::robot::JOINTS;
+use crate::sim::model::agent::forces::Forces;
+use crate::sim::model::body::robot::JOINTS;
 
 /// Width of a number column.
 const NUMBER: usize = 7;

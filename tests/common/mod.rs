@@ -4,9 +4,9 @@
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
-use alvis_tui::sim::fk_net::FkNet;
-use alvis_tui::sim::preset::Preset;
-use alvis_tui::sim::run::Run;
+use alvis_tui::sim::model::net::fk_net::FkNet;
+use alvis_tui::sim::model::preset::Preset;
+use alvis_tui::sim::model::run::Run;
 
 /// A shipped preset and its network.
 pub fn preset(name: &str) -> (Preset, FkNet) {

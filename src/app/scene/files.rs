@@ -5,9 +5,9 @@
 use std::path::{Path, PathBuf};
 
 use crate::app::protocol::Notice;
-use crate::sim::journal::Journal;
-use crate::sim::run::Run;
-use crate::sim::snapshot::{self, Saved};
+use crate::sim::model::run::Run;
+use crate::sim::model::run::journal::Journal;
+use crate::sim::store::snapshot::{self, Saved};
 
 /// Where snapshots go and how strictly they are read.
 #[derive(Clone, Debug)]
@@ -21,7 +21,7 @@ pub struct SnapshotPlace {
 impl SnapshotPlace {
     /// Save `run` and its journal as `PRESET-POLICY-seedN-iterN.ron`.
     pub fn save(&self, run: &Run, journal: &Journal) -> Notice {
-        if let Err(e) = crate::sim::destination::ensure_directory(&self.dir) {
+        if let Err(e) = crate::sim::store::destination::ensure_directory(&self.dir) {
             return Notice::SaveFailed(e.to_string());
         }
         let name = format!(

@@ -10,7 +10,7 @@ pub mod record;
 
 use super::protocol::{Command, Notice};
 use super::view::SceneView;
-use crate::sim::preset::Preset;
+use crate::sim::model::preset::Preset;
 
 /// One thing the worker can run and show.
 pub trait Scene: Send {

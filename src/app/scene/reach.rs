@@ -5,11 +5,11 @@
 use super::{Advanced, Effect, Scene};
 use crate::app::protocol::{Command, Notice, SceneKind};
 use crate::app::view::{ReachView, SceneView, View};
-use crate::sim::fk_net::FkNet;
-use crate::sim::inverse;
-use crate::sim::preset::Preset;
-use crate::sim::reaching::{Errors, ReachSettings, Reacher, Target};
-use crate::sim::run::body;
+use crate::sim::model::net::fk_net::FkNet;
+use crate::sim::model::preset::Preset;
+use crate::sim::model::reaching::inverse;
+use crate::sim::model::reaching::{Errors, ReachSettings, Reacher, Target};
+use crate::sim::model::run::body;
 
 /// How far one key press moves an end of the target arrow.
 pub const ARROW_STEP: f64 = 0.02;

@@ -7,8 +7,8 @@ use std::path::Path;
 
 use crate::app::protocol::Notice;
 use crate::app::timeline::Timeline;
-use crate::sim::error::LoadError;
-use crate::sim::journal_file::{Record, Recorder};
+use crate::sim::model::error::LoadError;
+use crate::sim::store::journal_file::{Record, Recorder};
 
 /// The recording, while there is one.
 #[derive(Debug, Default)]

@@ -8,7 +8,7 @@ use std::collections::BTreeMap;
 
 use super::{Checkpoint, Timeline};
 use crate::app::tally::Tally;
-use crate::sim::goal_bins::{self, GoalBin, GoalBins};
+use crate::sim::model::run::bins::{self, GoalBin, GoalBins};
 
 impl Timeline {
     /// True when this timeline has folded goals (its base moved so).
@@ -39,7 +39,7 @@ impl Timeline {
     /// the run and the copy together, and move the base to the first
     /// checkpoint after them (waiting until there is one).
     pub(super) fn fold(&mut self) {
-        let n = goal_bins::to_fold(self.goals.len(), self.keep);
+        let n = bins::to_fold(self.goals.len(), self.keep);
         if n == 0 || self.run.history.len() != self.goals.len() {
             return;
         }
@@ -71,8 +71,8 @@ mod tests {
     use crate::app::live_view::TimelineView;
     use crate::app::protocol::Seek;
     use crate::app::trail::Trail;
-    use crate::sim::goal_bins::FOLD;
-    use crate::sim::run::Run;
+    use crate::sim::model::run::Run;
+    use crate::sim::model::run::bins::FOLD;
 
     /// The run without what folding changes.
     fn state(run: &Run) -> Run {

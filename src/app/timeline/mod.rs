@@ -26,10 +26,10 @@ use std::collections::BTreeMap;
 use super::protocol::Seek;
 use super::tally::Tally;
 use super::trail::{TRAIL, Trail};
-use crate::sim::error::FieldError;
-use crate::sim::goal_bins::{GoalBins, KEEP};
-use crate::sim::journal::{Change, Entry, Journal, apply};
-use crate::sim::run::{Event, GoalRecord, Run};
+use crate::sim::model::error::FieldError;
+use crate::sim::model::run::bins::{GoalBins, KEEP};
+use crate::sim::model::run::journal::{Change, Entry, Journal, apply};
+use crate::sim::model::run::{Event, GoalRecord, Run};
 
 /// Iterations between dense checkpoints, and the first sparse spacing.
 pub const INTERVAL: u64 = 256;
@@ -308,7 +308,7 @@ mod fold;
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::preset::{DEFAULT_PRESET, Preset};
+    use crate::sim::model::preset::{DEFAULT_PRESET, Preset};
 
     pub(super) fn timeline_of(name: &str) -> Timeline {
         let (preset, origin) = Preset::load(name).unwrap();
@@ -332,7 +332,8 @@ mod tests {
         }
         assert!(most <= SPARSE + DENSE + 1, "{most} checkpoints");
         let units = t.run().alvis.do_be.len() + t.run().alvis.dont_be.len();
-        let bytes = std::mem::size_of::<Checkpoint>() + units * std::mem::size_of::<crate::sim::units::SphericalUnit>();
+        let bytes = std::mem::size_of::<Checkpoint>()
+            + units * std::mem::size_of::<crate::sim::model::agent::units::SphericalUnit>();
         assert!(
             bytes < 24_000,
             "a checkpoint holds {bytes} bytes besides the preset's few strings"

@@ -12,10 +12,10 @@ pub mod table;
 pub mod tornado;
 pub mod vary;
 
-use crate::sim::experiment::{Estimate, Outcome, Plan};
-use crate::sim::fk_net::FkNet;
-use crate::sim::policy::Policy;
-use crate::sim::preset::Preset;
+use crate::sim::lab::experiment::{Estimate, Outcome, Plan};
+use crate::sim::model::agent::policy::Policy;
+use crate::sim::model::net::fk_net::FkNet;
+use crate::sim::model::preset::Preset;
 
 use super::sweep::{self, Axis};
 use vary::Level;
@@ -73,7 +73,7 @@ pub fn ratio(steady: f64, random: f64) -> f64 {
 
 /// The points of one parameter's values around `base`, its base value
 /// first among them.
-pub fn one_at_a_time(base: &Preset, axis: &Axis) -> Result<Vec<Point>, crate::sim::error::FieldError> {
+pub fn one_at_a_time(base: &Preset, axis: &Axis) -> Result<Vec<Point>, crate::sim::model::error::FieldError> {
     let (resolved, levels) = vary::resolved(base, axis)?;
     let presets = sweep::presets(base, &[resolved])?;
     Ok(presets
@@ -95,8 +95,8 @@ pub fn base_point(base: &Preset) -> Point {
 }
 
 /// Every combination of two parameters' values (each with its base value).
-pub fn grid(base: &Preset, a: &Axis, b: &Axis) -> Result<Vec<Point>, crate::sim::error::FieldError> {
-    let with_base = |axis: &Axis| -> Result<Axis, crate::sim::error::FieldError> {
+pub fn grid(base: &Preset, a: &Axis, b: &Axis) -> Result<Vec<Point>, crate::sim::model::error::FieldError> {
+    let with_base = |axis: &Axis| -> Result<Axis, crate::sim::model::error::FieldError> {
         let values = std::iter::once(BASE.to_string()).chain(axis.values.iter().cloned());
         let mut levels = vary::levels(
             base,

@@ -159,8 +159,8 @@ fn grid_table(grid: &Grid) -> String {
 mod tests {
     use super::super::{Point, vary::Level};
     use super::*;
-    use crate::sim::experiment::Estimate;
-    use crate::sim::preset::Preset;
+    use crate::sim::lab::experiment::Estimate;
+    use crate::sim::model::preset::Preset;
 
     fn m(levels: &[(&str, &str)], steady: f64, capped: u64) -> Measured {
         Measured {

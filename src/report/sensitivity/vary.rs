@@ -5,8 +5,8 @@
 use serde_json::Value;
 
 use crate::report::sweep::Axis;
-use crate::sim::error::FieldError;
-use crate::sim::preset::Preset;
+use crate::sim::model::error::FieldError;
+use crate::sim::model::preset::Preset;
 
 /// One value of a varied parameter, resolved against a base preset.
 #[derive(Clone, Debug, PartialEq)]

@@ -11,12 +11,12 @@ use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::{Mutex, PoisonError};
 use std::time::{Duration, Instant};
 
-use super::fk_net::FkNet;
-use super::lanes::batch::Batch;
-use super::pool::{self, Stop};
-use super::preset::Preset;
-use super::rng::derive_seed;
-use super::run::{GoalRecord, Run};
+use crate::sim::lab::lanes::batch::Batch;
+use crate::sim::lab::pool::{self, Stop};
+use crate::sim::model::net::fk_net::FkNet;
+use crate::sim::model::preset::Preset;
+use crate::sim::model::rng::derive_seed;
+use crate::sim::model::run::{GoalRecord, Run};
 
 /// What to run.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -287,7 +287,7 @@ impl Outcome {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::preset::DEFAULT_PRESET;
+    use crate::sim::model::preset::DEFAULT_PRESET;
 
     fn paper() -> (Preset, FkNet) {
         let (preset, origin) = Preset::load(DEFAULT_PRESET).unwrap();
@@ -318,7 +318,7 @@ mod tests {
         for preset in [
             base.clone(),
             Preset {
-                policy: crate::sim::policy::Policy::Random,
+                policy: crate::sim::model::agent::policy::Policy::Random,
                 ..base.clone()
             },
             Preset::load("figure4-literal").unwrap().0,

@@ -11,12 +11,12 @@
 //! what differs is only the pull, a fresh do-be (strength zero) or the goal
 //! network.
 
-use super::experiment::{Estimate, Outcome, estimate};
-use super::goals::Keypad;
-use super::params::GoalsAs;
-use super::preset::Preset;
-use super::run::GoalRecord;
-use super::schedule::Schedule;
+use crate::sim::lab::experiment::{Estimate, Outcome, estimate};
+use crate::sim::model::agent::params::GoalsAs;
+use crate::sim::model::goals::keypad::Keypad;
+use crate::sim::model::goals::schedule::Schedule;
+use crate::sim::model::preset::Preset;
+use crate::sim::model::run::GoalRecord;
 
 /// The held-out keys, by index in a telephone keypad: "3", "5" and "*".
 pub const HELD_OUT_KEYS: [u32; 3] = [2, 4, 9];
@@ -128,8 +128,8 @@ pub fn goals_of(preset: &Preset, class: Class) -> Vec<u32> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::experiment::{Plan, Ran};
-    use crate::sim::preset::DEFAULT_PRESET;
+    use crate::sim::lab::experiment::{Plan, Ran};
+    use crate::sim::model::preset::DEFAULT_PRESET;
 
     fn paper() -> Preset {
         Preset::load(DEFAULT_PRESET).unwrap().0

@@ -2,12 +2,12 @@
 //! an experiment: the measurement behind the Discussion's "ALVIS learns to
 //! hit the very edge of the target region".
 
-use super::depth::depth;
-use super::experiment::{Outcome, Plan, jobs, run_jobs_watching};
-use super::fk_net::FkNet;
-use super::preset::Preset;
-use super::robot::Robot;
-use super::run::Run;
+use crate::sim::lab::experiment::{Outcome, Plan, jobs, run_jobs_watching};
+use crate::sim::model::body::robot::Robot;
+use crate::sim::model::goals::depth::depth;
+use crate::sim::model::net::fk_net::FkNet;
+use crate::sim::model::preset::Preset;
+use crate::sim::model::run::Run;
 
 /// The do-be of a goal that just ended: the tip `a` of its recorded
 /// configuration w⁺ and that configuration's depth in the goal's keys.
@@ -15,7 +15,7 @@ use super::run::Run;
 pub struct Recorded {
     /// The tip of w⁺.
     pub tip: (f64, f64),
-    /// Its depth (see [`super::depth`]): 1 at the key's centre, 0 on its edge.
+    /// Its depth (see [`crate::sim::model::goals::depth`]): 1 at the key's centre, 0 on its edge.
     pub depth: f64,
 }
 
@@ -31,7 +31,7 @@ impl Recorded {
     }
 }
 
-/// The experiment of `plan` (as [`super::experiment::run`]), with, per
+/// The experiment of `plan` (as [`crate::sim::lab::experiment::run`]), with, per
 /// repetition and goal, the goal's do-be just after the goal ended.
 pub fn run(preset: &Preset, net: &FkNet, plan: Plan, tick: &mut dyn FnMut(u64, u64)) -> (Outcome, Vec<Vec<Recorded>>) {
     let (ran, recorded) = run_jobs_watching(
@@ -47,8 +47,8 @@ pub fn run(preset: &Preset, net: &FkNet, plan: Plan, tick: &mut dyn FnMut(u64, u
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::experiment::run_rep;
-    use crate::sim::run::Event;
+    use crate::sim::lab::experiment::run_rep;
+    use crate::sim::model::run::Event;
 
     #[test]
     fn each_goal_keeps_its_do_be_as_a_scalar_run_leaves_it() {

@@ -59,13 +59,13 @@ mod tests {
     use std::fmt;
 
     use super::*;
-    use crate::sim::alvis::Variant;
-    use crate::sim::arm::PositionSource;
-    use crate::sim::policy::Policy;
-    use crate::sim::preset::RunMode;
-    use crate::sim::reaching::Errors;
-    use crate::sim::recording::Recording;
-    use crate::sim::robot::Kind;
+    use crate::sim::model::agent::alvis::Variant;
+    use crate::sim::model::agent::arm::PositionSource;
+    use crate::sim::model::agent::policy::Policy;
+    use crate::sim::model::agent::recording::Recording;
+    use crate::sim::model::body::robot::Kind;
+    use crate::sim::model::preset::RunMode;
+    use crate::sim::model::reaching::Errors;
 
     /// The name is the kebab-case of the serde name, and serde takes it back.
     fn one_spelling<T: Choice + Serialize + DeserializeOwned + fmt::Debug>() {

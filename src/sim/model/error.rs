@@ -93,7 +93,7 @@ pub enum LoadError {
         /// The destination.
         path: PathBuf,
         /// What is wrong with the state.
-        error: super::finite::NonFinite,
+        error: crate::sim::model::run::finite::NonFinite,
     },
     /// A preset name that is neither built in nor a file.
     #[error("no preset named '{name}' (built in: {known}), and no file of that name")]

@@ -1,7 +1,7 @@
 //! Small checks shared by every loader: each returns a [`FieldError`] that
 //! names the field and what is wrong.
 
-use super::error::FieldError;
+use crate::sim::model::error::FieldError;
 
 /// A number as a message shows it: plainly when that is short, otherwise in
 /// scientific notation (`1e308`, not 309 digits; `2.2250738585072014e-308`,

@@ -1,5 +1,5 @@
 //! Writes that cannot lose data: the new contents go to a temporary file in
-//! the destination's directory (see [`super::temporaries`]), are flushed to
+//! the destination's directory (see [`crate::sim::store::temporaries`]), are flushed to
 //! disk, and only then renamed over the destination. A failure at any point
 //! leaves an existing file as it was and no temporary behind. The replaced
 //! file keeps its permission bits and, where the system allows, its owner
@@ -10,9 +10,9 @@ use std::io::Write;
 use std::os::unix::fs::MetadataExt;
 use std::path::Path;
 
-use super::destination::{Destination, dir_of, io_error};
-use super::error::LoadError;
-use super::temporaries::{self, Temporary};
+use crate::sim::model::error::LoadError;
+use crate::sim::store::destination::{Destination, dir_of, io_error};
+use crate::sim::store::temporaries::{self, Temporary};
 
 /// Check `path` as a destination, then write `contents` to it.
 pub fn write(path: &Path, contents: &[u8]) -> Result<(), LoadError> {

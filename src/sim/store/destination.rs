@@ -1,7 +1,7 @@
 //! Where an output goes, decided before any work is done: standard output
 //! (`-`), a character device or FIFO (written in place, never replaced), or a
 //! regular file, new or existing, at the end of any symbolic links (replaced
-//! atomically by [`super::atomic`]). A directory, a socket or a block device
+//! atomically by [`crate::sim::store::atomic`]). A directory, a socket or a block device
 //! is refused, as is a file whose directory is missing or not writable.
 
 use std::fs::{self, OpenOptions};
@@ -9,10 +9,10 @@ use std::io::{self, Write};
 use std::os::unix::fs::OpenOptionsExt;
 use std::path::{Path, PathBuf};
 
-use super::atomic;
-use super::error::{FileProblem, LoadError};
-use super::file_kind::Kind;
-use super::temporaries::Temporary;
+use crate::sim::model::error::{FileProblem, LoadError};
+use crate::sim::store::atomic;
+use crate::sim::store::file_kind::Kind;
+use crate::sim::store::temporaries::Temporary;
 
 /// Links followed before giving up, as the kernel does (`MAXSYMLINKS`).
 const MAX_LINKS: usize = 40;

@@ -7,7 +7,7 @@ use std::io;
 use std::os::unix::fs::FileTypeExt;
 use std::path::Path;
 
-use super::error::FileProblem;
+use crate::sim::model::error::FileProblem;
 
 /// The kinds of directory entry a reader or writer tells apart.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -9,8 +9,8 @@ use std::io::Read;
 use std::os::unix::fs::OpenOptionsExt;
 use std::path::Path;
 
-use super::error::{FileProblem, LoadError};
-use super::file_kind::{Kind, link_problem};
+use crate::sim::model::error::{FileProblem, LoadError};
+use crate::sim::store::file_kind::{Kind, link_problem};
 
 /// The largest file a loader reads: 256 MiB. The largest file the program
 /// writes, a snapshot with the goal history at its bound, is far smaller.

@@ -18,12 +18,12 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use super::error::{FieldError, LoadError};
-use super::fk_net::FkNet;
-use super::journal::{Change, Entry, Journal};
-use super::preset::{Origin, Preset};
-use super::snapshot::fnv1a;
-use super::validate::format_version;
+use crate::sim::model::error::{FieldError, LoadError};
+use crate::sim::model::net::fk_net::FkNet;
+use crate::sim::model::preset::{Origin, Preset};
+use crate::sim::model::run::journal::{Change, Entry, Journal};
+use crate::sim::model::validate::format_version;
+use crate::sim::store::snapshot::fnv1a;
 
 /// The journal file format this build writes and reads.
 pub const JOURNAL_FORMAT: u32 = 1;
@@ -136,7 +136,7 @@ pub struct Replay {
 /// beside the file or among the shipped ones) checked against the recorded
 /// one.
 pub fn read(path: &Path) -> Result<Replay, LoadError> {
-    let text = super::input::read_text(path)?;
+    let text = crate::sim::store::input::read_text(path)?;
     let mut session: Option<(String, Journal)> = None;
     for (i, line) in text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty()) {
         let record: Record = ron::from_str(line).map_err(|e| {
@@ -194,9 +194,9 @@ fn take(session: &mut Option<(String, Journal)>, record: Record) -> Result<(), F
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::policy::Policy;
-    use crate::sim::preset::DEFAULT_PRESET;
-    use crate::sim::run::Run;
+    use crate::sim::model::agent::policy::Policy;
+    use crate::sim::model::preset::DEFAULT_PRESET;
+    use crate::sim::model::run::Run;
 
     fn temp(name: &str) -> PathBuf {
         std::env::temp_dir().join(format!("alvis-journal-{name}-{}.ron", std::process::id()))

@@ -6,11 +6,11 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
-use super::error::{FieldError, LoadError};
-use super::fk_net::FkNet;
-use super::fk_train::{Accuracy, TrainConfig};
-use super::robot::Robot;
-use super::validate::format_version;
+use crate::sim::model::body::robot::Robot;
+use crate::sim::model::error::{FieldError, LoadError};
+use crate::sim::model::net::fk_net::FkNet;
+use crate::sim::model::net::fk_train::{Accuracy, TrainConfig};
+use crate::sim::model::validate::format_version;
 
 /// The network file format this build writes and reads.
 pub const NETWORK_FORMAT: u32 = 1;

@@ -15,11 +15,11 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
-use super::atomic;
-use super::error::{FieldError, LoadError};
-use super::journal::Journal;
-use super::run::Run;
-use super::validate::format_version_in;
+use crate::sim::model::error::{FieldError, LoadError};
+use crate::sim::model::run::Run;
+use crate::sim::model::run::journal::Journal;
+use crate::sim::model::validate::format_version_in;
+use crate::sim::store::atomic;
 
 /// The snapshot format this build writes when the run has a journal.
 pub const SNAPSHOT_FORMAT: u32 = 2;
@@ -131,12 +131,12 @@ pub fn save_with(run: &Run, journal: Option<&Journal>, path: &Path) -> Result<()
 
 /// Load and validate a snapshot file.
 pub fn load(path: &Path, allow_edited: bool) -> Result<Run, LoadError> {
-    parse(&super::input::read_text(path)?, path, allow_edited)
+    parse(&crate::sim::store::input::read_text(path)?, path, allow_edited)
 }
 
 /// Load and validate a snapshot file with its journal.
 pub fn load_saved(path: &Path, allow_edited: bool) -> Result<Saved, LoadError> {
-    read(&super::input::read_text(path)?, path, allow_edited)
+    read(&crate::sim::store::input::read_text(path)?, path, allow_edited)
 }
 
 /// Parse and validate snapshot text; `path` names it in errors.
@@ -184,7 +184,7 @@ mod tests {
     use super::*;
 
     fn run() -> Run {
-        let mut run = crate::sim::run::tests::fresh();
+        let mut run = crate::sim::model::run::tests::fresh();
         for _ in 0..777 {
             run.step();
         }
@@ -218,7 +218,7 @@ mod tests {
 
     #[test]
     fn a_journal_makes_format_2_and_its_checksum_covers_the_journal() {
-        use crate::sim::journal::{Change, Entry, Journal, apply};
+        use crate::sim::model::run::journal::{Change, Entry, Journal, apply};
         let mut run = run();
         let mut journal = Journal::of(&Run::new(run.preset.clone(), run.net.clone()));
         assert!(

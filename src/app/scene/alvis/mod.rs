@@ -13,10 +13,10 @@ use crate::app::tally::Tally;
 use crate::app::timeline::Timeline;
 use crate::app::trail::Trail;
 use crate::app::view::{AlvisView, SceneView};
-use crate::sim::journal::{Change, Journal};
-use crate::sim::live;
-use crate::sim::preset::Preset;
-use crate::sim::run::Run;
+use crate::sim::model::preset::Preset;
+use crate::sim::model::run::Run;
+use crate::sim::model::run::journal::{Change, Journal};
+use crate::sim::model::run::live;
 
 /// The ALVIS run on screen.
 pub struct AlvisScene {

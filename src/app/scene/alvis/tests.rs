@@ -3,8 +3,8 @@ use std::path::{Path, PathBuf};
 use super::*;
 use crate::app::pace::BATCH;
 use crate::app::protocol::Tone;
-use crate::sim::policy::Policy;
-use crate::sim::preset::DEFAULT_PRESET;
+use crate::sim::model::agent::policy::Policy;
+use crate::sim::model::preset::DEFAULT_PRESET;
 
 fn scene(dir: &Path) -> AlvisScene {
     let (preset, origin) = Preset::load(DEFAULT_PRESET).unwrap();

@@ -9,12 +9,12 @@
 use super::kinematics::{TrunkForward, Trunks, gather_angles};
 use super::net::{JointError, Predict};
 use super::{LANES, Wide, splat};
-use crate::sim::alvis::Alvis;
-use crate::sim::arm::{Arm, PositionSource};
-use crate::sim::fk_net::FkNet;
-use crate::sim::policy::Policy;
-use crate::sim::robot::{Angles, COORDS, JOINTS, Kind};
-use crate::sim::run::{Event, Run, body};
+use crate::sim::model::agent::alvis::Alvis;
+use crate::sim::model::agent::arm::{Arm, PositionSource};
+use crate::sim::model::agent::policy::Policy;
+use crate::sim::model::body::robot::{Angles, COORDS, JOINTS, Kind};
+use crate::sim::model::net::fk_net::FkNet;
+use crate::sim::model::run::{Event, Run, body};
 
 /// With this few runs or fewer, stepping each alone is cheaper than the
 /// eight-lane kernels (`cargo bench --bench lanes`: eight lanes of the error
@@ -234,9 +234,9 @@ mod tests {
     use proptest::prelude::*;
 
     use super::*;
-    use crate::sim::preset::Preset;
-    use crate::sim::recording::Recording;
-    use crate::sim::snapshot;
+    use crate::sim::model::agent::recording::Recording;
+    use crate::sim::model::preset::Preset;
+    use crate::sim::store::snapshot;
 
     /// A shipped preset changed the way a comparison or a sweep changes it.
     fn variant(name: &str, choice: u8, seed: u64) -> (Preset, FkNet) {
@@ -263,7 +263,7 @@ mod tests {
         }
         // The fourth bit: goals as inputs to the goal network, on top.
         if choice & 8 != 0 {
-            preset.alvis.goals_as = crate::sim::params::GoalsAs::Inputs;
+            preset.alvis.goals_as = crate::sim::model::agent::params::GoalsAs::Inputs;
         }
         (preset, net)
     }

@@ -7,7 +7,7 @@ use std::f64::consts::PI;
 
 use super::trig::sin_cos;
 use super::{LANES, Wide, splat, wide, zip};
-use crate::sim::robot::{Angles, COORDS, JOINTS, Kind, POINTS, Robot};
+use crate::sim::model::body::robot::{Angles, COORDS, JOINTS, Kind, POINTS, Robot};
 
 /// The trunks of the lanes: limb lengths from the anchor out, and anchors.
 #[derive(Clone, Copy, Debug, Default)]
@@ -87,7 +87,7 @@ mod tests {
     use proptest::prelude::*;
 
     use super::*;
-    use crate::sim::preset::Preset;
+    use crate::sim::model::preset::Preset;
 
     proptest! {
         #[test]

@@ -18,7 +18,7 @@
 //!   the range that port covers;
 //! - everything branchy or rare (the reinforcement rules, the goal test, the
 //!   random draws, the bookkeeping) runs per lane through the scalar code
-//!   itself, on the lane's own [`Run`](super::run::Run) and generator.
+//!   itself, on the lane's own [`Run`](crate::sim::model::run::Run) and generator.
 //!
 //! The batched and the scalar path are compared bit for bit over seeds,
 //! presets, policies and ablations (`tests` in `batch`).

@@ -15,8 +15,8 @@
 //!   to right, in [`FkNet::forward`] and `hidden_delta` and here alike.
 
 use super::{Wide, map, splat, zip};
-use crate::sim::fk_net::{FkNet, HIDDEN};
-use crate::sim::robot::{COORDS, JOINTS};
+use crate::sim::model::body::robot::{COORDS, JOINTS};
+use crate::sim::model::net::fk_net::{FkNet, HIDDEN};
 
 /// nalgebra's `dot` (`Matrix::dotx`) of one column of N > 4 rows, whose
 /// products `term(i)` are already formed: eight partial sums, the k-th over
@@ -161,9 +161,9 @@ mod tests {
     use proptest::prelude::*;
 
     use super::*;
-    use crate::sim::lanes::LANES;
-    use crate::sim::rng::SimRng;
-    use crate::sim::robot::{Angles, Config};
+    use crate::sim::lab::lanes::LANES;
+    use crate::sim::model::body::robot::{Angles, Config};
+    use crate::sim::model::rng::SimRng;
 
     /// Lane `l` of wide values as a nalgebra vector.
     fn lane<const N: usize>(v: &[Wide; N], l: usize) -> nalgebra::SVector<f64, N> {

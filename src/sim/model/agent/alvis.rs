@@ -5,12 +5,12 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::arm::Body;
-use super::error::FieldError;
-pub use super::params::{Ablation, AlvisParams, GoalNetParams, GoalsAs, Variant};
-use super::rng::SimRng;
-use super::robot::{Angles, Config};
-use super::units::SphericalUnit;
+use crate::sim::model::agent::arm::Body;
+pub use crate::sim::model::agent::params::{Ablation, AlvisParams, GoalNetParams, GoalsAs, Variant};
+use crate::sim::model::agent::units::SphericalUnit;
+use crate::sim::model::body::robot::{Angles, Config};
+use crate::sim::model::error::FieldError;
+use crate::sim::model::rng::SimRng;
 
 /// The ALVIS network: a do-be/don't-be subnetwork per goal.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -119,7 +119,7 @@ impl Alvis {
     /// Steps 5 and 6 for goal `t` once the arm stands at X' and the goal has
     /// been judged: reinforce the do-be (step 5) or the winning don't-be (step
     /// 6). `satisfied` carries the depth of a configuration in the goal's keys
-    /// when the goal was achieved (see [`super::depth::depth`]).
+    /// when the goal was achieved (see [`crate::sim::model::goals::depth::depth`]).
     pub fn reinforce(
         &mut self,
         params: &AlvisParams,
@@ -139,7 +139,7 @@ impl Alvis {
     pub fn reinforce_positive(&mut self, params: &AlvisParams, t: usize, x: &Config, depth: &dyn Fn(&Config) -> f64) {
         let do_be = &mut self.do_be[t];
         let rule = (params.recording, params.record_margin, params.record_rate);
-        super::recording::record(do_be, rule, x, depth);
+        crate::sim::model::agent::recording::record(do_be, rule, x, depth);
         do_be.grow(params.p_plus, params.strength_cap, params.k_s);
         self.weaken_dont_bes(params, t);
     }
@@ -192,8 +192,8 @@ impl Alvis {
                     format!("{name}[{i}]"),
                     format!(
                         "needs finite weights within ±{:e}, a strength in [0, {}] and a positive finite radius",
-                        super::limits::WEIGHT,
-                        super::validate::Short(cap)
+                        crate::sim::model::limits::WEIGHT,
+                        crate::sim::model::validate::Short(cap)
                     ),
                 ));
             }
@@ -205,8 +205,8 @@ impl Alvis {
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    use crate::sim::recording::Recording;
-    use crate::sim::units::radius_for;
+    use crate::sim::model::agent::recording::Recording;
+    use crate::sim::model::agent::units::radius_for;
 
     /// Figure 4's parameters for the tiny worked cases: two don't-bes.
     pub(crate) fn params() -> AlvisParams {

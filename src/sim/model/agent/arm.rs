@@ -5,11 +5,11 @@ use std::borrow::Cow;
 
 use serde::{Deserialize, Serialize};
 
-use super::choice::Choice;
-use super::error::FieldError;
-use super::fk_net::FkNet;
-use super::robot::{Angles, Config, Robot};
-use super::validate::all_finite;
+use crate::sim::model::body::robot::{Angles, Config, Robot};
+use crate::sim::model::choice::Choice;
+use crate::sim::model::error::FieldError;
+use crate::sim::model::net::fk_net::FkNet;
+use crate::sim::model::validate::all_finite;
 
 /// Where the current position units X come from.
 ///

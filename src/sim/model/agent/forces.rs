@@ -4,9 +4,9 @@
 //! linear in the error, so the two joint parts add up to the e(θ) the move
 //! uses (to rounding).
 
-use super::alvis::{Alvis, AlvisParams, limited_step};
-use super::arm::{Arm, Body};
-use super::robot::{Angles, Config};
+use crate::sim::model::agent::alvis::{Alvis, AlvisParams, limited_step};
+use crate::sim::model::agent::arm::{Arm, Body};
+use crate::sim::model::body::robot::{Angles, Config};
 
 /// The forces on the arm at its current position, for goal `t`.
 #[derive(Clone, Debug, PartialEq)]
@@ -82,8 +82,8 @@ impl Forces {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::preset::Preset;
-    use crate::sim::run::{Run, body};
+    use crate::sim::model::preset::Preset;
+    use crate::sim::model::run::{Run, body};
 
     fn grown(name: &str, goals: usize) -> Run {
         let (preset, origin) = Preset::load(name).unwrap();

@@ -4,12 +4,12 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::choice::Choice;
-use super::error::FieldError;
-pub use super::goal_params::{GoalNetParams, GoalsAs};
-use super::limits;
-use super::recording::{self, Recording};
-use super::validate::{at_most, count, in_range, positive};
+use crate::sim::model::agent::recording::{self, Recording};
+use crate::sim::model::choice::Choice;
+use crate::sim::model::error::FieldError;
+pub use crate::sim::model::goals::inputs_params::{GoalNetParams, GoalsAs};
+use crate::sim::model::limits;
+use crate::sim::model::validate::{at_most, count, in_range, positive};
 
 /// Which reading of Figure 4 runs.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -80,7 +80,7 @@ pub struct AlvisParams {
     #[serde(default, skip_serializing_if = "GoalNetParams::is_default")]
     pub goal_net: GoalNetParams,
     /// How step 5.1 records a success: as printed, or a remedy for hitting
-    /// the very edge of the key (see [`super::recording`]).
+    /// the very edge of the key (see [`crate::sim::model::agent::recording`]).
     #[serde(default, skip_serializing_if = "Recording::is_replace")]
     pub recording: Recording,
     /// `inside-margin`'s margin: the depth in the key, as a fraction of the
@@ -141,7 +141,7 @@ impl AlvisParams {
 
 #[cfg(test)]
 mod tests {
-    use crate::sim::preset::Preset;
+    use crate::sim::model::preset::Preset;
 
     #[test]
     fn a_recording_rule_needs_do_be_units() {

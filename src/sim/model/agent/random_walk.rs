@@ -1,8 +1,8 @@
 //! The paper's standard of comparison: "the joint angles are simply changed by
 //! uniform random values between q and −q (see Figure 4) on each iteration".
 
-use super::rng::SimRng;
-use super::robot::{Angles, Robot};
+use crate::sim::model::body::robot::{Angles, Robot};
+use crate::sim::model::rng::SimRng;
 
 /// One iteration of the random baseline: every joint moves by uniform(−q, q),
 /// clipped to its limits.

@@ -10,11 +10,11 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::choice::Choice;
-use super::error::FieldError;
-use super::robot::Config;
-use super::units::SphericalUnit;
-use super::validate::{at_most, in_range};
+use crate::sim::model::agent::units::SphericalUnit;
+use crate::sim::model::body::robot::Config;
+use crate::sim::model::choice::Choice;
+use crate::sim::model::error::FieldError;
+use crate::sim::model::validate::{at_most, in_range};
 
 /// Which rule step 5.1 uses.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -91,7 +91,7 @@ pub fn validate(margin: f64, rate: f64) -> Result<(), FieldError> {
 
 /// Step 5.1 under `rule` for a do-be whose goal has just been satisfied at
 /// X' = `x`; `depth` gives a configuration's depth in the goal's keys (see
-/// [`super::depth::depth`]).
+/// [`crate::sim::model::goals::depth::depth`]).
 ///
 /// Under both remedies a do-be whose recorded tip is not in its key (step 0's
 /// small random weights: every tip near the origin) records X' outright, so
@@ -191,7 +191,7 @@ mod tests {
 
     #[test]
     fn the_rule_is_set_by_name_and_left_out_of_files_at_its_default() {
-        use crate::sim::preset::Preset;
+        use crate::sim::model::preset::Preset;
         let paper = Preset::load("paper").unwrap().0;
         let text = ron::to_string(&paper).unwrap();
         assert!(!text.contains("record"), "step 5.1 as printed writes nothing new");

@@ -4,8 +4,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::rng::SimRng;
-use super::robot::Config;
+use crate::sim::model::body::robot::Config;
+use crate::sim::model::rng::SimRng;
 
 /// A spherical unit with its incoming weights `w_xi` (where it responds), its
 /// outgoing weights `w_ix` (where it pulls or pushes the arm), its strength
@@ -110,7 +110,7 @@ impl SphericalUnit {
     /// weight towards x' from its own value, so we read it as w⁻_xi.
     ///
     /// With `xi_on_output` the same noise ξ is also added to w_ix: the named
-    /// deviation [`super::alvis::Variant::DontBeOutputNoise`].
+    /// deviation [`crate::sim::model::agent::alvis::Variant::DontBeOutputNoise`].
     ///
     /// Output weights moved without noise that land below the smallest normal
     /// `f64` are flushed to zero (see [`flush_subnormal`]). Weights that take
@@ -126,10 +126,10 @@ impl SphericalUnit {
         self.w_in += xi + eta * (x - self.w_in);
     }
 
-    /// True when weights are finite and within [`super::limits::WEIGHT`],
+    /// True when weights are finite and within [`crate::sim::model::limits::WEIGHT`],
     /// strength in [0, cap] and radius positive.
     pub fn is_valid(&self, cap: f64) -> bool {
-        let limit = super::limits::WEIGHT;
+        let limit = crate::sim::model::limits::WEIGHT;
         self.w_in.iter().chain(self.w_out.iter()).all(|v| v.abs() <= limit)
             && (0.0..=cap).contains(&self.strength)
             && self.radius.is_finite()

@@ -35,10 +35,10 @@
 use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
-use super::error::FieldError;
-pub use super::kind::Kind;
-use super::limits;
-use super::validate::{in_range, within};
+pub use crate::sim::model::body::kind::Kind;
+use crate::sim::model::error::FieldError;
+use crate::sim::model::limits;
+use crate::sim::model::validate::{in_range, within};
 
 /// Number of joints (and network inputs).
 pub const JOINTS: usize = 5;

@@ -7,8 +7,8 @@
 //! edge, negative outside (outside, the Chebyshev distance, so a corner and an
 //! edge the same distance out read the same).
 
-use super::goals::{Keypad, Region};
-use super::robot::{Config, POINTS};
+use crate::sim::model::body::robot::{Config, POINTS};
+use crate::sim::model::goals::keypad::{Keypad, Region};
 
 impl Region {
     /// The depth of `p` in the square: (half − max(|dx|, |dy|)) / half.

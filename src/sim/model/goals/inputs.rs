@@ -24,13 +24,13 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::alvis::{Ablation, Alvis, AlvisParams};
-use super::error::FieldError;
-use super::goal_net::{GoalNet, input};
-use super::rng::{SimRng, derive_seed};
-use super::robot::Config;
-use super::units::{grown, shrunk};
-use super::validate::{all_finite, in_range};
+use crate::sim::model::agent::alvis::{Ablation, Alvis, AlvisParams};
+use crate::sim::model::agent::units::{grown, shrunk};
+use crate::sim::model::body::robot::Config;
+use crate::sim::model::error::FieldError;
+use crate::sim::model::net::goal_net::{GoalNet, input};
+use crate::sim::model::rng::{SimRng, derive_seed};
+use crate::sim::model::validate::{all_finite, in_range};
 
 /// The index of the goal network's stream among the seed's derived streams:
 /// its initial weights come from a stream of their own, so the run's own
@@ -139,15 +139,15 @@ impl GoalInputs {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::goal_net::{Hidden, W1, W2};
-    use crate::sim::params::{GoalNetParams, GoalsAs};
+    use crate::sim::model::agent::params::{GoalNetParams, GoalsAs};
+    use crate::sim::model::net::goal_net::{Hidden, W1, W2};
 
     fn params() -> AlvisParams {
         AlvisParams {
             xi: 0.0,
             goals_as: GoalsAs::Inputs,
             goal_net: GoalNetParams { rate: 0.5, steps: 1 },
-            ..crate::sim::alvis::tests::params()
+            ..crate::sim::model::agent::alvis::tests::params()
         }
     }
 

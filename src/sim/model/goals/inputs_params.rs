@@ -5,9 +5,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::choice::Choice;
-use super::error::FieldError;
-use super::validate::{count, in_range};
+use crate::sim::model::choice::Choice;
+use crate::sim::model::error::FieldError;
+use crate::sim::model::validate::{count, in_range};
 
 /// How a goal reaches the arm's error (Figure 4 step 3's attractor).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]

@@ -6,10 +6,10 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::error::FieldError;
-use super::limits;
-use super::robot::{Config, POINTS};
-use super::validate::{at_most, count, in_range, within};
+use crate::sim::model::body::robot::{Config, POINTS};
+use crate::sim::model::error::FieldError;
+use crate::sim::model::limits;
+use crate::sim::model::validate::{at_most, count, in_range, within};
 
 /// A rectangular grid of square keys, as written in a preset.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -5,9 +5,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::error::FieldError;
-use super::rng::SimRng;
-use super::validate::count;
+use crate::sim::model::error::FieldError;
+use crate::sim::model::rng::SimRng;
+use crate::sim::model::validate::count;
 
 /// Which goals step 1 may choose, by the number of goals ended so far.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]

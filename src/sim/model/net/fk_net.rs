@@ -18,9 +18,9 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use super::mlp::{Mlp, Pass};
-use super::rng::SimRng;
-use super::robot::{COORDS, JOINTS};
+use crate::sim::model::body::robot::{COORDS, JOINTS};
+use crate::sim::model::net::mlp::{Mlp, Pass};
+use crate::sim::model::rng::SimRng;
 
 /// Hidden units (the paper: sixty).
 pub const HIDDEN: usize = 60;
@@ -32,7 +32,7 @@ pub type W2 = SMatrix<f64, COORDS, HIDDEN>;
 /// A hidden-layer vector.
 pub type Hidden = SVector<f64, HIDDEN>;
 
-/// The 5-60-12 network (the algorithm of [`super::mlp`]).
+/// The 5-60-12 network (the algorithm of [`crate::sim::model::net::mlp`]).
 pub type FkNet = Mlp<JOINTS, HIDDEN, COORDS>;
 
 /// What one forward pass leaves behind for the backward pass.
@@ -50,7 +50,7 @@ impl FkNet {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::robot::{Angles, Config};
+    use crate::sim::model::body::robot::{Angles, Config};
 
     #[test]
     fn input_gradient_matches_central_differences() {

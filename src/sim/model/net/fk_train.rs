@@ -5,9 +5,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::fk_net::{FkNet, Hidden, W1, W2};
-use super::rng::SimRng;
-use super::robot::{Angles, Config, Robot};
+use crate::sim::model::body::robot::{Angles, Config, Robot};
+use crate::sim::model::net::fk_net::{FkNet, Hidden, W1, W2};
+use crate::sim::model::rng::SimRng;
 
 /// How a network is trained.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -10,9 +10,9 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use super::mlp::{Mlp, Pass};
-use super::rng::SimRng;
-use super::robot::{COORDS, Config};
+use crate::sim::model::body::robot::{COORDS, Config};
+use crate::sim::model::net::mlp::{Mlp, Pass};
+use crate::sim::model::rng::SimRng;
 
 /// Inputs: the target's two coordinates, then the twelve of X.
 pub const INPUTS: usize = 2 + COORDS;
@@ -28,7 +28,7 @@ pub type W1 = SMatrix<f64, HIDDEN, INPUTS>;
 /// Hidden-to-output weights.
 pub type W2 = SMatrix<f64, COORDS, HIDDEN>;
 
-/// The 14-16-12 network (the algorithm of [`super::mlp`]).
+/// The 14-16-12 network (the algorithm of [`crate::sim::model::net::mlp`]).
 pub type GoalNet = Mlp<INPUTS, HIDDEN, COORDS>;
 
 /// What one forward pass leaves behind for the backward pass.

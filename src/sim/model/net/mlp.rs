@@ -8,8 +8,8 @@
 use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
-use super::error::FieldError;
-use super::rng::SimRng;
+use crate::sim::model::error::FieldError;
+use crate::sim::model::rng::SimRng;
 
 /// An I-H-O network's weights and biases.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -122,13 +122,13 @@ impl<const I: usize, const H: usize, const O: usize> Mlp<I, H, O> {
     }
 
     /// The invariant a network keeps: every weight finite, and within
-    /// [`super::limits::WEIGHT`] so that the error channel cannot overflow
+    /// [`crate::sim::model::limits::WEIGHT`] so that the error channel cannot overflow
     /// (trained weights are a few units).
     pub fn validate(&self) -> Result<(), FieldError> {
         if !self.is_finite() {
             return Err(FieldError::whole("contains a NaN or infinite weight"));
         }
-        let limit = super::limits::WEIGHT;
+        let limit = crate::sim::model::limits::WEIGHT;
         if self.blocks().iter().any(|b| b.iter().any(|v| v.abs() > limit)) {
             return Err(FieldError::whole(format!(
                 "contains a weight above {limit:e} in magnitude"

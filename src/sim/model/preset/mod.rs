@@ -6,43 +6,47 @@
 //! preset names its network file; for a preset loaded from a file the network
 //! is looked up beside it first, then among the shipped networks.
 
+pub mod overrides;
+
 use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use super::alvis::AlvisParams;
-use super::arm::PositionSource;
-use super::choice::Choice;
-use super::error::{FieldError, LoadError};
-use super::fk_net::FkNet;
-use super::goals::Keypad;
-use super::input;
-use super::limits;
-use super::net_file::NetworkFile;
-use super::overrides;
-use super::policy::Policy;
-use super::reaching::ReachSettings;
-use super::robot::Robot;
-use super::schedule::Schedule;
-use super::validate::{count, format_version, in_range};
+use crate::sim::model::agent::alvis::AlvisParams;
+use crate::sim::model::agent::arm::PositionSource;
+use crate::sim::model::agent::policy::Policy;
+use crate::sim::model::body::robot::Robot;
+use crate::sim::model::choice::Choice;
+use crate::sim::model::error::{FieldError, LoadError};
+use crate::sim::model::goals::keypad::Keypad;
+use crate::sim::model::goals::schedule::Schedule;
+use crate::sim::model::limits;
+use crate::sim::model::net::fk_net::FkNet;
+use crate::sim::model::reaching::ReachSettings;
+use crate::sim::model::validate::{count, format_version, in_range};
+use crate::sim::store::input;
+use crate::sim::store::net_file::NetworkFile;
 
 /// The preset format this build reads.
 pub const PRESET_FORMAT: u32 = 1;
 
 /// The presets shipped in `presets/`, by name.
 pub const BUILTIN_PRESETS: &[(&str, &str)] = &[
-    ("paper", include_str!("../../presets/paper.ron")),
-    ("figure4-literal", include_str!("../../presets/figure4-literal.ron")),
-    ("fast", include_str!("../../presets/fast.ron")),
-    ("figure2", include_str!("../../presets/figure2.ron")),
-    ("figure3", include_str!("../../presets/figure3.ron")),
-    ("pincer", include_str!("../../presets/pincer.ron")),
+    ("paper", include_str!("../../../../presets/paper.ron")),
+    (
+        "figure4-literal",
+        include_str!("../../../../presets/figure4-literal.ron"),
+    ),
+    ("fast", include_str!("../../../../presets/fast.ron")),
+    ("figure2", include_str!("../../../../presets/figure2.ron")),
+    ("figure3", include_str!("../../../../presets/figure3.ron")),
+    ("pincer", include_str!("../../../../presets/pincer.ron")),
 ];
 
 /// The networks shipped in `presets/`, by file name.
 pub const BUILTIN_NETWORKS: &[(&str, &str)] = &[
-    ("trunk-net.ron", include_str!("../../presets/trunk-net.ron")),
-    ("pincer-net.ron", include_str!("../../presets/pincer-net.ron")),
+    ("trunk-net.ron", include_str!("../../../../presets/trunk-net.ron")),
+    ("pincer-net.ron", include_str!("../../../../presets/pincer-net.ron")),
 ];
 
 /// The default preset.

@@ -16,9 +16,9 @@
 
 use serde_json::Value;
 
-use super::choice::kebab;
-use super::error::FieldError;
-use super::preset::{BUILTIN_PRESETS, Preset};
+use crate::sim::model::choice::kebab;
+use crate::sim::model::error::FieldError;
+use crate::sim::model::preset::{BUILTIN_PRESETS, Preset};
 
 /// The preset with `assignment` (`name=value`) applied and validated.
 pub fn apply(preset: &Preset, assignment: &str) -> Result<Preset, FieldError> {
@@ -66,7 +66,7 @@ pub fn names(preset: &Preset) -> Vec<String> {
 }
 
 fn unknown(name: &str) -> FieldError {
-    let (preset, _) = Preset::load(super::preset::DEFAULT_PRESET).expect("the default preset loads");
+    let (preset, _) = Preset::load(crate::sim::model::preset::DEFAULT_PRESET).expect("the default preset loads");
     FieldError::new(name, format!("unknown parameter; known: {}", names(&preset).join(", ")))
 }
 
@@ -202,10 +202,10 @@ fn spelled_as_on_the_command_line(message: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::alvis::Variant;
-    use crate::sim::policy::Policy;
-    use crate::sim::reaching::{Errors, Target};
-    use crate::sim::robot::Kind;
+    use crate::sim::model::agent::alvis::Variant;
+    use crate::sim::model::agent::policy::Policy;
+    use crate::sim::model::body::robot::Kind;
+    use crate::sim::model::reaching::{Errors, Target};
 
     fn paper() -> Preset {
         Preset::load("paper").unwrap().0

@@ -3,8 +3,8 @@
 //! error channel, from several starts, so that errors on every joint have a
 //! pose to aim at whatever arrow the user drew.
 
-use super::reaching::{ReachSettings, Target};
-use super::robot::{Angles, COORDS, Config, JOINTS, Robot};
+use crate::sim::model::body::robot::{Angles, COORDS, Config, JOINTS, Robot};
+use crate::sim::model::reaching::{ReachSettings, Target};
 
 /// Iterations per start.
 const ITERATIONS: usize = 4000;
@@ -67,7 +67,7 @@ pub fn as_pose(trunk: &Robot, settings: &ReachSettings) -> Option<Target> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::preset::Preset;
+    use crate::sim::model::preset::Preset;
 
     #[test]
     fn the_paper_arrow_has_a_pose_and_an_unreachable_one_has_none() {

@@ -9,14 +9,16 @@
 //! the trunk kinks itself too short — and the text suggests the cure: errors
 //! for *all* the joints, a whole target configuration, as a do-be unit gives.
 
+pub mod inverse;
+
 use serde::{Deserialize, Serialize};
 
-use super::arm::Body;
-use super::choice::Choice;
-use super::error::FieldError;
-use super::limits;
-use super::robot::{Angles, Config, JOINTS, POINTS, Robot};
-use super::validate::{all_finite, at_most, count, in_range, within};
+use crate::sim::model::agent::arm::Body;
+use crate::sim::model::body::robot::{Angles, Config, JOINTS, POINTS, Robot};
+use crate::sim::model::choice::Choice;
+use crate::sim::model::error::FieldError;
+use crate::sim::model::limits;
+use crate::sim::model::validate::{all_finite, at_most, count, in_range, within};
 
 /// Where the arm should go.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

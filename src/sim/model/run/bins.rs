@@ -16,8 +16,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::error::FieldError;
-use super::run::{GoalRecord, Run};
+use crate::sim::model::error::FieldError;
+use crate::sim::model::run::{GoalRecord, Run};
 
 /// Records kept in full.
 pub const KEEP: usize = 100_000;
@@ -286,7 +286,7 @@ mod tests {
 
     #[test]
     fn folding_keeps_the_newest_records_and_every_total_and_round_trips() {
-        let (preset, origin) = crate::sim::preset::Preset::load("paper").unwrap();
+        let (preset, origin) = crate::sim::model::preset::Preset::load("paper").unwrap();
         let net = preset.load_network(&origin).unwrap();
         let mut run = Run::new(preset, net);
         let cap = run.preset.max_iterations_per_goal;
@@ -314,9 +314,9 @@ mod tests {
             "nothing more until another FOLD records end"
         );
         run.validate().unwrap();
-        let text = crate::sim::snapshot::to_ron(&run);
+        let text = crate::sim::store::snapshot::to_ron(&run);
         assert!(text.contains("folded: ["));
-        let loaded = crate::sim::snapshot::parse(&text, std::path::Path::new("s.ron"), false).unwrap();
+        let loaded = crate::sim::store::snapshot::parse(&text, std::path::Path::new("s.ron"), false).unwrap();
         assert!(loaded == run);
         let mut short = run.clone();
         short.folded.0[0].iterations -= 1;

@@ -2,8 +2,8 @@
 //! parts (preset, network, units, arm), then its counters against the goal
 //! history and the folded goals.
 
-use super::error::FieldError;
-use super::run::{Run, body};
+use crate::sim::model::error::FieldError;
+use crate::sim::model::run::{Run, body};
 
 impl Run {
     /// Every invariant a run keeps, checked on a loaded one: its parts, then
@@ -46,7 +46,7 @@ impl Run {
 
     /// A goal network exactly when goals are inputs, and a valid one.
     fn validate_goal_inputs(&self) -> Result<(), FieldError> {
-        let wanted = self.preset.alvis.goals_as == super::params::GoalsAs::Inputs;
+        let wanted = self.preset.alvis.goals_as == crate::sim::model::agent::params::GoalsAs::Inputs;
         match &self.goal_inputs {
             Some(g) if wanted => g.validate(&self.preset.alvis).map_err(|e| e.under("goal_inputs")),
             None if !wanted => Ok(()),
@@ -65,10 +65,10 @@ impl Run {
                 format!("a goal takes 1 to {cap} iterations, and is capped exactly at {cap}"),
             ));
         }
-        if self.total_iterations > super::limits::ITERATIONS {
+        if self.total_iterations > crate::sim::model::limits::ITERATIONS {
             return Err(FieldError::new(
                 "total_iterations",
-                format!("must be at most 2^53 = {}", super::limits::ITERATIONS),
+                format!("must be at most 2^53 = {}", crate::sim::model::limits::ITERATIONS),
             ));
         }
         if self.iterations_this_goal >= self.preset.max_iterations_per_goal {

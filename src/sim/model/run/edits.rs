@@ -1,7 +1,7 @@
 //! What the explorer's user does to a run besides stepping it: pose a goal
 //! by hand (step 1 with the user's choice), or start it again as launched.
 
-use super::run::{GoalRecord, Run};
+use crate::sim::model::run::{GoalRecord, Run};
 
 impl Run {
     /// A fresh run of the same preset, seed and goal pairing, under the
@@ -42,8 +42,8 @@ impl Run {
 
 #[cfg(test)]
 mod tests {
-    use crate::sim::policy::Policy;
-    use crate::sim::run::tests::run;
+    use crate::sim::model::agent::policy::Policy;
+    use crate::sim::model::run::tests::run;
 
     #[test]
     fn a_posed_goal_interrupts_the_current_one_without_a_draw() {

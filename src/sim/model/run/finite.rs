@@ -2,13 +2,13 @@
 //! each goal (the arm and the units of the goal that just ended, the only
 //! ones its search changed), every [`CHECK_EVERY`] iterations of one long
 //! goal, and in full before every save. The validated ranges
-//! ([`super::limits`]) keep the arithmetic finite, so a failed check means a
+//! ([`crate::sim::model::limits`]) keep the arithmetic finite, so a failed check means a
 //! range let through a value it should not have: the run stops with the
 //! parameters named rather than carrying NaN into its summary or a snapshot.
 
-use super::error::FieldError;
-use super::run::{Event, Run};
-use super::validate::Short;
+use crate::sim::model::error::FieldError;
+use crate::sim::model::run::{Event, Run};
+use crate::sim::model::validate::Short;
 
 /// Iterations of one goal between two checks.
 pub const CHECK_EVERY: u64 = 1 << 16;
@@ -107,7 +107,7 @@ impl Run {
 mod tests {
     use super::*;
 
-    use crate::sim::run::tests::fresh as run;
+    use crate::sim::model::run::tests::fresh as run;
 
     #[test]
     fn a_healthy_run_passes_every_check() {
@@ -126,7 +126,7 @@ mod tests {
         let bad = t * run.alvis.m() + 1;
         run.alvis.dont_be[bad].w_in[3] = f64::NAN;
         let ended = |goal| {
-            Event::Capped(crate::sim::run::GoalRecord {
+            Event::Capped(crate::sim::model::run::GoalRecord {
                 goal,
                 iterations: 1,
                 capped: true,

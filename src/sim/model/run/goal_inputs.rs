@@ -1,11 +1,11 @@
 //! A run's side of the goals-as-inputs variant (see
-//! [`super::goal_inputs`]): the goal network's inputs for the current goal,
+//! [`crate::sim::model::goals::inputs`]): the goal network's inputs for the current goal,
 //! X₀'s bookkeeping, and steps 5 and 6 with the network in place of the
 //! do-be.
 
-use super::goal_inputs::Judged;
-use super::robot::Config;
-use super::run::Run;
+use crate::sim::model::body::robot::Config;
+use crate::sim::model::goals::inputs::Judged;
+use crate::sim::model::run::Run;
 
 impl Run {
     /// The current goal's key centre: the goal network's target input.
@@ -65,11 +65,11 @@ impl Run {
 mod tests {
     use std::path::Path;
 
-    use crate::sim::generalise;
-    use crate::sim::params::GoalsAs;
-    use crate::sim::preset::{DEFAULT_PRESET, Preset};
-    use crate::sim::run::{Event, Run};
-    use crate::sim::snapshot::{parse, to_ron};
+    use crate::sim::lab::generalise;
+    use crate::sim::model::agent::params::GoalsAs;
+    use crate::sim::model::preset::{DEFAULT_PRESET, Preset};
+    use crate::sim::model::run::{Event, Run};
+    use crate::sim::store::snapshot::{parse, to_ron};
 
     fn run(goals_as: GoalsAs) -> Run {
         let (preset, origin) = Preset::load(DEFAULT_PRESET).unwrap();

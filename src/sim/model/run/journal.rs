@@ -10,13 +10,13 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::arm::Arm;
-use super::error::FieldError;
-use super::fk_net::FkNet;
-use super::live;
-use super::policy::Policy;
-use super::preset::Preset;
-use super::run::{GoalRecord, Run, body};
+use crate::sim::model::agent::arm::Arm;
+use crate::sim::model::agent::policy::Policy;
+use crate::sim::model::error::FieldError;
+use crate::sim::model::net::fk_net::FkNet;
+use crate::sim::model::preset::Preset;
+use crate::sim::model::run::live;
+use crate::sim::model::run::{GoalRecord, Run, body};
 
 /// One thing the user changed.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -198,7 +198,7 @@ fn settle(run: &mut Run) {
     for unit in run.alvis.do_be.iter_mut().chain(run.alvis.dont_be.iter_mut()) {
         if unit.strength > params.strength_cap {
             unit.strength = params.strength_cap;
-            unit.radius = super::units::radius_for(params.k_s, unit.strength);
+            unit.radius = crate::sim::model::agent::units::radius_for(params.k_s, unit.strength);
         }
     }
     let theta = run.arm.theta;
@@ -209,7 +209,7 @@ fn settle(run: &mut Run) {
 mod tests {
     use super::*;
 
-    use crate::sim::run::tests::fresh as run;
+    use crate::sim::model::run::tests::fresh as run;
 
     #[test]
     fn a_fresh_runs_journal_starts_it_again_exactly() {

@@ -6,9 +6,9 @@
 //! them. Each is changed by the same `name=value` text `--set` takes, so it
 //! is validated by the same code with the same words.
 
-use super::choice::Choice;
-use super::error::FieldError;
-use super::preset::Preset;
+use crate::sim::model::choice::Choice;
+use crate::sim::model::error::FieldError;
+use crate::sim::model::preset::Preset;
 
 /// A parameter's value as the panel shows it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -221,9 +221,9 @@ pub fn restoring(now: &Preset, preset: &Preset) -> Vec<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::alvis::Variant;
-    use crate::sim::arm::PositionSource;
-    use crate::sim::preset::DEFAULT_PRESET;
+    use crate::sim::model::agent::alvis::Variant;
+    use crate::sim::model::agent::arm::PositionSource;
+    use crate::sim::model::preset::DEFAULT_PRESET;
 
     fn preset() -> Preset {
         Preset::load(DEFAULT_PRESET).unwrap().0
@@ -239,7 +239,10 @@ mod tests {
         }
         assert!(VARIANTS.iter().all(|v| Variant::from_name(v).is_ok()));
         assert!(SOURCES.iter().all(|v| PositionSource::from_name(v).is_ok()));
-        assert_eq!(RECORDINGS, crate::sim::recording::Recording::names().as_slice());
+        assert_eq!(
+            RECORDINGS,
+            crate::sim::model::agent::recording::Recording::names().as_slice()
+        );
     }
 
     #[test]

@@ -3,21 +3,29 @@
 //! the paper's loop; everything a run is serialises, so a run can be saved and
 //! resumed bit for bit.
 
+pub mod bins;
+pub mod checks;
+pub mod edits;
+pub mod finite;
+pub mod goal_inputs;
+pub mod journal;
+pub mod live;
+
 use serde::{Deserialize, Serialize};
 
-use super::alvis::Alvis;
-use super::arm::{Arm, Body};
-use super::fk_net::FkNet;
-use super::fk_train::random_angles;
-use super::goal_bins::GoalBins;
-use super::goal_inputs::{GoalInputs, Judged};
-use super::params::GoalsAs;
-use super::policy::Policy;
-use super::preset::Preset;
-use super::random_walk;
-use super::rng::SimRng;
-use super::robot::{Angles, Config};
-use super::schedule;
+use crate::sim::model::agent::alvis::Alvis;
+use crate::sim::model::agent::arm::{Arm, Body};
+use crate::sim::model::agent::params::GoalsAs;
+use crate::sim::model::agent::policy::Policy;
+use crate::sim::model::agent::random_walk;
+use crate::sim::model::body::robot::{Angles, Config};
+use crate::sim::model::goals::inputs::{GoalInputs, Judged};
+use crate::sim::model::goals::schedule;
+use crate::sim::model::net::fk_net::FkNet;
+use crate::sim::model::net::fk_train::random_angles;
+use crate::sim::model::preset::Preset;
+use crate::sim::model::rng::SimRng;
+use crate::sim::model::run::bins::GoalBins;
 
 /// How one goal ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -100,7 +108,7 @@ pub struct Run {
     #[serde(default)]
     pub goal_stream: Option<SimRng>,
     /// The oldest goals, folded into bins once the explorer has kept
-    /// [`super::goal_bins::KEEP`] records; absent from files while empty.
+    /// [`crate::sim::model::run::bins::KEEP`] records; absent from files while empty.
     #[serde(default, skip_serializing_if = "GoalBins::is_empty")]
     pub folded: GoalBins,
     /// The goal network when goals are inputs, absent from files otherwise;
@@ -151,7 +159,10 @@ impl Run {
     /// random baseline, say) are posed the same goals in the same order.
     pub fn paired(preset: Preset, net: FkNet) -> Self {
         let mut run = Self::new(preset, net);
-        run.goal_stream = Some(SimRng::seed_from(super::rng::derive_seed(run.preset.seed, u64::MAX)));
+        run.goal_stream = Some(SimRng::seed_from(crate::sim::model::rng::derive_seed(
+            run.preset.seed,
+            u64::MAX,
+        )));
         run.goal = run.next_goal();
         run
     }
@@ -234,7 +245,7 @@ impl Run {
             }
             Some(winner) => {
                 let goals = &self.preset.goals;
-                let depth = |x: &Config| super::depth::depth(goals, t, x);
+                let depth = |x: &Config| crate::sim::model::goals::depth::depth(goals, t, x);
                 let judged = satisfied.then_some(&depth as &dyn Fn(&Config) -> f64);
                 self.alvis
                     .reinforce(&self.preset.alvis, (t, winner), judged, &self.arm.x, &mut self.rng);
@@ -306,7 +317,7 @@ impl Run {
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    use crate::sim::preset::DEFAULT_PRESET;
+    use crate::sim::model::preset::DEFAULT_PRESET;
 
     /// A fresh run of the default preset with its shipped network.
     pub(crate) fn fresh() -> Run {

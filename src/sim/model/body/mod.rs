@@ -1,0 +1,3 @@
+//! Body.
+pub mod kind;
+pub mod robot;

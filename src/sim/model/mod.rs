@@ -1,0 +1,13 @@
+//! The paper.
+pub mod agent;
+pub mod body;
+pub mod choice;
+pub mod error;
+pub mod goals;
+pub mod limits;
+pub mod net;
+pub mod preset;
+pub mod reaching;
+pub mod rng;
+pub mod run;
+pub mod validate;

@@ -1,0 +1,5 @@
+//! Net.
+pub mod fk_net;
+pub mod fk_train;
+pub mod goal_net;
+pub mod mlp;

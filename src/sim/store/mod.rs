@@ -1,0 +1,9 @@
+//! Store.
+pub mod atomic;
+pub mod destination;
+pub mod file_kind;
+pub mod input;
+pub mod journal_file;
+pub mod net_file;
+pub mod snapshot;
+pub mod temporaries;

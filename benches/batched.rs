@@ -16,8 +16,8 @@ fn one_core(c: &mut Criterion) {
     let mut group = c.benchmark_group("batched");
     group.sample_size(10);
     for name in ["paper", "figure4-literal"] {
-        let (preset, origin) = Preset::load(name).unwrap();
-        let net = preset.load_network(&origin).unwrap();
+        let preset = Preset::builtin(name).unwrap();
+        let net = preset.builtin_network().unwrap();
         let plan = Plan {
             reps: 75,
             goals: GOALS,

@@ -6,8 +6,8 @@ use alvis_tui::sim::lab::experiment::{self, Plan};
 use alvis_tui::sim::model::preset::Preset;
 
 fn figure7(c: &mut Criterion) {
-    let (preset, origin) = Preset::load("paper").unwrap();
-    let net = preset.load_network(&origin).unwrap();
+    let preset = Preset::builtin("paper").unwrap();
+    let net = preset.builtin_network().unwrap();
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get() as u32);
     let plan = Plan {
         reps: 75,

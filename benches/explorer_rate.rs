@@ -12,8 +12,8 @@ use alvis_tui::sim::model::run::Run;
 const SECONDS: f64 = 3.0;
 
 fn fresh() -> Run {
-    let (preset, origin) = Preset::load("paper").unwrap();
-    let net = preset.load_network(&origin).unwrap();
+    let preset = Preset::builtin("paper").unwrap();
+    let net = preset.builtin_network().unwrap();
     Run::new(preset, net)
 }
 

@@ -8,8 +8,8 @@ use alvis_tui::sim::model::preset::Preset;
 use alvis_tui::sim::model::run::Run;
 
 fn warm_run(policy: Policy) -> Run {
-    let (mut preset, origin) = Preset::load("paper").unwrap();
-    let net = preset.load_network(&origin).unwrap();
+    let mut preset = Preset::builtin("paper").unwrap();
+    let net = preset.builtin_network().unwrap();
     preset.policy = policy;
     let mut run = Run::new(preset, net);
     // Past the first goals, where the units carry real strengths.
@@ -28,7 +28,7 @@ fn iteration(c: &mut Criterion) {
 }
 
 fn training(c: &mut Criterion) {
-    let (preset, _) = Preset::load("paper").unwrap();
+    let preset = Preset::builtin("paper").unwrap();
     let mut group = c.benchmark_group("training");
     group.sample_size(10);
     group.bench_function("to_the_shipped_accuracy", |b| {

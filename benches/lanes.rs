@@ -11,8 +11,8 @@ use alvis_tui::sim::model::body::robot::{Angles, COORDS, Config, JOINTS};
 use alvis_tui::sim::model::preset::Preset;
 
 fn kernels(c: &mut Criterion) {
-    let (preset, origin) = Preset::load("paper").unwrap();
-    let net = preset.load_network(&origin).unwrap();
+    let preset = Preset::builtin("paper").unwrap();
+    let net = preset.builtin_network().unwrap();
     let theta: [Wide; JOINTS] =
         std::array::from_fn(|j| std::array::from_fn(|l| 0.4 + 0.3 * j as f64 + 0.05 * l as f64));
     let error: [Wide; COORDS] =

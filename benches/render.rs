@@ -10,8 +10,8 @@ use alvis_tui::sim::model::run::Run;
 use alvis_tui::ui;
 
 fn frame(c: &mut Criterion) {
-    let (preset, origin) = Preset::load("paper").unwrap();
-    let net = preset.load_network(&origin).unwrap();
+    let preset = Preset::builtin("paper").unwrap();
+    let net = preset.builtin_network().unwrap();
     let mut run = Run::new(preset, net);
     run.run_goals(200);
     let mut app = App::new(true);

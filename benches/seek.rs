@@ -11,8 +11,8 @@ use alvis_tui::sim::model::run::Run;
 use alvis_tui::sim::model::run::journal::{Change, Journal};
 
 fn long_timeline(iterations: u64) -> Timeline {
-    let (preset, origin) = Preset::load("paper").unwrap();
-    let net = preset.load_network(&origin).unwrap();
+    let preset = Preset::builtin("paper").unwrap();
+    let net = preset.builtin_network().unwrap();
     let run = Run::new(preset, net);
     let mut timeline = Timeline::new(run.clone(), Journal::of(&run));
     let mut ended = Vec::new();

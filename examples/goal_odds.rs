@@ -14,7 +14,7 @@ use alvis_tui::sim::model::rng::SimRng;
 fn main() {
     const SAMPLES: u32 = 2_000_000;
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let (mut preset, _) = Preset::load(args.first().map_or("pincer", String::as_str)).expect("the preset loads");
+    let mut preset = Preset::builtin(args.first().map_or("pincer", String::as_str)).expect("the preset loads");
     for assignment in args.iter().skip_while(|a| *a != "--set").skip(1).step_by(2) {
         preset.set(assignment).expect("a valid --set");
     }

@@ -86,12 +86,12 @@ fn main() {
     let preset_name = args.first().map_or("pincer", String::as_str);
     let reps: u32 = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(8);
     let goals: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(300);
-    let (mut preset, origin) = Preset::load(preset_name).expect("the preset loads");
+    let mut preset = Preset::builtin(preset_name).expect("the preset loads");
     let sets = args.iter().skip_while(|a| *a != "--set").skip(1).step_by(2);
     for assignment in sets {
         preset.set(assignment).expect("a valid --set");
     }
-    let net = preset.load_network(&origin).expect("the network loads");
+    let net = preset.builtin_network().expect("the network loads");
     let plan = Plan {
         reps,
         goals: goals as u32,

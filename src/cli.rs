@@ -7,8 +7,7 @@ use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand};
 
 use crate::app::{Screen, bindings};
-use crate::report::merge::MergeArgs;
-use crate::report::shard::ShardArgs;
+use crate::report::shard::Shard;
 use crate::report::sweep::Axis;
 use crate::sim::model::agent::policy::Policy;
 use crate::sim::model::choice::Choice;
@@ -179,6 +178,62 @@ pub struct SnapshotArgs {
     pub allow_edited: bool,
 }
 
+/// The `--shard` option.
+#[derive(Debug, clap::Args)]
+pub struct ShardArgs {
+    /// Run only share I of N (from 0) of the repetitions (of a sweep: of its
+    /// grid points' repetitions) and print them as JSON lines for `alvis-tui
+    /// merge`.
+    #[arg(long, global = true, value_name = "I/N")]
+    pub shard: Option<Shard>,
+}
+
+/// The `merge` command's options.
+#[derive(Debug, clap::Args)]
+pub struct MergeArgs {
+    /// Shard files written by `--shard`: every shard of one experiment (and,
+    /// for --plot, of its random baseline) or of one sweep.
+    #[arg(required = true, value_name = "FILE")]
+    pub files: Vec<PathBuf>,
+    /// Print the experiment's summary as one JSON object.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the experiment's time-per-goal curve as CSV.
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+    /// Draw the experiment's Figure 7 as SVG (needs the random baseline's shards).
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<PathBuf>,
+}
+
+/// `sensitivity`'s options.
+#[derive(Debug, Clone, clap::Args)]
+pub struct SensitivityArgs {
+    /// A base preset (repeatable; the first is also the grid's).
+    #[arg(long, value_name = "PRESET", default_values_t = ["paper".to_string(), "fast".to_string()])]
+    pub around: Vec<String>,
+    /// One parameter and its values, `name=v1,v2,...` (repeatable; `x0.5`
+    /// is half the base preset's value, a list scaled element by element)
+    /// [default: the study's nine, k_r to the segment lengths].
+    #[arg(long, value_name = "NAME=V1,V2")]
+    pub vary: Vec<Axis>,
+    /// Repetitions per point.
+    #[arg(long, default_value_t = 20, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    pub reps: u32,
+    /// Goals per repetition.
+    #[arg(long, default_value_t = 500, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    pub goals: u32,
+    /// Leave out the grid over the two parameters that move the first base's ratio most.
+    #[arg(long)]
+    pub no_grid: bool,
+    /// Write the tables as Markdown (they are printed in any case).
+    #[arg(long, value_name = "FILE.md")]
+    pub out: Option<PathBuf>,
+    /// Draw the tornado chart as SVG.
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<PathBuf>,
+}
+
 /// Other jobs.
 #[derive(Debug, Subcommand)]
 pub enum Command {
@@ -205,7 +260,7 @@ pub enum Command {
     },
     /// Which open values move the steady ratio: each varied one at a time
     /// around each base, then a grid over the top two, as a table and a chart.
-    Sensitivity(crate::headless::Request),
+    Sensitivity(SensitivityArgs),
     /// Combine the JSON lines of `--shard` runs into one run's summary, CSV and plot, or sweep table.
     Merge(MergeArgs),
 }

@@ -19,7 +19,7 @@ pub enum Error {
     NotATerminal,
     /// A run's state went bad.
     #[error(transparent)]
-    NonFinite(#[from] crate::sim::model::run::finite::NonFinite),
+    NonFinite(#[from] crate::sim::model::error::NonFinite),
     /// Options given together that would not all take effect.
     #[error("{0}")]
     Options(String),

@@ -64,7 +64,7 @@ pub fn run(cli: &Cli) -> Result<(), Error> {
             cli.shard.shard,
         ),
         Some(Command::Sensitivity(request)) => headless::sensitivity(&cli.setup, request, h.threads),
-        Some(Command::Merge(args)) => report::merge::run(args),
+        Some(Command::Merge(args)) => headless::merge(args),
         None => {
             let setup = Setup::from_args(&cli.setup)?;
             combinations::check_run(cli, &setup.preset)?;
@@ -80,7 +80,7 @@ pub fn run(cli: &Cli) -> Result<(), Error> {
                 {
                     headless::steps(&setup, h, &cli.snapshot)
                 }
-                RunMode::Alvis if let Some(part) = cli.shard.shard => report::shard::experiment(&setup, h, part),
+                RunMode::Alvis if let Some(part) = cli.shard.shard => headless::shard_experiment(&setup, h, part),
                 RunMode::Alvis if h.generalise => headless::generalise(&setup, h),
                 RunMode::Alvis if h.per_key => headless::per_key(&setup, h),
                 RunMode::Alvis if h.compare => headless::compare(&setup, h),

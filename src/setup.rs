@@ -3,7 +3,8 @@
 use crate::cli::SetupArgs;
 use crate::error::{Error, Result};
 use crate::sim::model::net::fk_net::FkNet;
-use crate::sim::model::preset::{Origin, Preset};
+use crate::sim::model::preset::Preset;
+use crate::sim::store::preset_file::{self, Origin};
 
 /// A loaded, overridden and validated preset with its network.
 #[derive(Clone, Debug)]
@@ -18,14 +19,14 @@ impl Setup {
     /// Load `--preset`, apply the overrides in order, load the network.
     pub fn from_args(args: &SetupArgs) -> Result<Self> {
         let (preset, origin) = Self::preset_from_args(args)?;
-        let net = preset.load_network(&origin)?;
+        let net = preset_file::load_network(&preset, &origin)?;
         Ok(Self { preset, net })
     }
 
     /// Load `--preset` and apply the overrides, without the network (which
     /// `train` is about to make).
     pub fn preset_from_args(args: &SetupArgs) -> Result<(Preset, Origin)> {
-        let (mut preset, origin) = Preset::load(&args.preset)?;
+        let (mut preset, origin) = preset_file::load(&args.preset)?;
         if let Some(seed) = args.seed {
             preset.seed = seed;
         }

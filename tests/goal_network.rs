@@ -5,7 +5,12 @@
 mod common;
 
 use alvis_tui::app::{AlvisView, App, Panel};
+use std::path::Path;
+
+use alvis_tui::sim::lab::generalise;
+use alvis_tui::sim::model::agent::params::GoalsAs;
 use alvis_tui::sim::model::run::{Event, Run};
+use alvis_tui::sim::store::snapshot::{parse, to_ron};
 use alvis_tui::ui::render_to_string;
 
 /// The paper run with goals as inputs, after `goals` achieved goals and
@@ -94,4 +99,41 @@ fn the_generalisation_experiment_writes_its_table_and_plot() {
     let rows: serde_json::Value = serde_json::from_str(&common::stdout(&json)).unwrap();
     assert_eq!(rows.as_array().unwrap().len(), 9);
     assert!(rows[1]["network"]["mean"].is_number());
+}
+
+/// A run of the generalisation experiment's preset (20 training goals).
+fn experiment_run(goals_as: GoalsAs) -> Run {
+    let (preset, net) = common::preset("paper");
+    Run::new(generalise::preset(&preset, 20, goals_as), net)
+}
+
+#[test]
+fn a_goal_network_run_round_trips_and_resumes_identically() {
+    let mut original = experiment_run(GoalsAs::Inputs);
+    original.run_goals(25);
+    for _ in 0..100 {
+        original.step();
+    }
+    let text = to_ron(&original);
+    assert!(text.contains("goals_as: Inputs") && text.contains("goal_inputs: Some"));
+    let mut restored = parse(&text, Path::new("mem"), false).unwrap();
+    assert_eq!(restored, original);
+    for _ in 0..2000 {
+        original.step();
+        restored.step();
+    }
+    assert_eq!(to_ron(&restored), to_ron(&original));
+}
+
+#[test]
+fn figure_four_runs_write_none_of_the_variant() {
+    let (preset, net) = common::preset("paper");
+    let text = to_ron(&Run::new(preset, net));
+    for field in ["goals_as", "goal_net", "goal_inputs", "schedule", "extra"] {
+        assert!(!text.contains(field), "{field}");
+    }
+    // A goal network without goals as inputs (or none with) is refused.
+    let mut bad = experiment_run(GoalsAs::Units);
+    bad.goal_inputs = experiment_run(GoalsAs::Inputs).goal_inputs;
+    assert_eq!(bad.validate().unwrap_err().field, "goal_inputs");
 }

@@ -5,9 +5,9 @@ mod common;
 use alvis_tui::sim::lab::experiment::{self, Plan};
 use alvis_tui::sim::model::agent::policy::Policy;
 use alvis_tui::sim::model::net::fk_train::{self, TrainConfig, evaluate, holdout_seed};
+use alvis_tui::sim::model::net::net_file::NetworkFile;
 use alvis_tui::sim::model::preset::BUILTIN_NETWORKS;
 use alvis_tui::sim::model::run::Run;
-use alvis_tui::sim::store::net_file::NetworkFile;
 
 fn plan(reps: u32, goals: u32) -> Plan {
     Plan {
@@ -243,9 +243,9 @@ mod pincer {
     use super::common;
     use alvis_tui::sim::model::body::robot::{Kind, Robot};
     use alvis_tui::sim::model::net::fk_train::{evaluate, holdout_seed};
+    use alvis_tui::sim::model::net::net_file::NetworkFile;
     use alvis_tui::sim::model::preset::BUILTIN_NETWORKS;
     use alvis_tui::sim::model::run::Run;
-    use alvis_tui::sim::store::net_file::NetworkFile;
 
     #[test]
     fn its_network_is_accurate_and_refused_for_the_trunk() {

@@ -6,8 +6,9 @@
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
 use super::live_view::ParamView;
-use super::protocol::{Command, Screen, Seek};
+use super::protocol::{Command, Screen};
 use super::state::App;
+use super::timeline::Seek;
 use crate::sim::model::run::live;
 
 /// The panel's state while it is open.

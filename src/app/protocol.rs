@@ -6,7 +6,8 @@
 
 use std::path::PathBuf;
 
-use super::view::View;
+use super::timeline::Seek;
+use super::view::{SceneKind, View};
 use crate::sim::model::agent::policy::Policy;
 use crate::sim::model::reaching::Errors;
 
@@ -71,23 +72,6 @@ pub enum Command {
     Quit,
 }
 
-/// Where in the run to go.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Seek {
-    /// The first iteration.
-    First,
-    /// The furthest iteration reached: now.
-    Now,
-    /// The end of the goal before the iteration shown.
-    PreviousGoal,
-    /// The end of the goal after it.
-    NextGoal,
-    /// This iteration.
-    Iteration(u64),
-    /// The end of the n-th goal (from 1).
-    Goal(usize),
-}
-
 /// What the worker tells the UI.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Update {
@@ -97,17 +81,6 @@ pub enum Update {
     Notice(Notice),
 }
 
-/// Whether the simulation is advancing by itself.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Mode {
-    /// Stepping at the chosen speed.
-    Running,
-    /// Waiting for commands.
-    Paused,
-    /// Running until the current goal is achieved, then pausing.
-    ToGoal,
-}
-
 /// How a notice should look.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Tone {
@@ -115,15 +88,6 @@ pub enum Tone {
     Info,
     /// Something went wrong; nothing changed.
     Error,
-}
-
-/// Which scene is on screen.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum SceneKind {
-    /// The ALVIS run (or the random baseline).
-    Alvis,
-    /// Reaching through the network (Figures 2 and 3).
-    Reach,
 }
 
 /// Something the user should hear about, as data: the UI words it.

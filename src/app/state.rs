@@ -10,7 +10,8 @@ use crossterm::event::{KeyCode, KeyEvent};
 use super::bindings::{Action, Lookup, lookup};
 use super::chart::ChartView;
 use super::prompt::{Outcome, Prompt};
-use super::protocol::{Command, Notice, SceneKind, Screen, Update};
+use super::protocol::{Command, Notice, Screen, Update};
+use super::view::SceneKind;
 use super::view::View;
 
 /// The explorer's state.
@@ -301,8 +302,8 @@ mod tests {
     }
 
     fn view() -> View {
-        let (preset, origin) = Preset::load("paper").unwrap();
-        let net = preset.load_network(&origin).unwrap();
+        let preset = Preset::builtin("paper").unwrap();
+        let net = preset.builtin_network().unwrap();
         AlvisView::still(&Run::new(preset, net), Vec::new())
     }
 

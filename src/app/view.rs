@@ -4,7 +4,6 @@
 
 use super::live_view::{ParamView, TimelineView};
 use super::pace::Speed;
-use super::protocol::{Mode, SceneKind};
 use super::tally::{KeyTimes, Tally};
 use crate::sim::model::agent::alvis::Variant;
 use crate::sim::model::agent::forces::Forces;
@@ -17,6 +16,26 @@ use crate::sim::model::goals::keypad::Keypad;
 use crate::sim::model::preset::Preset;
 use crate::sim::model::reaching::Errors;
 use crate::sim::model::run::{GoalRecord, Run, body};
+
+/// Whether the simulation is advancing by itself.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    /// Stepping at the chosen speed.
+    Running,
+    /// Waiting for commands.
+    Paused,
+    /// Running until the current goal is achieved, then pausing.
+    ToGoal,
+}
+
+/// Which scene is on screen.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SceneKind {
+    /// The ALVIS run (or the random baseline).
+    Alvis,
+    /// Reaching through the network (Figures 2 and 3).
+    Reach,
+}
 
 /// How many recent goal times the time-per-goal pane keeps.
 pub const RECENT_GOALS: usize = 400;

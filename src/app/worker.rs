@@ -8,10 +8,11 @@ use std::sync::mpsc::{Receiver, RecvTimeoutError, Sender, TryRecvError};
 use std::time::{Duration, Instant};
 
 use super::pace::{Pacer, RateMeter, Speed};
-use super::protocol::{Command, Mode, Notice, Update};
+use super::protocol::{Command, Notice, Update};
 use super::scene::alvis::AlvisScene;
 use super::scene::files::SnapshotPlace;
 use super::scene::{Effect, Scene};
+use super::view::Mode;
 use super::view::View;
 use crate::sim::model::preset::RunMode;
 use crate::sim::model::run::Run;
@@ -221,13 +222,13 @@ impl Worker {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::app::protocol::SceneKind;
+    use crate::app::view::SceneKind;
     use crate::sim::model::preset::Preset;
     use crate::sim::model::reaching::Errors;
 
     fn worker(preset: &str) -> Worker {
-        let (preset, origin) = Preset::load(preset).unwrap();
-        let net = preset.load_network(&origin).unwrap();
+        let preset = Preset::builtin(preset).unwrap();
+        let net = preset.builtin_network().unwrap();
         let options = Options {
             snapshot_dir: std::env::temp_dir(),
             paused: true,

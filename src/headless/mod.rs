@@ -5,17 +5,21 @@
 mod cast;
 mod experiment;
 mod generalise;
+mod merge;
 mod per_key;
 mod replay;
 mod sensitivity;
+mod shard;
 mod steps;
 mod sweep;
 mod train;
 
 pub(crate) use experiment::{compare, experiment};
 pub(crate) use generalise::generalise;
+pub(crate) use merge::merge;
 pub(crate) use per_key::per_key;
-pub(crate) use sensitivity::{Request, sensitivity};
+pub(crate) use sensitivity::sensitivity;
+pub(crate) use shard::experiment as shard_experiment;
 pub(crate) use steps::{reach, steps};
 pub(crate) use sweep::sweep;
 pub(crate) use train::train;

@@ -1,10 +1,8 @@
 //! `sensitivity`: the study of which open values move the steady ratio
 //! (README, "What matters"), as a Markdown table and a tornado chart.
 
-use std::path::PathBuf;
-
 use super::{bar, plan};
-use crate::cli::SetupArgs;
+use crate::cli::{SensitivityArgs, SetupArgs};
 use crate::error::{Error, Result};
 use crate::report::outputs::Outputs;
 use crate::report::sensitivity::table::{self, Around, Grid};
@@ -13,37 +11,9 @@ use crate::report::sensitivity::{self as study, DEFAULT_VARY, Measured, Point};
 use crate::report::sweep::Axis;
 use crate::setup::Setup;
 
-/// `sensitivity`'s options.
-#[derive(Debug, Clone, clap::Args)]
-pub struct Request {
-    /// A base preset (repeatable; the first is also the grid's).
-    #[arg(long, value_name = "PRESET", default_values_t = ["paper".to_string(), "fast".to_string()])]
-    pub around: Vec<String>,
-    /// One parameter and its values, `name=v1,v2,...` (repeatable; `x0.5`
-    /// is half the base preset's value, a list scaled element by element)
-    /// [default: the study's nine, k_r to the segment lengths].
-    #[arg(long, value_name = "NAME=V1,V2")]
-    pub vary: Vec<Axis>,
-    /// Repetitions per point.
-    #[arg(long, default_value_t = 20, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
-    pub reps: u32,
-    /// Goals per repetition.
-    #[arg(long, default_value_t = 500, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
-    pub goals: u32,
-    /// Leave out the grid over the two parameters that move the first base's ratio most.
-    #[arg(long)]
-    pub no_grid: bool,
-    /// Write the tables as Markdown (they are printed in any case).
-    #[arg(long, value_name = "FILE.md")]
-    pub out: Option<PathBuf>,
-    /// Draw the tornado chart as SVG.
-    #[arg(long, value_name = "FILE.svg")]
-    pub plot: Option<PathBuf>,
-}
-
 /// `sensitivity`: one-at-a-time around each base, the grid over the top
 /// two around the first, then the table and the chart.
-pub(crate) fn sensitivity(setup: &SetupArgs, request: &Request, threads: Option<u32>) -> Result<()> {
+pub(crate) fn sensitivity(setup: &SetupArgs, request: &SensitivityArgs, threads: Option<u32>) -> Result<()> {
     let outputs = Outputs::check(&[request.out.as_deref(), request.plot.as_deref()])?;
     let vary: Vec<Axis> = if request.vary.is_empty() {
         DEFAULT_VARY
@@ -109,7 +79,13 @@ fn base(args: &SetupArgs, name: &str) -> Result<Setup> {
 }
 
 /// Measure `points` of one base with a progress bar.
-fn run(setup: &Setup, points: Vec<Point>, request: &Request, threads: Option<u32>, what: &str) -> Vec<Measured> {
+fn run(
+    setup: &Setup,
+    points: Vec<Point>,
+    request: &SensitivityArgs,
+    threads: Option<u32>,
+    what: &str,
+) -> Vec<Measured> {
     let plan = plan(setup, request.reps, request.goals, threads);
     // Each point runs twice: ALVIS and the random baseline.
     let total = 2 * points.len() as u64 * u64::from(plan.reps) * u64::from(plan.goals);
@@ -120,7 +96,7 @@ fn run(setup: &Setup, points: Vec<Point>, request: &Request, threads: Option<u32
 }
 
 /// One base's points, measured: the base first, then the rest.
-fn around(name: String, setup: &Setup, points: Vec<Point>, request: &Request, threads: Option<u32>) -> Around {
+fn around(name: String, setup: &Setup, points: Vec<Point>, request: &SensitivityArgs, threads: Option<u32>) -> Around {
     let mut measured = run(setup, points, request, threads, &format!("around {name}"));
     let base = measured.remove(0);
     Around {
@@ -131,7 +107,13 @@ fn around(name: String, setup: &Setup, points: Vec<Point>, request: &Request, th
 }
 
 /// The grid over the two parameters that move the first base's ratio most.
-fn top_two(first: &Around, setup: &Setup, vary: &[Axis], request: &Request, threads: Option<u32>) -> Result<Grid> {
+fn top_two(
+    first: &Around,
+    setup: &Setup,
+    vary: &[Axis],
+    request: &SensitivityArgs,
+    threads: Option<u32>,
+) -> Result<Grid> {
     let swings = first.swings();
     let axis = |i: usize| swings.get(i).and_then(|s| vary.iter().find(|a| a.name == s.name));
     let (Some(a), Some(b)) = (axis(0), axis(1)) else {

@@ -1,9 +1,10 @@
 //! `sweep`: the experiment at every point of a grid of parameter values.
 
+use super::shard;
 use super::{bar, plan};
 use crate::error::Result;
 use crate::report::outputs::Outputs;
-use crate::report::shard::{self, Shard};
+use crate::report::shard::Shard;
 use crate::report::sweep;
 use crate::setup::Setup;
 

@@ -8,9 +8,9 @@ use crate::error::Result;
 use crate::report::outputs::Outputs;
 use crate::sim::model::error::LoadError;
 use crate::sim::model::net::fk_train::{self, TrainConfig};
+use crate::sim::model::net::net_file::{NETWORK_FORMAT, NetworkFile};
 use crate::sim::model::preset::Preset;
 use crate::sim::model::validate::all_finite;
-use crate::sim::store::net_file::{NETWORK_FORMAT, NetworkFile};
 
 /// `train`: fit a network to the preset's trunk and write it.
 pub(crate) fn train(preset: &Preset, out: &Path, steps: u64) -> Result<()> {

@@ -217,7 +217,7 @@ mod tests {
 
     #[test]
     fn every_contender_changes_the_preset_differently() {
-        let (base, _) = Preset::load("paper").unwrap();
+        let base = Preset::builtin("paper").unwrap();
         let variants: Vec<Preset> = CONTENDERS
             .iter()
             .map(|(_, change)| {
@@ -236,7 +236,7 @@ mod tests {
 
     #[test]
     fn every_set_has_alvis_as_printed_for_reference_and_distinct_contenders() {
-        let (base, _) = Preset::load("paper").unwrap();
+        let base = Preset::builtin("paper").unwrap();
         for set in SETS {
             let presets: Vec<Preset> = set
                 .runs

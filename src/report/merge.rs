@@ -9,29 +9,8 @@ use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 use super::shard::{End, Header, Kind, Line, Rep, SHARD_FORMAT, ShardError};
-use super::{csv, figure7, summary::Summary, sweep};
-use crate::error::Result;
 use crate::sim::lab::experiment::{Outcome, Plan, Ran, RepResult};
 use crate::sim::model::agent::policy::Policy;
-use crate::sim::store::atomic;
-
-/// The `merge` command's options.
-#[derive(Debug, clap::Args)]
-pub struct MergeArgs {
-    /// Shard files written by `--shard`: every shard of one experiment (and,
-    /// for --plot, of its random baseline) or of one sweep.
-    #[arg(required = true, value_name = "FILE")]
-    pub files: Vec<PathBuf>,
-    /// Print the experiment's summary as one JSON object.
-    #[arg(long)]
-    pub json: bool,
-    /// Write the experiment's time-per-goal curve as CSV.
-    #[arg(long, value_name = "FILE.csv")]
-    pub out: Option<PathBuf>,
-    /// Draw the experiment's Figure 7 as SVG (needs the random baseline's shards).
-    #[arg(long, value_name = "FILE.svg")]
-    pub plot: Option<PathBuf>,
-}
 
 /// One shard file, read and checked on its own.
 struct ShardFile {
@@ -42,8 +21,8 @@ struct ShardFile {
 }
 
 /// Every shard of one run, its repetitions in unit order.
-struct Series {
-    header: Header,
+pub(crate) struct Series {
+    pub(crate) header: Header,
     results: Vec<RepResult>,
     wall: f64,
     threads: u32,
@@ -62,7 +41,7 @@ fn points(header: &Header) -> u64 {
 }
 
 /// Read one file: a header, repetitions, an end line, each consistent.
-fn read(path: &Path) -> std::result::Result<ShardFile, ShardError> {
+fn read(path: &Path) -> Result<ShardFile, ShardError> {
     // The hardened reader: a FIFO or a huge file is refused before a byte is read.
     let text = crate::sim::store::input::read_text(path)?;
     let mut lines = text.lines().enumerate().map(|(n, line)| {
@@ -104,7 +83,7 @@ fn read(path: &Path) -> std::result::Result<ShardFile, ShardError> {
 }
 
 /// Every repetition of a file belongs to its shard, once, with its goals.
-fn check(file: &ShardFile) -> std::result::Result<(), ShardError> {
+fn check(file: &ShardFile) -> Result<(), ShardError> {
     let h = &file.header;
     let units = points(h) * u64::from(h.reps);
     let expected = (0..units).filter(|&u| h.shard.takes(u)).count();
@@ -146,7 +125,7 @@ fn run_key(header: &Header) -> Header {
 }
 
 /// The shards of one run, complete: every index 0..N exactly once.
-fn complete(files: &[&ShardFile]) -> std::result::Result<Series, ShardError> {
+fn complete(files: &[&ShardFile]) -> Result<Series, ShardError> {
     let header = run_key(&files[0].header);
     let count = header.shard.count;
     let mut by_index: Vec<Option<&ShardFile>> = vec![None; count as usize];
@@ -188,7 +167,7 @@ fn complete(files: &[&ShardFile]) -> std::result::Result<Series, ShardError> {
 
 /// Group the files into runs: one, or for an experiment its random baseline
 /// as a second (sharded in its own way). Returns (the run, the baseline).
-fn runs(files: &[ShardFile]) -> std::result::Result<(Series, Option<Series>), ShardError> {
+fn runs(files: &[ShardFile]) -> Result<(Series, Option<Series>), ShardError> {
     let mut groups: Vec<(Header, Vec<&ShardFile>)> = Vec::new();
     for file in files {
         let key = run_key(&file.header);
@@ -222,7 +201,7 @@ fn runs(files: &[ShardFile]) -> std::result::Result<(Series, Option<Series>), Sh
     let mut series = groups
         .iter()
         .map(|(_, members)| complete(members))
-        .collect::<std::result::Result<Vec<_>, _>>()?;
+        .collect::<Result<Vec<_>, _>>()?;
     let second = (series.len() == 2).then(|| series.remove(1));
     let first = series.remove(0);
     Ok(match second {
@@ -232,7 +211,7 @@ fn runs(files: &[ShardFile]) -> std::result::Result<(Series, Option<Series>), Sh
 }
 
 /// The plan and outcomes (one per grid point) of a run.
-fn outcomes(series: Series) -> Vec<Outcome> {
+pub(crate) fn outcomes(series: Series) -> Vec<Outcome> {
     let h = &series.header;
     let plan = Plan {
         reps: h.reps,
@@ -253,55 +232,9 @@ fn outcomes(series: Series) -> Vec<Outcome> {
         .collect()
 }
 
-/// `alvis-tui merge`.
-pub fn run(args: &MergeArgs) -> Result<()> {
-    let files = args
-        .files
-        .iter()
-        .map(|p| read(p))
-        .collect::<std::result::Result<Vec<_>, _>>()?;
-    let (main, baseline) = runs(&files)?;
-    match main.header.kind {
-        Kind::Experiment => experiment(main, baseline, args),
-        Kind::Sweep if args.out.is_some() || args.plot.is_some() || args.json => Err(ShardError::Set(
-            "--out, --plot and --json apply to an experiment's shards; a sweep prints its table".into(),
-        )
-        .into()),
-        Kind::Sweep => {
-            let header = main.header.clone();
-            let points = sweep::presets(&header.preset, &header.grid).map_err(crate::error::Error::Set)?;
-            print!("{}", sweep::table(&points, &outcomes(main), &header.grid));
-            Ok(())
-        }
-    }
-}
-
-/// An experiment's summary, curve and plot, as `--headless` gives them.
-fn experiment(main: Series, baseline: Option<Series>, args: &MergeArgs) -> Result<()> {
-    let preset = main.header.preset.clone();
-    let outcome = outcomes(main).remove(0);
-    let baseline = baseline.map(|b| outcomes(b).remove(0));
-    let summary = Summary::new(&preset, &outcome);
-    if let Some(path) = &args.out {
-        atomic::write(path, csv::curve(&outcome).as_bytes())?;
-    }
-    if let Some(path) = &args.plot {
-        let level = match (&baseline, preset.policy) {
-            (_, Policy::Random) => &outcome,
-            (Some(random), _) => random,
-            (None, _) => {
-                return Err(ShardError::Set(
-                    "--plot needs the random baseline's shards too: run the same shards with --policy random".into(),
-                )
-                .into());
-            }
-        };
-        atomic::write(path, figure7::plot(&preset, &outcome, level).as_bytes())?;
-    }
-    if args.json {
-        println!("{}", summary.to_json());
-    } else {
-        print!("{}", summary.to_text());
-    }
-    Ok(())
+/// Read and check every shard file, and sort them into one run and, where
+/// given, its random baseline.
+pub(crate) fn read_runs(paths: &[PathBuf]) -> Result<(Series, Option<Series>), ShardError> {
+    let files = paths.iter().map(|p| read(p)).collect::<Result<Vec<_>, _>>()?;
+    runs(&files)
 }

@@ -301,7 +301,7 @@ mod tests {
     }
 
     fn paper() -> Preset {
-        Preset::load("paper").unwrap().0
+        Preset::builtin("paper").unwrap()
     }
 
     /// Ten goals on two keys (the steady state from goal 3), each goal's

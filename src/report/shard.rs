@@ -18,18 +18,13 @@
 //! threads. A file that lacks its end line was cut short, and merge refuses
 //! it.
 
-use std::io::Write;
 use std::path::PathBuf;
 use std::str::FromStr;
 
 use serde::{Deserialize, Serialize};
 
-use super::progress::bar;
-use super::sweep::{self, Axis};
-use crate::cli::HeadlessArgs;
-use crate::error::Result;
-use crate::setup::Setup;
-use crate::sim::lab::experiment::{self, Plan, RepResult, threads};
+use super::sweep::Axis;
+use crate::sim::lab::experiment::RepResult;
 use crate::sim::model::net::fk_net::FkNet;
 use crate::sim::model::preset::Preset;
 use crate::sim::model::run::GoalRecord;
@@ -73,16 +68,6 @@ impl Shard {
     pub fn takes(self, unit: u64) -> bool {
         unit % u64::from(self.count) == u64::from(self.index)
     }
-}
-
-/// The `--shard` option.
-#[derive(Debug, clap::Args)]
-pub struct ShardArgs {
-    /// Run only share I of N (from 0) of the repetitions (of a sweep: of its
-    /// grid points' repetitions) and print them as JSON lines for `alvis-tui
-    /// merge`.
-    #[arg(long, global = true, value_name = "I/N")]
-    pub shard: Option<Shard>,
 }
 
 /// What a shard file holds.
@@ -227,83 +212,6 @@ impl Rep {
         let total = history.iter().map(|g| g.iterations).sum();
         (history, total)
     }
-}
-
-/// `--headless --shard I/N`: this shard's repetitions of the experiment.
-pub fn experiment(setup: &Setup, args: &HeadlessArgs, shard: Shard) -> Result<()> {
-    if args.out.is_some() || args.plot.is_some() || args.json || args.compare {
-        return Err(ShardError::Usage(
-            "prints JSON lines: --out, --plot and --json belong to `alvis-tui merge`, and --compare is not sharded",
-        )
-        .into());
-    }
-    let plan = Plan {
-        reps: args.reps,
-        goals: args.goals,
-        seed: setup.preset.seed,
-        threads: threads(args.threads),
-    };
-    let points = [(Vec::new(), setup.preset.clone())];
-    write(Kind::Experiment, &setup.preset, &points, &[], &setup.net, plan, shard)
-}
-
-/// `sweep --shard I/N`: this shard's (grid point, repetition) pairs.
-pub fn sweep(setup: &Setup, grid: &[Axis], plan: Plan, shard: Shard) -> Result<()> {
-    let points = sweep::presets(&setup.preset, grid).map_err(crate::error::Error::Set)?;
-    write(Kind::Sweep, &setup.preset, &points, grid, &setup.net, plan, shard)
-}
-
-/// Run this shard's units of `points` (from `base` and `grid`) and print the
-/// file.
-fn write(
-    kind: Kind,
-    base: &Preset,
-    points: &[(Vec<String>, Preset)],
-    grid: &[Axis],
-    net: &FkNet,
-    plan: Plan,
-    shard: Shard,
-) -> Result<()> {
-    let all = sweep::jobs(points, &plan);
-    let mine: Vec<usize> = (0..all.len()).filter(|&u| shard.takes(u as u64)).collect();
-    let jobs: Vec<Preset> = mine.iter().map(|&u| all[u].clone()).collect();
-    let progress = bar(jobs.len() as u64 * u64::from(plan.goals), &format!("shard {shard}"));
-    let ran = experiment::run_jobs(&jobs, net, plan.goals, plan.threads, &mut |done, _| {
-        progress.set_position(done);
-    });
-    progress.finish_and_clear();
-    let header = Header {
-        format_version: SHARD_FORMAT,
-        kind,
-        shard,
-        reps: plan.reps,
-        goals: plan.goals,
-        seed: plan.seed,
-        network: network_digest(net),
-        grid: grid.to_vec(),
-        preset: base.clone(),
-    };
-    let reps = plan.reps as usize;
-    let mut lines = vec![Line::Header(Box::new(header))];
-    lines.extend(
-        mine.iter()
-            .zip(&ran.results)
-            .map(|(&u, (history, _))| Line::Rep(Rep::new((u / reps) as u32, (u % reps) as u32, history))),
-    );
-    lines.push(Line::End(End {
-        reps: mine.len() as u64,
-        wall_seconds: ran.wall.as_secs_f64(),
-        threads: ran.threads,
-    }));
-    let mut text = String::new();
-    for line in &lines {
-        text.push_str(&serde_json::to_string(line).expect("a shard line always serialises"));
-        text.push('\n');
-    }
-    std::io::stdout()
-        .lock()
-        .write_all(text.as_bytes())
-        .map_err(|e| ShardError::Write(e).into())
 }
 
 #[cfg(test)]

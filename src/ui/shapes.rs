@@ -215,7 +215,7 @@ mod tests {
 
     #[test]
     fn the_whole_reach_is_in_view() {
-        let (preset, _) = crate::sim::model::preset::Preset::load("paper").unwrap();
+        let preset = crate::sim::model::preset::Preset::builtin("paper").unwrap();
         let (x, y) = workspace(&preset.robot, &preset.goals, Rect::new(0, 0, 40, 20));
         let mut rng = crate::sim::model::rng::SimRng::seed_from(5);
         for _ in 0..5000 {

@@ -10,8 +10,8 @@ use alvis_tui::sim::model::run::Run;
 
 /// A shipped preset and its network.
 pub fn preset(name: &str) -> (Preset, FkNet) {
-    let (preset, origin) = Preset::load(name).expect("shipped presets load");
-    let net = preset.load_network(&origin).expect("shipped networks load");
+    let preset = Preset::builtin(name).expect("shipped presets load");
+    let net = preset.builtin_network().expect("shipped networks load");
     (preset, net)
 }
 

@@ -5,7 +5,8 @@
 use crossterm::event::KeyCode;
 
 use super::{Action, Binding, Key};
-use crate::app::protocol::{Command, Screen, Seek};
+use crate::app::protocol::{Command, Screen};
+use crate::app::timeline::Seek;
 
 const ALL: &[Screen] = &[Screen::Alvis, Screen::Reach, Screen::Compare];
 const RUNS: &[Screen] = &[Screen::Alvis, Screen::Compare];

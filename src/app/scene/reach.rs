@@ -3,7 +3,8 @@
 //! arrow or on every joint of a pose, the logarithmic strobe.
 
 use super::{Advanced, Effect, Scene};
-use crate::app::protocol::{Command, Notice, SceneKind};
+use crate::app::protocol::{Command, Notice};
+use crate::app::view::SceneKind;
 use crate::app::view::{ReachView, SceneView, View};
 use crate::sim::model::net::fk_net::FkNet;
 use crate::sim::model::preset::Preset;

@@ -12,9 +12,9 @@ use crate::sim::store::journal_file::{Record, Recorder};
 
 /// The recording, while there is one.
 #[derive(Debug, Default)]
-pub struct Recording(Option<Recorder>);
+pub struct JournalRecording(Option<Recorder>);
 
-impl Recording {
+impl JournalRecording {
     /// Record into `path` (created empty), starting with `timeline`'s session.
     pub fn to(path: &Path, timeline: &Timeline) -> Result<Self, LoadError> {
         let mut recording = Self(Some(Recorder::create(path)?));

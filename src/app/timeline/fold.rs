@@ -69,7 +69,7 @@ mod tests {
     use super::super::tests::timeline_of;
     use super::*;
     use crate::app::live_view::TimelineView;
-    use crate::app::protocol::Seek;
+    use crate::app::timeline::Seek;
     use crate::app::trail::Trail;
     use crate::sim::model::run::Run;
     use crate::sim::model::run::bins::FOLD;

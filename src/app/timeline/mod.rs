@@ -16,20 +16,36 @@
 //! The memory is therefore at most `SPARSE + DENSE + 1` checkpoints (139,
 //! under 3.3 MB) whatever the run's length, plus the goal records (16 bytes
 //! a goal). Those are bounded too: past [`KEEP`] + [`FOLD`] − 1 records the
-//! oldest [`FOLD`] fold into a bin (`sim/goal_bins.rs`), in the run and in
+//! oldest [`FOLD`] fold into a bin (`sim/model/run/bins.rs`), in the run and in
 //! the timeline's copy alike, and the first revisitable iteration moves to
 //! the first checkpoint after them: a state whose goal records are gone is
 //! not revisited. The statistics go on counting the folded goals exactly.
 
 use std::collections::BTreeMap;
 
-use super::protocol::Seek;
 use super::tally::Tally;
 use super::trail::{TRAIL, Trail};
 use crate::sim::model::error::FieldError;
 use crate::sim::model::run::bins::{GoalBins, KEEP};
 use crate::sim::model::run::journal::{Change, Entry, Journal, apply};
 use crate::sim::model::run::{Event, GoalRecord, Run};
+
+/// Where in the run to go.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Seek {
+    /// The first iteration.
+    First,
+    /// The furthest iteration reached: now.
+    Now,
+    /// The end of the goal before the iteration shown.
+    PreviousGoal,
+    /// The end of the goal after it.
+    NextGoal,
+    /// This iteration.
+    Iteration(u64),
+    /// The end of the n-th goal (from 1).
+    Goal(usize),
+}
 
 /// Iterations between dense checkpoints, and the first sparse spacing.
 pub const INTERVAL: u64 = 256;
@@ -311,8 +327,8 @@ mod tests {
     use crate::sim::model::preset::{DEFAULT_PRESET, Preset};
 
     pub(super) fn timeline_of(name: &str) -> Timeline {
-        let (preset, origin) = Preset::load(name).unwrap();
-        let net = preset.load_network(&origin).unwrap();
+        let preset = Preset::builtin(name).unwrap();
+        let net = preset.builtin_network().unwrap();
         let run = Run::new(preset, net);
         Timeline::new(run.clone(), Journal::of(&run))
     }

@@ -238,7 +238,7 @@ mod tests {
                         value: label.into(),
                     },
                 )],
-                preset: Preset::load("paper").unwrap().0,
+                preset: Preset::builtin("paper").unwrap(),
             },
             steady: Estimate {
                 mean: steady,
@@ -278,7 +278,7 @@ mod tests {
 
     #[test]
     fn the_grid_covers_both_axes_with_their_base_values() {
-        let paper = Preset::load("paper").unwrap().0;
+        let paper = Preset::builtin("paper").unwrap();
         let a: Axis = "alvis.k_r=x0.5,x2".parse().unwrap();
         let b: Axis = "alvis.m=2".parse().unwrap();
         let points = grid(&paper, &a, &b).unwrap();

@@ -177,7 +177,7 @@ mod tests {
                         )
                     })
                     .collect(),
-                preset: Preset::load("paper").unwrap().0,
+                preset: Preset::builtin("paper").unwrap(),
             },
             steady: Estimate {
                 mean: steady,

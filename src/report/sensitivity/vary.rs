@@ -130,7 +130,7 @@ mod tests {
     use super::*;
 
     fn paper() -> Preset {
-        Preset::load("paper").unwrap().0
+        Preset::builtin("paper").unwrap()
     }
 
     fn axis(text: &str) -> Axis {

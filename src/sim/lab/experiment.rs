@@ -290,8 +290,8 @@ mod tests {
     use crate::sim::model::preset::DEFAULT_PRESET;
 
     fn paper() -> (Preset, FkNet) {
-        let (preset, origin) = Preset::load(DEFAULT_PRESET).unwrap();
-        let net = preset.load_network(&origin).unwrap();
+        let preset = Preset::builtin(DEFAULT_PRESET).unwrap();
+        let net = preset.builtin_network().unwrap();
         (preset, net)
     }
 
@@ -321,7 +321,7 @@ mod tests {
                 policy: crate::sim::model::agent::policy::Policy::Random,
                 ..base.clone()
             },
-            Preset::load("figure4-literal").unwrap().0,
+            Preset::builtin("figure4-literal").unwrap(),
         ] {
             // More repetitions than lanes, so finished lanes take new ones.
             let plan = Plan {

@@ -132,7 +132,7 @@ mod tests {
     use crate::sim::model::preset::DEFAULT_PRESET;
 
     fn paper() -> Preset {
-        Preset::load(DEFAULT_PRESET).unwrap().0
+        Preset::builtin(DEFAULT_PRESET).unwrap()
     }
 
     #[test]

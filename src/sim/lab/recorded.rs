@@ -52,8 +52,8 @@ mod tests {
 
     #[test]
     fn each_goal_keeps_its_do_be_as_a_scalar_run_leaves_it() {
-        let (preset, origin) = Preset::load("paper").unwrap();
-        let net = preset.load_network(&origin).unwrap();
+        let preset = Preset::builtin("paper").unwrap();
+        let net = preset.builtin_network().unwrap();
         let plan = Plan {
             reps: 3,
             goals: 12,

@@ -45,6 +45,18 @@ impl FieldError {
     }
 }
 
+/// A run whose state stopped being finite (or valid).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("the run's state became invalid by iteration {iteration} ({problem}) with {parameters}")]
+pub struct NonFinite {
+    /// The run's iteration count when the check failed.
+    pub iteration: u64,
+    /// The first bad part of the state.
+    pub problem: FieldError,
+    /// Figure 4's parameters of the run, as `--set` takes them.
+    pub parameters: String,
+}
+
 /// Why a preset, network or snapshot could not be loaded or saved.
 #[derive(Debug, thiserror::Error)]
 pub enum LoadError {
@@ -93,7 +105,7 @@ pub enum LoadError {
         /// The destination.
         path: PathBuf,
         /// What is wrong with the state.
-        error: crate::sim::model::run::finite::NonFinite,
+        error: crate::sim::model::error::NonFinite,
     },
     /// A preset name that is neither built in nor a file.
     #[error("no preset named '{name}' (built in: {known}), and no file of that name")]

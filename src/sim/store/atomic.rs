@@ -6,17 +6,27 @@
 //! and group; hard links to the old file keep the old contents.
 
 use std::fs::{self, File, Metadata};
-use std::io::Write;
+use std::io::{self, Write};
 use std::os::unix::fs::MetadataExt;
 use std::path::Path;
 
 use crate::sim::model::error::LoadError;
-use crate::sim::store::destination::{Destination, dir_of, io_error};
 use crate::sim::store::temporaries::{self, Temporary};
 
-/// Check `path` as a destination, then write `contents` to it.
-pub fn write(path: &Path, contents: &[u8]) -> Result<(), LoadError> {
-    Destination::check(path)?.write(contents)
+/// An I/O failure on `path`, saying what was being attempted.
+pub(crate) fn io_error(path: &Path, action: &'static str, source: io::Error) -> LoadError {
+    LoadError::Io {
+        path: path.to_path_buf(),
+        action,
+        source,
+    }
+}
+
+/// The directory a file is in (`.` for a bare name).
+pub(crate) fn dir_of(path: &Path) -> &Path {
+    path.parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."))
 }
 
 /// Give the temporary the mode, owner and group of the file it replaces.
@@ -66,6 +76,7 @@ mod tests {
     use std::os::unix::fs::{FileTypeExt, PermissionsExt};
 
     use super::*;
+    use crate::sim::store::destination::write;
 
     fn entries(dir: &Path) -> usize {
         fs::read_dir(dir).unwrap().count()

@@ -10,8 +10,8 @@ use std::os::unix::fs::OpenOptionsExt;
 use std::path::{Path, PathBuf};
 
 use crate::sim::model::error::{FileProblem, LoadError};
-use crate::sim::store::atomic;
-use crate::sim::store::file_kind::Kind;
+use crate::sim::store::atomic::{self, dir_of, io_error};
+use crate::sim::store::file_kind::FileKind;
 use crate::sim::store::temporaries::Temporary;
 
 /// Links followed before giving up, as the kernel does (`MAXSYMLINKS`).
@@ -33,19 +33,9 @@ pub enum Destination {
     },
 }
 
-pub(crate) fn io_error(path: &Path, action: &'static str, source: io::Error) -> LoadError {
-    LoadError::Io {
-        path: path.to_path_buf(),
-        action,
-        source,
-    }
-}
-
-/// The directory a file is in (`.` for a bare name).
-pub(crate) fn dir_of(path: &Path) -> &Path {
-    path.parent()
-        .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(Path::new("."))
+/// Check `path` as a destination, then write `contents` to it.
+pub fn write(path: &Path, contents: &[u8]) -> Result<(), LoadError> {
+    Destination::check(path)?.write(contents)
 }
 
 /// Follow `path` through symbolic links to the entry they end at, which
@@ -102,7 +92,7 @@ impl Destination {
         }
         let target = resolve(path)?;
         let kind = match fs::symlink_metadata(&target) {
-            Ok(m) => Some(Kind::of(m.file_type())),
+            Ok(m) => Some(FileKind::of(m.file_type())),
             // A missing file, or a file where its directory should be: the
             // directory check below names the problem.
             Err(e) if matches!(e.kind(), io::ErrorKind::NotFound | io::ErrorKind::NotADirectory) => None,
@@ -110,7 +100,7 @@ impl Destination {
         };
         match kind {
             Some(k) if k.is_stream() => Ok(Self::Stream(path.to_path_buf())),
-            Some(Kind::Regular) | None => {
+            Some(FileKind::Regular) | None => {
                 check_directory(path, &target)?;
                 Ok(Self::File {
                     path: path.to_path_buf(),

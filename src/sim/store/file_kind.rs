@@ -11,7 +11,7 @@ use crate::sim::model::error::FileProblem;
 
 /// The kinds of directory entry a reader or writer tells apart.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Kind {
+pub enum FileKind {
     /// A regular file: the only thing read, and the only thing replaced.
     Regular,
     /// A directory.
@@ -29,42 +29,42 @@ pub enum Kind {
     Socket,
 }
 
-impl Kind {
+impl FileKind {
     /// The kind of a file type.
     pub fn of(t: FileType) -> Self {
         if t.is_file() {
-            Kind::Regular
+            FileKind::Regular
         } else if t.is_dir() {
-            Kind::Directory
+            FileKind::Directory
         } else if t.is_symlink() {
-            Kind::Symlink
+            FileKind::Symlink
         } else if t.is_fifo() {
-            Kind::Fifo
+            FileKind::Fifo
         } else if t.is_char_device() {
-            Kind::CharDevice
+            FileKind::CharDevice
         } else if t.is_block_device() {
-            Kind::BlockDevice
+            FileKind::BlockDevice
         } else {
-            Kind::Socket
+            FileKind::Socket
         }
     }
 
     /// The kind with its article, as in "it is a FIFO".
     pub fn described(self) -> &'static str {
         match self {
-            Kind::Regular => "a regular file",
-            Kind::Directory => "a directory",
-            Kind::Symlink => "a symbolic link",
-            Kind::Fifo => "a FIFO",
-            Kind::CharDevice => "a character device",
-            Kind::BlockDevice => "a block device",
-            Kind::Socket => "a socket",
+            FileKind::Regular => "a regular file",
+            FileKind::Directory => "a directory",
+            FileKind::Symlink => "a symbolic link",
+            FileKind::Fifo => "a FIFO",
+            FileKind::CharDevice => "a character device",
+            FileKind::BlockDevice => "a block device",
+            FileKind::Socket => "a socket",
         }
     }
 
     /// True for the kinds written in place rather than replaced.
     pub fn is_stream(self) -> bool {
-        matches!(self, Kind::Fifo | Kind::CharDevice)
+        matches!(self, FileKind::Fifo | FileKind::CharDevice)
     }
 }
 
@@ -88,13 +88,13 @@ mod tests {
 
     #[test]
     fn the_common_kinds_are_told_apart() {
-        let kind = |p: &str| Kind::of(std::fs::symlink_metadata(p).unwrap().file_type());
-        assert_eq!(kind("/dev/null"), Kind::CharDevice);
-        assert_eq!(kind("/"), Kind::Directory);
+        let kind = |p: &str| FileKind::of(std::fs::symlink_metadata(p).unwrap().file_type());
+        assert_eq!(kind("/dev/null"), FileKind::CharDevice);
+        assert_eq!(kind("/"), FileKind::Directory);
         // Tests run in the package root, where file!() names this file.
-        assert_eq!(kind(file!()), Kind::Regular);
-        assert!(Kind::CharDevice.is_stream() && Kind::Fifo.is_stream());
-        assert!(!Kind::Directory.is_stream() && !Kind::Socket.is_stream());
+        assert_eq!(kind(file!()), FileKind::Regular);
+        assert!(FileKind::CharDevice.is_stream() && FileKind::Fifo.is_stream());
+        assert!(!FileKind::Directory.is_stream() && !FileKind::Socket.is_stream());
     }
 
     #[test]

@@ -10,7 +10,7 @@ use std::os::unix::fs::OpenOptionsExt;
 use std::path::Path;
 
 use crate::sim::model::error::{FileProblem, LoadError};
-use crate::sim::store::file_kind::{Kind, link_problem};
+use crate::sim::store::file_kind::{FileKind, link_problem};
 
 /// The largest file a loader reads: 256 MiB. The largest file the program
 /// writes, a snapshot with the goal history at its bound, is far smaller.
@@ -27,8 +27,8 @@ fn io_error(path: &Path, source: std::io::Error) -> LoadError {
     }
 }
 
-fn regular(path: &Path, kind: Kind) -> Result<(), LoadError> {
-    if kind == Kind::Regular {
+fn regular(path: &Path, kind: FileKind) -> Result<(), LoadError> {
+    if kind == FileKind::Regular {
         Ok(())
     } else {
         Err(LoadError::file(path, FileProblem::NotRegular(kind.described())))
@@ -41,7 +41,7 @@ fn regular(path: &Path, kind: Kind) -> Result<(), LoadError> {
 /// on.
 fn open_regular(path: &Path) -> Result<File, LoadError> {
     let before = fs::metadata(path).map_err(|e| io_error(path, e))?;
-    regular(path, Kind::of(before.file_type()))?;
+    regular(path, FileKind::of(before.file_type()))?;
     let nonblocking = rustix::fs::OFlags::NONBLOCK.bits() as i32;
     let file = OpenOptions::new()
         .read(true)
@@ -49,7 +49,7 @@ fn open_regular(path: &Path) -> Result<File, LoadError> {
         .open(path)
         .map_err(|e| io_error(path, e))?;
     let after = file.metadata().map_err(|e| io_error(path, e))?;
-    regular(path, Kind::of(after.file_type()))?;
+    regular(path, FileKind::of(after.file_type()))?;
     Ok(file)
 }
 

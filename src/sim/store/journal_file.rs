@@ -20,9 +20,10 @@ use serde::{Deserialize, Serialize};
 
 use crate::sim::model::error::{FieldError, LoadError};
 use crate::sim::model::net::fk_net::FkNet;
-use crate::sim::model::preset::{Origin, Preset};
+use crate::sim::model::preset::Preset;
 use crate::sim::model::run::journal::{Change, Entry, Journal};
 use crate::sim::model::validate::format_version;
+use crate::sim::store::preset_file::{self, Origin};
 use crate::sim::store::snapshot::fnv1a;
 
 /// The journal file format this build writes and reads.
@@ -152,7 +153,7 @@ pub fn read(path: &Path) -> Result<Replay, LoadError> {
     let (digest, journal) =
         session.ok_or_else(|| LoadError::invalid(path, FieldError::whole("has no Start record")))?;
     journal.validate().map_err(|e| LoadError::invalid(path, e))?;
-    let net = journal.start.load_network(&Origin::File(path.to_path_buf()))?;
+    let net = preset_file::load_network(&journal.start, &Origin::File(path.to_path_buf()))?;
     if net_digest(&net) != digest {
         let problem = format!(
             "the network '{}' found for it is not the one it was recorded with",
@@ -204,8 +205,8 @@ mod tests {
 
     #[test]
     fn a_recorded_session_reads_back_with_its_branches() {
-        let (preset, origin) = Preset::load(DEFAULT_PRESET).unwrap();
-        let net = preset.load_network(&origin).unwrap();
+        let preset = Preset::builtin(DEFAULT_PRESET).unwrap();
+        let net = preset.builtin_network().unwrap();
         let journal = Journal::of(&Run::new(preset, net.clone()));
         let path = temp("ok");
         let mut recorder = Recorder::create(&path).unwrap();

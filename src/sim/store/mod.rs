@@ -4,6 +4,6 @@ pub mod destination;
 pub mod file_kind;
 pub mod input;
 pub mod journal_file;
-pub mod net_file;
+pub mod preset_file;
 pub mod snapshot;
 pub mod temporaries;

@@ -19,7 +19,7 @@ use crate::sim::model::error::{FieldError, LoadError};
 use crate::sim::model::run::Run;
 use crate::sim::model::run::journal::Journal;
 use crate::sim::model::validate::format_version_in;
-use crate::sim::store::atomic;
+use crate::sim::store::destination;
 
 /// The snapshot format this build writes when the run has a journal.
 pub const SNAPSHOT_FORMAT: u32 = 2;
@@ -126,7 +126,7 @@ pub fn save_with(run: &Run, journal: Option<&Journal>, path: &Path) -> Result<()
         path: path.to_path_buf(),
         error,
     })?;
-    atomic::write(path, to_ron_with(run, journal).as_bytes())
+    destination::write(path, to_ron_with(run, journal).as_bytes())
 }
 
 /// Load and validate a snapshot file.

@@ -5,13 +5,15 @@
 
 use super::files::SnapshotPlace;
 use super::reach::ReachScene;
-use super::record::Recording;
+use super::record::JournalRecording;
 use super::{Advanced, Effect, Scene};
 use crate::app::live_view::{ParamView, TimelineView};
-use crate::app::protocol::{Command, Notice, SceneKind, Seek};
+use crate::app::protocol::{Command, Notice};
 use crate::app::tally::Tally;
+use crate::app::timeline::Seek;
 use crate::app::timeline::Timeline;
 use crate::app::trail::Trail;
+use crate::app::view::SceneKind;
 use crate::app::view::{AlvisView, SceneView};
 use crate::sim::model::preset::Preset;
 use crate::sim::model::run::Run;
@@ -24,7 +26,7 @@ pub struct AlvisScene {
     trail: Trail,
     tally: Tally,
     files: SnapshotPlace,
-    recording: Recording,
+    recording: JournalRecording,
 }
 
 impl AlvisScene {
@@ -38,7 +40,7 @@ impl AlvisScene {
             timeline,
             trail: Trail::default(),
             files,
-            recording: Recording::default(),
+            recording: JournalRecording::default(),
         }
     }
 
@@ -48,7 +50,7 @@ impl AlvisScene {
     pub fn open(run: Run, journal: Option<Journal>, record: Option<&std::path::Path>, files: SnapshotPlace) -> Self {
         let mut scene = Self::new(run, journal, files);
         if let Some(path) = record {
-            scene.recording = Recording::to(path, &scene.timeline).unwrap_or_default();
+            scene.recording = JournalRecording::to(path, &scene.timeline).unwrap_or_default();
         }
         scene
     }

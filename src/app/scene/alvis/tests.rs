@@ -7,8 +7,8 @@ use crate::sim::model::agent::policy::Policy;
 use crate::sim::model::preset::DEFAULT_PRESET;
 
 fn scene(dir: &Path) -> AlvisScene {
-    let (preset, origin) = Preset::load(DEFAULT_PRESET).unwrap();
-    let net = preset.load_network(&origin).unwrap();
+    let preset = Preset::builtin(DEFAULT_PRESET).unwrap();
+    let net = preset.builtin_network().unwrap();
     let files = SnapshotPlace {
         dir: dir.to_path_buf(),
         allow_edited: false,
@@ -131,8 +131,8 @@ fn a_reset_pair_is_posed_the_same_goals_as_at_launch() {
         run.run_goals(10);
         run.history.iter().map(|g| g.goal).collect::<Vec<_>>()
     };
-    let (preset, origin) = Preset::load(DEFAULT_PRESET).unwrap();
-    let net = preset.load_network(&origin).unwrap();
+    let preset = Preset::builtin(DEFAULT_PRESET).unwrap();
+    let net = preset.builtin_network().unwrap();
     let files = SnapshotPlace {
         dir: temp_dir("pair"),
         allow_edited: false,

@@ -236,12 +236,11 @@ mod tests {
     use super::*;
     use crate::sim::model::agent::recording::Recording;
     use crate::sim::model::preset::Preset;
-    use crate::sim::store::snapshot;
 
     /// A shipped preset changed the way a comparison or a sweep changes it.
     fn variant(name: &str, choice: u8, seed: u64) -> (Preset, FkNet) {
-        let (mut preset, origin) = Preset::load(name).unwrap();
-        let net = preset.load_network(&origin).unwrap();
+        let mut preset = Preset::builtin(name).unwrap();
+        let net = preset.builtin_network().unwrap();
         preset.seed = seed;
         let ablation = &mut preset.alvis.ablation;
         match choice % 10 {
@@ -292,8 +291,8 @@ mod tests {
                 for (l, slot) in batch.slots.iter().enumerate() {
                     let lane = &slot.as_ref().unwrap().run;
                     prop_assert_eq!(
-                        snapshot::to_ron(lane),
-                        snapshot::to_ron(&alone[l]),
+                        ron::to_string(lane).unwrap(),
+                        ron::to_string(&alone[l]).unwrap(),
                         "lane {} after {} steps",
                         l,
                         step

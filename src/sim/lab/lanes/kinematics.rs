@@ -95,7 +95,7 @@ mod tests {
             angles in prop::array::uniform8(prop::array::uniform5(0.0f64..3.2)),
             stretch in prop::array::uniform8(0.5f64..2.0),
         ) {
-            let (base, _) = Preset::load("paper").unwrap();
+            let base = Preset::builtin("paper").unwrap();
             let mut trunks = Trunks::default();
             let robots: Vec<Robot> = (0..LANES).map(|l| {
                 let mut robot = base.robot.clone();

@@ -86,8 +86,8 @@ mod tests {
     use crate::sim::model::run::{Run, body};
 
     fn grown(name: &str, goals: usize) -> Run {
-        let (preset, origin) = Preset::load(name).unwrap();
-        let net = preset.load_network(&origin).unwrap();
+        let preset = Preset::builtin(name).unwrap();
+        let net = preset.builtin_network().unwrap();
         let mut run = Run::new(preset, net);
         run.run_goals(goals);
         for _ in 0..37 {

@@ -145,7 +145,7 @@ mod tests {
 
     #[test]
     fn a_recording_rule_needs_do_be_units() {
-        let (mut preset, _) = Preset::load("paper").unwrap();
+        let mut preset = Preset::builtin("paper").unwrap();
         preset.set("alvis.recording=inside-margin").unwrap();
         let err = preset.set("alvis.goals_as=inputs").unwrap_err();
         assert!(err.to_string().contains("recording"), "{err}");

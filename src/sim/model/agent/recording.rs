@@ -192,7 +192,7 @@ mod tests {
     #[test]
     fn the_rule_is_set_by_name_and_left_out_of_files_at_its_default() {
         use crate::sim::model::preset::Preset;
-        let paper = Preset::load("paper").unwrap().0;
+        let paper = Preset::builtin("paper").unwrap();
         let text = ron::to_string(&paper).unwrap();
         assert!(!text.contains("record"), "step 5.1 as printed writes nothing new");
         let mut p = paper.clone();

@@ -22,10 +22,9 @@ use crate::sim::model::goals::keypad::Keypad;
 use crate::sim::model::goals::schedule::Schedule;
 use crate::sim::model::limits;
 use crate::sim::model::net::fk_net::FkNet;
+use crate::sim::model::net::net_file::NetworkFile;
 use crate::sim::model::reaching::ReachSettings;
 use crate::sim::model::validate::{count, format_version, in_range};
-use crate::sim::store::input;
-use crate::sim::store::net_file::NetworkFile;
 
 /// The preset format this build reads.
 pub const PRESET_FORMAT: u32 = 1;
@@ -115,29 +114,24 @@ impl Choice for RunMode {
     ];
 }
 
-/// Where a preset came from, to find its network and name it in errors.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Origin {
-    /// Compiled in, by name.
-    Builtin(&'static str),
-    /// A file.
-    File(PathBuf),
+/// The text of the shipped preset `name`.
+pub fn shipped_preset(name: &str) -> Option<&'static str> {
+    BUILTIN_PRESETS.iter().find(|(n, _)| *n == name).map(|(_, text)| *text)
 }
 
-impl Origin {
-    /// How errors name it.
-    pub fn path(&self) -> PathBuf {
-        match self {
-            Origin::Builtin(name) => PathBuf::from(format!("presets/{name}.ron")),
-            Origin::File(p) => p.clone(),
-        }
-    }
+/// The text of the shipped network file `name`.
+pub fn shipped_network(name: &str) -> Option<&'static str> {
+    BUILTIN_NETWORKS.iter().find(|(n, _)| *n == name).map(|(_, text)| *text)
+}
 
-    /// Where a network file named by the preset lives: beside a preset
-    /// file, or among the shipped ones in `presets/`.
-    pub fn network_path(&self, network: &str) -> PathBuf {
-        self.path().parent().unwrap_or(Path::new(".")).join(network)
-    }
+/// How errors name a shipped file: where it lives in the checkout.
+pub fn shipped_path(file: &str) -> PathBuf {
+    let file = if file.ends_with(".ron") {
+        file.to_string()
+    } else {
+        format!("{file}.ron")
+    };
+    Path::new("presets").join(file)
 }
 
 /// The names of the shipped presets, comma-separated.
@@ -153,48 +147,31 @@ impl Preset {
         Ok(preset)
     }
 
-    /// Load a shipped preset by name, or a preset file by path.
-    pub fn load(spec: &str) -> Result<(Self, Origin), LoadError> {
-        if let Some((name, text)) = BUILTIN_PRESETS.iter().find(|(n, _)| *n == spec) {
-            let origin = Origin::Builtin(name);
-            return Ok((Self::parse(text, &origin.path())?, origin));
-        }
-        let path = PathBuf::from(spec);
-        if std::fs::symlink_metadata(&path).is_err() && !spec.contains(['/', '.']) {
-            return Err(LoadError::UnknownPreset {
-                name: spec.to_string(),
-                known: builtin_names(),
-            });
-        }
-        let preset = Self::parse(&input::read_text(&path)?, &path)?;
-        Ok((preset, Origin::File(path)))
+    /// A shipped preset by name: loading without a disk (files are
+    /// `sim::store`'s).
+    pub fn builtin(name: &str) -> Result<Self, LoadError> {
+        let text = shipped_preset(name).ok_or_else(|| LoadError::UnknownPreset {
+            name: name.to_string(),
+            known: builtin_names(),
+        })?;
+        Self::parse(text, &shipped_path(name))
     }
 
-    /// Load this preset's network and check it was trained for this trunk.
-    pub fn load_network(&self, origin: &Origin) -> Result<FkNet, LoadError> {
-        // Any entry beside the preset counts, a dangling link too: the reader
-        // then says what is wrong with it instead of "no network file".
-        let beside = match origin {
-            Origin::File(_) => {
-                Some(origin.network_path(&self.network)).filter(|p| std::fs::symlink_metadata(p).is_ok())
-            }
-            Origin::Builtin(_) => None,
-        };
-        let (path, text) = if let Some(path) = beside {
-            let text = input::read_text(&path)?;
-            (path, text)
-        } else {
-            let (_, text) = BUILTIN_NETWORKS
-                .iter()
-                .find(|(n, _)| *n == self.network)
-                .ok_or_else(|| {
-                    let problem = format!("no network file '{}' beside the preset or shipped", self.network);
-                    LoadError::invalid(origin.path(), FieldError::new("network", problem))
-                })?;
-            (origin.network_path(&self.network), (*text).to_string())
-        };
-        let file = NetworkFile::parse(&text, &path)?;
-        file.check_robot(&self.robot, &path)?;
+    /// The shipped network this preset names, checked against its trunk.
+    pub fn builtin_network(&self) -> Result<FkNet, LoadError> {
+        let path = shipped_path(&self.network);
+        let text = shipped_network(&self.network).ok_or_else(|| {
+            let problem = format!("no shipped network file '{}'", self.network);
+            LoadError::invalid(&path, FieldError::new("network", problem))
+        })?;
+        self.network_from(text, &path)
+    }
+
+    /// Network file text, parsed and checked: it was trained for this
+    /// preset's trunk.
+    pub fn network_from(&self, text: &str, path: &Path) -> Result<FkNet, LoadError> {
+        let file = NetworkFile::parse(text, path)?;
+        file.check_robot(&self.robot, path)?;
         Ok(file.net)
     }
 

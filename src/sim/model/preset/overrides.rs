@@ -66,7 +66,7 @@ pub fn names(preset: &Preset) -> Vec<String> {
 }
 
 fn unknown(name: &str) -> FieldError {
-    let (preset, _) = Preset::load(crate::sim::model::preset::DEFAULT_PRESET).expect("the default preset loads");
+    let preset = Preset::builtin(crate::sim::model::preset::DEFAULT_PRESET).expect("the default preset loads");
     FieldError::new(name, format!("unknown parameter; known: {}", names(&preset).join(", ")))
 }
 
@@ -208,7 +208,7 @@ mod tests {
     use crate::sim::model::reaching::{Errors, Target};
 
     fn paper() -> Preset {
-        Preset::load("paper").unwrap().0
+        Preset::builtin("paper").unwrap()
     }
 
     fn set(preset: &Preset, assignment: &str) -> Result<Preset, String> {
@@ -225,7 +225,7 @@ mod tests {
             set(&p, "alvis.variant=figure4-literal").unwrap().alvis.variant,
             Variant::Figure4Literal
         );
-        let figure3 = Preset::load("figure3").unwrap().0;
+        let figure3 = Preset::builtin("figure3").unwrap();
         assert_eq!(set(&figure3, "reach.errors=arrow").unwrap().reach.errors, Errors::Arrow);
         assert_eq!(
             set(&figure3, "reach.errors=all-joints").unwrap().reach.errors,
@@ -290,7 +290,7 @@ mod tests {
     #[test]
     fn every_field_of_every_shipped_preset_can_be_set() {
         for (name, _) in BUILTIN_PRESETS {
-            let preset = Preset::load(name).unwrap().0;
+            let preset = Preset::builtin(name).unwrap();
             let tree = serde_json::to_value(&preset).unwrap();
             for field in names(&preset) {
                 // Fields another preset writes and this one leaves at their default.

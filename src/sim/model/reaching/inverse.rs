@@ -71,7 +71,7 @@ mod tests {
 
     #[test]
     fn the_paper_arrow_has_a_pose_and_an_unreachable_one_has_none() {
-        let (preset, _) = Preset::load("paper").unwrap();
+        let preset = Preset::builtin("paper").unwrap();
         let Target::Arrow { head, tail } = preset.reach.target else {
             panic!("the paper preset aims at an arrow");
         };

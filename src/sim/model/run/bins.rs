@@ -286,8 +286,8 @@ mod tests {
 
     #[test]
     fn folding_keeps_the_newest_records_and_every_total_and_round_trips() {
-        let (preset, origin) = crate::sim::model::preset::Preset::load("paper").unwrap();
-        let net = preset.load_network(&origin).unwrap();
+        let preset = crate::sim::model::preset::Preset::builtin("paper").unwrap();
+        let net = preset.builtin_network().unwrap();
         let mut run = Run::new(preset, net);
         let cap = run.preset.max_iterations_per_goal;
         let possible = |i| {
@@ -314,9 +314,10 @@ mod tests {
             "nothing more until another FOLD records end"
         );
         run.validate().unwrap();
-        let text = crate::sim::store::snapshot::to_ron(&run);
+        let text = ron::ser::to_string_pretty(&run, ron::ser::PrettyConfig::new().compact_arrays(true)).unwrap();
         assert!(text.contains("folded: ["));
-        let loaded = crate::sim::store::snapshot::parse(&text, std::path::Path::new("s.ron"), false).unwrap();
+        let loaded: Run = ron::from_str(&text).unwrap();
+        loaded.validate().unwrap();
         assert!(loaded == run);
         let mut short = run.clone();
         short.folded.0[0].iterations -= 1;

@@ -6,24 +6,12 @@
 //! range let through a value it should not have: the run stops with the
 //! parameters named rather than carrying NaN into its summary or a snapshot.
 
-use crate::sim::model::error::FieldError;
+use crate::sim::model::error::{FieldError, NonFinite};
 use crate::sim::model::run::{Event, Run};
 use crate::sim::model::validate::Short;
 
 /// Iterations of one goal between two checks.
 pub const CHECK_EVERY: u64 = 1 << 16;
-
-/// A run whose state stopped being finite (or valid).
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
-#[error("the run's state became invalid by iteration {iteration} ({problem}) with {parameters}")]
-pub struct NonFinite {
-    /// The run's iteration count when the check failed.
-    pub iteration: u64,
-    /// The first bad part of the state.
-    pub problem: FieldError,
-    /// Figure 4's parameters of the run, as `--set` takes them.
-    pub parameters: String,
-}
 
 impl Run {
     /// Step until `goals` goals have ended (achieved or capped).

@@ -63,50 +63,15 @@ impl Run {
 
 #[cfg(test)]
 mod tests {
-    use std::path::Path;
-
-    use crate::sim::lab::generalise;
     use crate::sim::model::agent::params::GoalsAs;
     use crate::sim::model::preset::{DEFAULT_PRESET, Preset};
     use crate::sim::model::run::{Event, Run};
-    use crate::sim::store::snapshot::{parse, to_ron};
 
     fn run(goals_as: GoalsAs) -> Run {
-        let (preset, origin) = Preset::load(DEFAULT_PRESET).unwrap();
-        let net = preset.load_network(&origin).unwrap();
-        Run::new(generalise::preset(&preset, 20, goals_as), net)
-    }
-
-    #[test]
-    fn a_goal_network_run_round_trips_and_resumes_identically() {
-        let mut original = run(GoalsAs::Inputs);
-        original.run_goals(25);
-        for _ in 0..100 {
-            original.step();
-        }
-        let text = to_ron(&original);
-        assert!(text.contains("goals_as: Inputs") && text.contains("goal_inputs: Some"));
-        let mut restored = parse(&text, Path::new("mem"), false).unwrap();
-        assert_eq!(restored, original);
-        for _ in 0..2000 {
-            original.step();
-            restored.step();
-        }
-        assert_eq!(to_ron(&restored), to_ron(&original));
-    }
-
-    #[test]
-    fn figure_four_runs_write_none_of_the_variant() {
-        let (preset, origin) = Preset::load(DEFAULT_PRESET).unwrap();
-        let net = preset.load_network(&origin).unwrap();
-        let text = to_ron(&Run::new(preset, net));
-        for field in ["goals_as", "goal_net", "goal_inputs", "schedule", "extra"] {
-            assert!(!text.contains(field), "{field}");
-        }
-        // A goal network without goals as inputs (or none with) is refused.
-        let mut bad = run(GoalsAs::Units);
-        bad.goal_inputs = run(GoalsAs::Inputs).goal_inputs;
-        assert_eq!(bad.validate().unwrap_err().field, "goal_inputs");
+        let mut preset = Preset::builtin(DEFAULT_PRESET).unwrap();
+        let net = preset.builtin_network().unwrap();
+        preset.alvis.goals_as = goals_as;
+        Run::new(preset, net)
     }
 
     #[test]

@@ -226,7 +226,7 @@ mod tests {
     use crate::sim::model::preset::DEFAULT_PRESET;
 
     fn preset() -> Preset {
-        Preset::load(DEFAULT_PRESET).unwrap().0
+        Preset::builtin(DEFAULT_PRESET).unwrap()
     }
 
     #[test]

@@ -321,15 +321,15 @@ pub(crate) mod tests {
 
     /// A fresh run of the default preset with its shipped network.
     pub(crate) fn fresh() -> Run {
-        let (preset, origin) = Preset::load(DEFAULT_PRESET).unwrap();
-        let net = preset.load_network(&origin).unwrap();
+        let preset = Preset::builtin(DEFAULT_PRESET).unwrap();
+        let net = preset.builtin_network().unwrap();
         Run::new(preset, net)
     }
 
     /// A fresh run of the default preset under `policy` from `seed`.
     pub(crate) fn run(policy: Policy, seed: u64) -> Run {
-        let (mut preset, origin) = Preset::load(DEFAULT_PRESET).unwrap();
-        let net = preset.load_network(&origin).unwrap();
+        let mut preset = Preset::builtin(DEFAULT_PRESET).unwrap();
+        let net = preset.builtin_network().unwrap();
         preset.seed = seed;
         preset.policy = policy;
         Run::new(preset, net)

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use crate::sim::model::error::{FieldError, LoadError};
 use crate::sim::model::net::fk_net::FkNet;
-use crate::sim::model::preset::{BUILTIN_PRESETS, Preset, builtin_names, shipped_network, shipped_path};
+use crate::sim::model::preset::{BUILTIN_PRESETS, Preset, builtin_names, shipped_network, shipped_preset_path};
 use crate::sim::store::input;
 
 /// Where a preset came from, to find its network and name it in errors.
@@ -22,7 +22,7 @@ impl Origin {
     /// How errors name it.
     pub fn path(&self) -> PathBuf {
         match self {
-            Origin::Builtin(name) => shipped_path(name),
+            Origin::Builtin(name) => shipped_preset_path(name),
             Origin::File(p) => p.clone(),
         }
     }

@@ -126,12 +126,12 @@ pub fn shipped_network(name: &str) -> Option<&'static str> {
 
 /// How errors name a shipped file: where it lives in the checkout.
 pub fn shipped_path(file: &str) -> PathBuf {
-    let file = if file.ends_with(".ron") {
-        file.to_string()
-    } else {
-        format!("{file}.ron")
-    };
     Path::new("presets").join(file)
+}
+
+/// How errors name the shipped preset `name`.
+pub fn shipped_preset_path(name: &str) -> PathBuf {
+    shipped_path(&format!("{name}.ron"))
 }
 
 /// The names of the shipped presets, comma-separated.
@@ -154,7 +154,7 @@ impl Preset {
             name: name.to_string(),
             known: builtin_names(),
         })?;
-        Self::parse(text, &shipped_path(name))
+        Self::parse(text, &shipped_preset_path(name))
     }
 
     /// The shipped network this preset names, checked against its trunk.

@@ -1,30 +1,35 @@
 //! alvis-tui: Ackley's ALVIS (1988) as a library, a terminal explorer and a
-//! headless experiment runner.
+//! headless experiment runner. docs/architecture.md has the map; in brief:
 //!
 //! ```text
-//! main.rs ── cli ── setup ─┬─ explorer ── ui ── app ── sim
-//!                          └─ headless ── report ──── sim
+//! main.rs ── lib.rs::run ─┬─ explorer ── ui ── app ──┐
+//!   cli setup             └─ headless ── report ─────┴── sim: model ← store, lab
 //! ```
-//! - [`sim`]: the paper, knowing nothing of terminals: the trunk robot, the
-//!   forward-kinematics network, ALVIS, the random baseline, goals, runs,
-//!   presets, snapshots and the Figure 7 experiment.
-//! - [`app`]: the explorer's key table, state, protocol, scenes and
+//! - [`sim`]: the simulation in three wings: `model` (the paper: the trunk,
+//!   the networks, ALVIS, goals, presets, runs; no disk, no threads),
+//!   `store` (runs on disk) and `lab` (experiments on threads and lanes).
+//! - [`app`]: the explorer's key table, state, protocol, scenes, timeline and
 //!   simulation worker, with no terminal.
 //! - [`ui`]: pure render functions from the app state into a ratatui frame.
 //! - `explorer`: the terminal lifecycle and event loop, the one place that
 //!   touches crossterm's terminal.
-//! - `headless` and [`report`]: the same simulation written to stdout and
-//!   files.
+//! - `headless`: the printing front ends, one per command; `report`: their
+//!   write-ups (text, JSON, CSV, SVG, the shard format), never a front end.
 //!
-//! The library exports the simulation, the reports, and what drives the
-//! explorer without a terminal; the front ends are the binary's.
+//! The library exports the simulation and what drives the explorer without
+//! a terminal; the front ends are the binary's.
+
+// Most modules are crate-private so the compiler reports dead code; their
+// docs still link each other, and `cargo doc --document-private-items`
+// renders those links (broken ones stay errors).
+#![allow(rustdoc::private_intra_doc_links)]
 pub mod app;
 mod cli;
 mod combinations;
 mod error;
 mod explorer;
 mod headless;
-pub mod report;
+mod report;
 mod setup;
 mod signals;
 pub mod sim;
@@ -32,6 +37,7 @@ pub mod ui;
 
 pub use cli::Cli;
 pub use error::Error;
+pub use report::compare;
 pub use signals::install as install_signal_handlers;
 
 /// The one line an error prints as: no byte of a quoted path or parser

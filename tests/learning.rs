@@ -213,7 +213,7 @@ mod ablations {
 
     #[test]
     fn the_comparison_finds_alvis_faster_than_random() {
-        use alvis_tui::report::compare;
+        use alvis_tui::compare;
         use alvis_tui::sim::lab::experiment::Plan;
         let (mut preset, net) = common::preset("paper");
         // A short bound keeps the frozen ablation from dominating the test's time.

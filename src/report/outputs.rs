@@ -38,11 +38,6 @@ impl Outputs {
         self.destinations.get(i).is_some_and(Option::is_some)
     }
 
-    /// Output `i`'s path as given, if it was asked for.
-    pub fn path(&self, i: usize) -> Option<&Path> {
-        self.destinations.get(i)?.as_ref().map(Destination::path)
-    }
-
     fn summary_to_stderr(&self) -> bool {
         self.destinations.iter().flatten().any(|d| *d == Destination::Stdout)
     }

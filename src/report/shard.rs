@@ -107,6 +107,8 @@ pub struct Header {
 /// One repetition's goal records.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
+// `rep` is the file format's field name.
+#[allow(clippy::struct_field_names)]
 pub struct Rep {
     /// Grid point (0 for an experiment).
     pub point: u32,

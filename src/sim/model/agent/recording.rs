@@ -57,6 +57,8 @@ impl Choice for Recording {
 
 impl Recording {
     /// True for step 5.1 as printed (left out of preset files).
+    // serde's `skip_serializing_if` hands the value by reference.
+    #[allow(clippy::trivially_copy_pass_by_ref)]
     pub fn is_replace(&self) -> bool {
         *self == Recording::Replace
     }
@@ -73,11 +75,15 @@ pub fn default_rate() -> f64 {
 }
 
 /// True when `v` is the default margin (left out of preset files).
+// serde's `skip_serializing_if` hands the value by reference.
+#[allow(clippy::trivially_copy_pass_by_ref)]
 pub fn is_default_margin(v: &f64) -> bool {
     v.to_bits() == default_margin().to_bits()
 }
 
 /// True when `v` is the default rate (left out of preset files).
+// serde's `skip_serializing_if` hands the value by reference.
+#[allow(clippy::trivially_copy_pass_by_ref)]
 pub fn is_default_rate(v: &f64) -> bool {
     v.to_bits() == default_rate().to_bits()
 }

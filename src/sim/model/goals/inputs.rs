@@ -140,7 +140,6 @@ impl GoalInputs {
 mod tests {
     use super::*;
     use crate::sim::model::agent::params::{GoalNetParams, GoalsAs};
-    use crate::sim::model::net::goal_net::{Hidden, W1, W2};
 
     fn params() -> AlvisParams {
         AlvisParams {
@@ -155,9 +154,9 @@ mod tests {
     fn constant(b2: Config) -> GoalInputs {
         GoalInputs {
             net: GoalNet {
-                w1: W1::zeros(),
-                b1: Hidden::zeros(),
-                w2: W2::zeros(),
+                w1: nalgebra::SMatrix::zeros(),
+                b1: nalgebra::SVector::zeros(),
+                w2: nalgebra::SMatrix::zeros(),
                 b2,
             },
             strength: 2.0,

@@ -8,10 +8,10 @@
 //! σ(z) = z / √(1 + z²) for the same reason (every operation rounds exactly,
 //! so the bits are the same everywhere); the outputs are linear.
 
-use nalgebra::{SMatrix, SVector};
+use nalgebra::SVector;
 
 use crate::sim::model::body::robot::{COORDS, Config};
-use crate::sim::model::net::mlp::{Mlp, Pass};
+use crate::sim::model::net::mlp::Mlp;
 use crate::sim::model::rng::SimRng;
 
 /// Inputs: the target's two coordinates, then the twelve of X.
@@ -21,18 +21,9 @@ pub const HIDDEN: usize = 16;
 
 /// The network's input vector.
 pub type Input = SVector<f64, INPUTS>;
-/// A hidden-layer vector.
-pub type Hidden = SVector<f64, HIDDEN>;
-/// Input-to-hidden weights.
-pub type W1 = SMatrix<f64, HIDDEN, INPUTS>;
-/// Hidden-to-output weights.
-pub type W2 = SMatrix<f64, COORDS, HIDDEN>;
 
 /// The 14-16-12 network (the algorithm of [`crate::sim::model::net::mlp`]).
 pub type GoalNet = Mlp<INPUTS, HIDDEN, COORDS>;
-
-/// What one forward pass leaves behind for the backward pass.
-pub type Forward = Pass<HIDDEN, COORDS>;
 
 /// The network's input for target `target` from configuration `x`.
 pub fn input(target: (f64, f64), x: &Config) -> Input {
@@ -68,9 +59,9 @@ mod tests {
 
     fn zero() -> GoalNet {
         GoalNet {
-            w1: W1::zeros(),
-            b1: Hidden::zeros(),
-            w2: W2::zeros(),
+            w1: nalgebra::SMatrix::zeros(),
+            b1: SVector::zeros(),
+            w2: nalgebra::SMatrix::zeros(),
             b2: Config::zeros(),
         }
     }

@@ -6,7 +6,7 @@
 //! preset names its network file; for a preset loaded from a file the network
 //! is looked up beside it first, then among the shipped networks.
 
-pub mod overrides;
+pub(crate) mod overrides;
 
 use std::path::{Path, PathBuf};
 

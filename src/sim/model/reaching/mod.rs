@@ -9,7 +9,7 @@
 //! the trunk kinks itself too short — and the text suggests the cure: errors
 //! for *all* the joints, a whole target configuration, as a do-be unit gives.
 
-pub mod inverse;
+pub(crate) mod inverse;
 
 use serde::{Deserialize, Serialize};
 

@@ -17,7 +17,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::sim::model::error::FieldError;
-use crate::sim::model::run::{GoalRecord, Run};
+use crate::sim::model::run::records::GoalRecord;
 
 /// Records kept in full.
 pub const KEEP: usize = 100_000;
@@ -137,7 +137,7 @@ impl GoalBins {
         })
     }
 
-    fn push(&mut self, bin: GoalBin) {
+    pub(super) fn push(&mut self, bin: GoalBin) {
         if self.0.len() == BINS {
             self.0 = self
                 .0
@@ -174,38 +174,17 @@ pub fn share(total: u64, part: u64, parts: u64) -> u64 {
     (u128::from(total) * u128::from(part) / u128::from(parts)) as u64
 }
 
-/// How many of `kept` records [`Run::fold_history`] folds when it keeps
+/// How many of `kept` records `Run::fold_history` folds when it keeps
 /// `keep` of them: whole [`FOLD`]s of the excess.
 pub fn to_fold(kept: usize, keep: usize) -> usize {
     let excess = kept.saturating_sub(keep);
     excess - excess % FOLD
 }
 
-impl Run {
-    /// Goals ended so far, folded ones included (what a schedule counts, so
-    /// that folding never changes the goals a run is posed).
-    pub fn goals_ended(&self) -> usize {
-        let folded = self.folded.total().map_or(0, |t| t.goals);
-        usize::try_from(folded)
-            .unwrap_or(usize::MAX)
-            .saturating_add(self.history.len())
-    }
-
-    /// Fold the oldest records into bins while more than `keep` +
-    /// [`FOLD`] − 1 are kept (the explorer keeps [`KEEP`]); returns the
-    /// records folded, oldest first.
-    pub fn fold_history(&mut self, keep: usize) -> Vec<GoalRecord> {
-        let n = to_fold(self.history.len(), keep);
-        for chunk in self.history[..n].chunks(FOLD) {
-            self.folded.push(GoalBin::of(chunk));
-        }
-        self.history.drain(..n).collect()
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sim::model::run::Run;
 
     fn record(i: u64) -> GoalRecord {
         GoalRecord {

@@ -3,13 +3,17 @@
 //! the paper's loop; everything a run is serialises, so a run can be saved and
 //! resumed bit for bit.
 
-pub mod bins;
-pub mod checks;
-pub mod edits;
-pub mod finite;
-pub mod goal_inputs;
+pub(crate) mod bins;
+pub(crate) mod checks;
+pub(crate) mod edits;
+pub(crate) mod finite;
+mod fold;
+pub(crate) mod goal_inputs;
 pub mod journal;
 pub mod live;
+mod records;
+
+pub use records::{Event, GoalRecord};
 
 use serde::{Deserialize, Serialize};
 
@@ -26,56 +30,6 @@ use crate::sim::model::net::fk_train::random_angles;
 use crate::sim::model::preset::Preset;
 use crate::sim::model::rng::SimRng;
 use crate::sim::model::run::bins::GoalBins;
-
-/// How one goal ended.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub struct GoalRecord {
-    /// The goal's index.
-    pub goal: u32,
-    /// Iterations from its presentation to its end: the paper's time-per-goal.
-    pub iterations: u64,
-    /// True when the goal was abandoned at the preset's iteration cap.
-    pub capped: bool,
-    /// True when the user posed another goal before this one ended (the
-    /// explorer): neither achieved nor capped, and no time-per-goal.
-    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
-    pub interrupted: bool,
-}
-
-impl GoalRecord {
-    /// Whether a run with an iteration cap of `cap` could have made this
-    /// record: a goal ends after at least one iteration, achieved at the cap
-    /// at the latest, and is abandoned exactly at it.
-    pub fn is_possible(&self, cap: u64) -> bool {
-        if self.capped {
-            self.iterations == cap
-        } else {
-            (1..=cap).contains(&self.iterations)
-        }
-    }
-}
-
-/// What one iteration did.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Event {
-    /// The goal is still being searched for.
-    Searching,
-    /// The goal was satisfied (step 5); a new goal has been chosen.
-    Achieved(GoalRecord),
-    /// The goal hit the iteration cap and was abandoned; a new goal has been
-    /// chosen.
-    Capped(GoalRecord),
-}
-
-impl Event {
-    /// The record of the goal that ended, if one did.
-    pub fn ended(&self) -> Option<GoalRecord> {
-        match self {
-            Event::Searching => None,
-            Event::Achieved(r) | Event::Capped(r) => Some(*r),
-        }
-    }
-}
 
 /// The whole state of a run.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -1,7 +1,7 @@
 //! Running statistics of a run's goal history, kept up to date one goal at
 //! a time so that a frame never rescans a long history: the totals, the
 //! whole run's curve in bins (Figure 7 for one run), and each key's first
-//! and later times. A run's folded goals (`sim/goal_bins.rs`) count in the
+//! and later times. A run's folded goals (`sim/model/run/bins.rs`) count in the
 //! totals and the curve exactly as their bins hold them; which keys they
 //! were is not kept, so after them no visit counts as a key's first.
 

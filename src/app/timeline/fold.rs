@@ -1,4 +1,4 @@
-//! Folding a long run's oldest goals (`sim/goal_bins.rs`) in the timeline:
+//! Folding a long run's oldest goals (`sim/model/run/bins.rs`) in the timeline:
 //! the run on screen and the timeline's copy of the records fold together,
 //! at the furthest point only, so a revisited state never lacks a record it
 //! had; the first revisitable iteration moves to the first checkpoint after

@@ -1,10 +1,10 @@
 //! A run's side of the goals-as-inputs variant (see
-//! [`crate::sim::model::goals::inputs`]): the goal network's inputs for the current goal,
+//! [`crate::sim::model::agent::goal_inputs`]): the goal network's inputs for the current goal,
 //! X₀'s bookkeeping, and steps 5 and 6 with the network in place of the
 //! do-be.
 
+use crate::sim::model::agent::goal_inputs::Judged;
 use crate::sim::model::body::robot::Config;
-use crate::sim::model::goals::inputs::Judged;
 use crate::sim::model::run::Run;
 
 impl Run {

@@ -19,11 +19,11 @@ use serde::{Deserialize, Serialize};
 
 use crate::sim::model::agent::alvis::Alvis;
 use crate::sim::model::agent::arm::{Arm, Body};
+use crate::sim::model::agent::goal_inputs::{GoalInputs, Judged};
 use crate::sim::model::agent::params::GoalsAs;
 use crate::sim::model::agent::policy::Policy;
 use crate::sim::model::agent::random_walk;
 use crate::sim::model::body::robot::{Angles, Config};
-use crate::sim::model::goals::inputs::{GoalInputs, Judged};
 use crate::sim::model::goals::schedule;
 use crate::sim::model::net::fk_net::FkNet;
 use crate::sim::model::net::fk_train::random_angles;

@@ -12,7 +12,7 @@ use crossterm::event::{
 use ratatui::DefaultTerminal;
 use ratatui::layout::Rect;
 
-use crate::app::{App, Command, Link, Options, Pointer, Speed};
+use crate::app::{App, Command, DEFAULT_SPEED, Link, Options, Pointer};
 use crate::cli::SnapshotArgs;
 use crate::error::{Error, Result};
 use crate::setup::Setup;
@@ -81,7 +81,7 @@ pub(crate) fn run(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) ->
     let options = Options {
         snapshot_dir: snapshots.snapshot_dir.clone(),
         paused: snapshots.load.is_some(),
-        speed: Speed::PerSecond(100),
+        speed: DEFAULT_SPEED,
         allow_edited: snapshots.allow_edited,
         journal,
         record: snapshots.record.clone(),
@@ -151,14 +151,23 @@ fn broadcast(links: &[Link], command: &Command) {
 }
 
 fn pointer(terminal: &DefaultTerminal, app: &mut App, mouse: crossterm::event::MouseEvent) -> Result<Option<Command>> {
+    let size = terminal.size()?;
+    let screen = Rect::new(0, 0, size.width, size.height);
     let pointer = match mouse.kind {
+        MouseEventKind::ScrollDown | MouseEventKind::ScrollUp if app.help => {
+            app.scroll_help(if mouse.kind == MouseEventKind::ScrollDown {
+                3
+            } else {
+                -3
+            });
+            ui::clamp_help(app, screen);
+            return Ok(None);
+        }
         MouseEventKind::Down(MouseButton::Left) => Pointer::Press,
         MouseEventKind::Drag(MouseButton::Left) => Pointer::Drag,
         MouseEventKind::Up(MouseButton::Left) => Pointer::Release,
         _ => return Ok(None),
     };
-    let size = terminal.size()?;
-    let screen = Rect::new(0, 0, size.width, size.height);
     let at = app
         .view
         .as_ref()
@@ -179,7 +188,12 @@ fn event_loop(terminal: &mut DefaultTerminal, app: &mut App, links: &[Link]) -> 
         }
         if event::poll(FRAME.saturating_sub(last_draw.elapsed()).max(Duration::from_millis(1)))? {
             let command = match event::read()? {
-                Event::Key(key) if key.kind != KeyEventKind::Release => app.on_key(key),
+                Event::Key(key) if key.kind != KeyEventKind::Release => {
+                    let command = app.on_key(key);
+                    let size = terminal.size()?;
+                    ui::clamp_help(app, Rect::new(0, 0, size.width, size.height));
+                    command
+                }
                 Event::Mouse(mouse) => pointer(terminal, app, mouse)?,
                 _ => None,
             };

@@ -282,3 +282,33 @@ mod pincer {
         let _: &Run = &run;
     }
 }
+
+/// The explorer's first minute, headless: the iterations its starting speed
+/// allows in 60 s of the default preset, from its seed. The chart's mean
+/// line must by then be clearly (a fifth or more) below the random
+/// baseline's.
+#[test]
+fn learning_shows_within_the_first_minute_at_the_default_speed() {
+    use alvis_tui::app::{DEFAULT_SPEED, Speed, Tally};
+    use alvis_tui::sim::preset::DEFAULT_PRESET;
+    let Speed::PerSecond(per_second) = DEFAULT_SPEED else {
+        panic!("the explorer starts at a speed it can keep");
+    };
+    let mut run = common::run(DEFAULT_PRESET);
+    for _ in 0..u64::from(per_second) * 60 {
+        run.step();
+    }
+    let tally = Tally::of_run(&run);
+    let mean = tally.mean().expect("goals ended within the minute");
+    let baseline = run.preset.random_baseline;
+    assert!(
+        mean < 0.8 * baseline,
+        "after the first minute's {} iterations the mean is {mean:.0}, the random baseline {baseline:.0}",
+        run.total_iterations
+    );
+    assert!(
+        tally.achieved >= 50,
+        "{} goals achieved: enough to read a mean",
+        tally.achieved
+    );
+}

@@ -18,6 +18,8 @@ pub enum ChartMode {
     /// The last goals: each goal's time and a moving average.
     #[default]
     Recent,
+    /// The first goals, where learning happens, the same way.
+    First,
     /// The whole run in bins, as Figure 7.
     Whole,
     /// Each key's first and later times, on the keypad.
@@ -29,7 +31,8 @@ impl ChartMode {
     #[must_use]
     pub fn next(self) -> Self {
         match self {
-            ChartMode::Recent => ChartMode::Whole,
+            ChartMode::Recent => ChartMode::First,
+            ChartMode::First => ChartMode::Whole,
             ChartMode::Whole => ChartMode::Keys,
             ChartMode::Keys => ChartMode::Recent,
         }

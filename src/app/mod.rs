@@ -8,6 +8,7 @@
 //! benches): the app state, the protocol, the views and the worker.
 pub(crate) mod bindings;
 pub(crate) mod chart;
+pub(crate) mod events;
 pub(crate) mod link;
 pub(crate) mod live_view;
 pub(crate) mod pace;
@@ -23,14 +24,16 @@ pub(crate) mod view;
 pub(crate) mod worker;
 
 pub use chart::{ChartMode, ChartView};
+pub use events::{Ending, Iteration, Learner, Push};
 pub use link::Link;
 pub use live_view::{ParamView, TimelineView};
-pub use pace::Speed;
+pub use pace::{DEFAULT_SPEED, Speed};
 pub use panel::Panel;
 pub use prompt::Prompt;
 pub use protocol::{Command, Mode, Notice, SceneKind, Screen, Seek, Tone, Update};
 pub use scene::reach::ReachScene;
 pub use state::{App, MESSAGE_TIME, Message, Pointer};
+pub use tally::Tally;
 pub use timeline::Timeline;
 pub use trail::{TRAIL, Trail};
 pub use view::{AlvisView, ReachView, SceneView, UnitView, View};

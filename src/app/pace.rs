@@ -24,6 +24,12 @@ pub const SPEEDS: [Speed; 7] = [
     Speed::Unthrottled,
 ];
 
+/// The explorer's starting speed: fast enough that within its first minute
+/// the time-per-goal chart shows the run's mean clearly below the random
+/// baseline (tests/learning.rs runs that minute headless), slow enough that
+/// `-` twice reaches single moves a person can follow (10/s).
+pub const DEFAULT_SPEED: Speed = Speed::PerSecond(1_000);
+
 /// Iterations between two looks at the command channel when unthrottled.
 pub const BATCH: u32 = 2048;
 

@@ -6,6 +6,7 @@
 
 use std::path::PathBuf;
 
+use super::events::Ending;
 use super::view::View;
 use crate::sim::policy::Policy;
 use crate::sim::reaching::Errors;
@@ -214,6 +215,8 @@ pub enum Notice {
     NoPoseForArrow,
     /// Which outputs now carry errors.
     Errors(Errors),
+    /// A goal was achieved or given up at the cap.
+    Ended(Ending),
 }
 
 impl Notice {
@@ -226,6 +229,18 @@ impl Notice {
             | Notice::RecordFailed(_)
             | Notice::Stopped(_) => Tone::Error,
             _ => Tone::Info,
+        }
+    }
+
+    /// Whether the notice still holds with iteration `now` on screen: one
+    /// that names the iteration shown goes when another is shown, one that
+    /// tells of a goal's end goes when the screen is back before it.
+    pub fn holds_at(&self, now: u64) -> bool {
+        match self {
+            Notice::BackTo(at) | Notice::At { iteration: at, .. } | Notice::TimelineStarts { at, .. } => *at == now,
+            Notice::AtFirstIteration => now == 0,
+            Notice::Ended(ending) => ending.at <= now,
+            _ => true,
         }
     }
 }

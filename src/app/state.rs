@@ -48,7 +48,13 @@ pub struct App {
     pub goto: Option<String>,
     /// How the time-per-goal pane shows the run.
     pub chart: ChartView,
+    /// The iteration of the last goal's end told on the message line, per
+    /// run (the first, the second side by side).
+    pub heard: [Option<u64>; 2],
 }
+
+/// Rows Page Up and Page Down scroll the help.
+const HELP_PAGE: i16 = 8;
 
 /// How long a notice stays on the message line.
 pub const MESSAGE_TIME: Duration = Duration::from_secs(4);
@@ -93,6 +99,7 @@ impl App {
             panel: None,
             goto: None,
             chart: ChartView::default(),
+            heard: [None; 2],
         }
     }
 
@@ -136,14 +143,34 @@ impl App {
     /// by side.
     pub fn apply(&mut self, update: Update, from_partner: bool) {
         match update {
-            Update::View(view) if from_partner => self.partner = Some(*view),
-            Update::View(view) => self.view = Some(*view),
+            Update::View(view) => self.see(*view, from_partner),
             Update::Notice(Notice::Snapshots(files)) => {
                 if let Some(prompt) = self.prompt.as_mut() {
                     prompt.files = files;
                 }
             }
             Update::Notice(notice) => self.show(notice, from_partner),
+        }
+    }
+
+    /// A new view of a run: the notices it makes untrue go, and a goal that
+    /// ended since the last view is told.
+    fn see(&mut self, view: View, from_partner: bool) {
+        if let Some(alvis) = view.alvis() {
+            let now = alvis.total_iterations;
+            self.messages
+                .retain(|m| m.from_partner != from_partner || m.notice.holds_at(now));
+            let heard = &mut self.heard[usize::from(from_partner)];
+            if let Some(ending) = alvis.ending.as_ref().filter(|e| Some(e.at) != *heard && e.at <= now) {
+                *heard = Some(ending.at);
+                let notice = Notice::Ended(ending.clone());
+                self.show(notice, from_partner);
+            }
+        }
+        if from_partner {
+            self.partner = Some(view);
+        } else {
+            self.view = Some(view);
         }
     }
 
@@ -237,11 +264,19 @@ impl App {
                 self.help_page = 1 - self.help_page.min(1);
                 self.help_scroll = 0;
             }
-            KeyCode::Down | KeyCode::PageDown => self.help_scroll = self.help_scroll.saturating_add(1),
-            KeyCode::Up | KeyCode::PageUp => self.help_scroll = self.help_scroll.saturating_sub(1),
+            KeyCode::Down => self.scroll_help(1),
+            KeyCode::Up => self.scroll_help(-1),
+            KeyCode::PageDown => self.scroll_help(HELP_PAGE),
+            KeyCode::PageUp => self.scroll_help(-HELP_PAGE),
             _ => return false,
         }
         true
+    }
+
+    /// Scroll the help by `rows` (the wheel, the keys); the overlay keeps
+    /// it within its text when it draws (see `ui::clamp_help`).
+    pub fn scroll_help(&mut self, rows: i16) {
+        self.help_scroll = self.help_scroll.saturating_add_signed(rows);
     }
 
     fn tell(&mut self, notice: Notice) {

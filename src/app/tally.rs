@@ -11,6 +11,9 @@ use crate::sim::run::{GoalRecord, Run};
 /// Goals per bin of the whole-run curve at the start, as in Figure 7's
 /// binning by ten.
 pub const FIRST_BIN: u64 = 10;
+/// The first goals the chart's first-goals view keeps, where learning
+/// shows most.
+pub const FIRST_GOALS: usize = 200;
 /// Bins the whole-run curve keeps: past this, neighbours merge and the bin
 /// width doubles, so a run of any length takes the same memory.
 pub const MAX_BINS: usize = 512;
@@ -35,6 +38,9 @@ pub struct Tally {
     keys: Vec<KeyTimes>,
     /// Goals were counted whose keys are not known (folded ones).
     keys_unknown: bool,
+    /// The first [`FIRST_GOALS`] timed goals' times, unless folded goals
+    /// came first.
+    first: Vec<u64>,
 }
 
 /// One key's times per goal.
@@ -109,6 +115,9 @@ impl Tally {
         }
         self.spent += record.iterations;
         self.bin_goals(1, record.iterations);
+        if !self.keys_unknown && self.first.len() < FIRST_GOALS {
+            self.first.push(record.iterations);
+        }
         let g = record.goal as usize;
         if self.keys.len() <= g {
             self.keys.resize(g + 1, KeyTimes::default());
@@ -166,6 +175,11 @@ impl Tally {
                 (end, *spent as f64 / *goals as f64)
             })
             .collect()
+    }
+
+    /// The first goals' times, in order.
+    pub fn first(&self) -> &[u64] {
+        &self.first
     }
 
     /// Goals per bin of [`Tally::curve`].

@@ -2,6 +2,7 @@
 //! (in the worker, or in the headless renderer) and sent to the UI whole:
 //! the parts every screen shows, and the scene's own.
 
+use super::events::{Ending, Iteration};
 use super::live_view::{ParamView, TimelineView};
 use super::pace::Speed;
 use super::protocol::{Mode, SceneKind};
@@ -65,7 +66,7 @@ impl View {
 
     /// A paused view outside the explorer (headless rendering and tests).
     pub fn still(preset: &Preset, scene: SceneView) -> Self {
-        Self::new(preset, (Mode::Paused, Speed::PerSecond(100), 0.0), scene)
+        Self::new(preset, (Mode::Paused, super::pace::DEFAULT_SPEED, 0.0), scene)
     }
 
     /// Which scene this is.
@@ -174,6 +175,8 @@ pub struct AlvisView {
     pub mean_time: Option<f64>,
     /// The most recent goal times, oldest first.
     pub recent_times: Vec<u64>,
+    /// The first goals' times (see [`super::tally::FIRST_GOALS`]).
+    pub first_times: Vec<u64>,
     /// The preset's random-baseline level.
     pub random_baseline: f64,
     /// How many iterations `←` can still go back.
@@ -194,6 +197,13 @@ pub struct AlvisView {
     /// than step 5.1 as printed): the rule, and how far inside the key the
     /// do-be's recorded tip lies (see [`crate::sim::depth`]).
     pub recorded_depth: Option<(Recording, f64)>,
+    /// The story of the iteration that led to the state shown, when told.
+    pub last: Option<Iteration>,
+    /// The newest goal to end.
+    pub ending: Option<Ending>,
+    /// The success frame: the goal just achieved is shown (its key, its
+    /// do-be holding the pose, its don't-bes), not the next one.
+    pub success: bool,
 }
 
 /// The recording rule and the depth of goal `t`'s recorded tip, when the
@@ -225,6 +235,7 @@ impl AlvisView {
             capped: tally.capped,
             mean_time: tally.mean(),
             recent_times: recent_times(&run.history),
+            first_times: tally.first().to_vec(),
             random_baseline: run.preset.random_baseline,
             back_available,
             timeline: TimelineView::default(),
@@ -234,7 +245,31 @@ impl AlvisView {
             keys: tally.keys(run.preset.goals.len()),
             recorded_depth: recorded_depth(run, t),
             forces: (run.policy == Policy::Alvis).then(|| forces(run)),
+            last: None,
+            ending: None,
+            success: false,
         }
+    }
+
+    /// Show the goal `record` just achieved instead of the next one: the arm
+    /// still stands where it succeeded, and goal t's do-be now holds that
+    /// pose (step 5.1). With goals as inputs there is no do-be to show, and
+    /// the next goal stays on screen.
+    pub fn show_success(&mut self, run: &Run, record: GoalRecord) {
+        if run.goal_inputs.is_some() {
+            return;
+        }
+        let (t, x) = (record.goal as usize, &run.arm.x);
+        self.goal = t;
+        self.success = true;
+        self.do_be = UnitView::of(&run.alvis.do_be[t], x);
+        self.dont_bes = run.alvis.dont_bes(t).iter().map(|u| UnitView::of(u, x)).collect();
+        self.winner = run.alvis.winner(t, x);
+        self.iterations_this_goal = record.iterations;
+        self.recorded_depth = recorded_depth(run, t);
+        let body = body(&run.preset, &run.net);
+        self.forces =
+            (run.policy == Policy::Alvis).then(|| Forces::of(&run.alvis, &run.preset.alvis, &body, &run.arm, t));
     }
 
     /// A paused run outside the explorer, with the given tip trail.

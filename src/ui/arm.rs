@@ -22,7 +22,7 @@ pub fn render(frame: &mut Frame<'_>, area: Rect, (view, alvis): (&View, &AlvisVi
     let (x, y) = shapes::workspace(&view.trunk, &view.goals, area);
     let cells_per_key = view.goals.key_size / (x[1] - x[0]) * f64::from(area.width.saturating_sub(2));
     let name = who.unwrap_or("Arm");
-    let title = Line::from(format!(" {name} · goal \"touch {}\" ", view.label(alvis.goal)));
+    let title = super::success::title(name, view, alvis);
     let scale = alvis
         .forces
         .as_ref()
@@ -44,6 +44,7 @@ pub fn render(frame: &mut Frame<'_>, area: Rect, (view, alvis): (&View, &AlvisVi
         ctx.layer();
         shapes::arm(ctx, &alvis.arm, theme.arm());
         shapes::joints(ctx, &alvis.arm, theme.arm());
+        super::success::mark(ctx, view, alvis, theme);
         if let (Some(forces), Some(s)) = (&alvis.forces, scale) {
             ctx.layer();
             arrows(ctx, alvis, forces, (s, 0.025 * view.trunk.total_length()), theme);

@@ -8,6 +8,7 @@ mod do_be;
 mod dont_be;
 mod help;
 mod hit;
+mod narration;
 mod notice;
 mod params;
 mod prompt;
@@ -16,6 +17,7 @@ mod screen;
 mod shapes;
 mod side_by_side;
 mod status;
+mod success;
 mod theme;
 mod time_per_goal;
 mod timeline;
@@ -27,6 +29,7 @@ use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::buffer::Buffer;
 
+pub use help::clamp as clamp_help;
 pub use hit::world_at;
 pub use screen::render;
 

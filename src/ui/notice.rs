@@ -1,5 +1,6 @@
 //! The words for each notice the worker or the app raises.
 
+use super::narration::{ended, grouped};
 use crate::app::{Notice, SceneKind, Screen};
 use crate::sim::goal_bins::KEEP;
 use crate::sim::reaching::Errors;
@@ -59,20 +60,8 @@ pub fn text(notice: &Notice) -> String {
         Notice::NoPoseForArrow => "no pose of the arm puts a and b on this arrow: errors stay on the arrow".into(),
         Notice::Errors(Errors::Arrow) => "errors: the arrow (a and b)".into(),
         Notice::Errors(Errors::AllJoints) => "errors: every joint of the pose".into(),
+        Notice::Ended(ending) => ended(ending),
     }
-}
-
-/// `2304` as `2,304`.
-fn grouped(n: u64) -> String {
-    let digits = n.to_string();
-    let mut out = String::with_capacity(digits.len() + digits.len() / 3);
-    for (i, c) in digits.chars().enumerate() {
-        if i > 0 && (digits.len() - i).is_multiple_of(3) {
-            out.push(',');
-        }
-        out.push(c);
-    }
-    out
 }
 
 #[cfg(test)]

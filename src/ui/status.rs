@@ -6,12 +6,54 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
 use super::areas::Areas;
+use super::narration::{self, grouped};
 use super::notice;
 use super::theme::Theme;
-use crate::app::{AlvisView, App, Mode, ReachView, SceneView, Tone, View, bindings};
+use crate::app::bindings::{self, Overlay};
+use crate::app::{AlvisView, App, Mode, ReachView, SceneView, Speed, Tone, View};
 use crate::sim::reaching::Errors;
 
-/// The status line of the ALVIS run, in a shorter form on narrow screens.
+/// From this width on the status line takes its long form; below it the
+/// short one, whatever the numbers, so that it never switches form as they
+/// grow.
+const LONG_STATUS: u16 = 150;
+
+/// The preset's name, starred with what changed since the run began, and
+/// whether goals are inputs: "paper*, k_r = 4".
+fn preset_name(view: &View, alvis: &AlvisView) -> String {
+    let changed: Vec<String> = alvis
+        .params
+        .iter()
+        .filter(|p| p.changed())
+        .map(|p| format!("{} = {}", p.name.rsplit('.').next().unwrap_or(p.name), p.value.text()))
+        .collect();
+    let mut name = view.preset.clone();
+    if !changed.is_empty() {
+        name = format!("{name}*, {}", changed.join(", "));
+    }
+    if alvis.goal_network {
+        name.push_str(", goals as inputs");
+    }
+    name
+}
+
+/// The speed asked for and the speed measured, told apart.
+fn speeds(view: &View, long: bool) -> String {
+    let target = view.speed.label();
+    let rate = if view.rate >= 1e5 {
+        format!("{:.2}M", view.rate / 1e6)
+    } else {
+        format!("{:.0}", view.rate)
+    };
+    match (view.mode, long) {
+        (Mode::Paused, true) => format!("speed {target} when running"),
+        (Mode::Paused, false) => format!("speed {target}"),
+        (_, true) => format!("speed {target}, measured {rate} it/s"),
+        (_, false) => format!("{target} (at {rate}/s)"),
+    }
+}
+
+/// The status line of the ALVIS run: one form per width.
 fn status_line(view: &View, alvis: &AlvisView, theme: Theme, width: u16) -> Line<'static> {
     let mode = match view.mode {
         Mode::Running => "RUNNING",
@@ -19,36 +61,25 @@ fn status_line(view: &View, alvis: &AlvisView, theme: Theme, width: u16) -> Line
         Mode::ToGoal => "TO GOAL",
     };
     let mean = alvis.mean_time.map_or("-".into(), |m| format!("{m:.0}"));
-    let rate = if view.rate >= 1e5 {
-        format!("{:.2}M it/s", view.rate / 1e6)
-    } else {
-        format!("{:.0} it/s", view.rate)
-    };
     let policy = alvis.policy.name().to_uppercase();
-    let long = format!(
-        " {policy} · preset {} · goal {} · {} achieved, {} capped · iteration {} · mean {mean} · speed {} · {rate}",
-        view.preset,
+    let (preset, goal, iteration) = (
+        preset_name(view, alvis),
         view.label(alvis.goal),
-        alvis.achieved,
-        alvis.capped,
-        alvis.total_iterations,
-        view.speed.label(),
+        grouped(alvis.total_iterations),
     );
-    let text = if long.chars().count() + mode.len() + 2 <= width as usize {
-        long
+    let text = if width >= LONG_STATUS {
+        format!(
+            " {policy} · preset {preset} · goal {goal} · {} achieved, {} given up · iteration {iteration} · mean {mean} · {}",
+            alvis.achieved,
+            alvis.capped,
+            speeds(view, true),
+        )
     } else {
         format!(
-            " {policy} {} │ goal {} │ goals {}{} │ it {} │ mean {mean} │ {} {rate}",
-            view.preset,
-            view.label(alvis.goal),
+            " {policy} {preset} │ goal {goal} │ {} done, {} given up │ it {iteration} │ mean {mean} │ {}",
             alvis.achieved,
-            if alvis.capped > 0 {
-                format!(" +{} capped", alvis.capped)
-            } else {
-                String::new()
-            },
-            alvis.total_iterations,
-            view.speed.label(),
+            alvis.capped,
+            speeds(view, false),
         )
     };
     Line::from(vec![
@@ -98,8 +129,10 @@ fn partner_line(partner: &View, alvis: &AlvisView, theme: Theme) -> Line<'static
     )
 }
 
-/// The message line when there is no message: what is running.
-fn idle_line(view: &View, theme: Theme) -> Line<'static> {
+/// The message line when there is no message: while paused, or stepping
+/// slowly, what the last iteration did; when the literal reading stalls,
+/// that it has; while running, how to slow down and watch.
+fn idle_line(view: &View, theme: Theme, width: u16) -> Line<'static> {
     let text = match &view.scene {
         SceneView::Reach(reach) => format!(
             " Figures 2 and 3 · errors on {} · strobe {} · k {}",
@@ -115,9 +148,33 @@ fn idle_line(view: &View, theme: Theme) -> Line<'static> {
             },
             reach.k
         ),
-        SceneView::Alvis(alvis) => format!(
-            " {:?} · {} iterations back available",
-            alvis.variant, alvis.back_available
+        SceneView::Alvis(alvis) => return alvis_idle(view, alvis, theme, width),
+    };
+    Line::styled(text, theme.dim())
+}
+
+/// Speeds at which a person can follow single moves, so the message line
+/// narrates them.
+const NARRATED: u32 = 10;
+
+fn alvis_idle(view: &View, alvis: &AlvisView, theme: Theme, width: u16) -> Line<'static> {
+    let slow = view.mode == Mode::Paused || matches!(view.speed, Speed::PerSecond(n) if n <= NARRATED);
+    if let Some(story) = alvis.last.as_ref().filter(|s| slow || s.stalled()) {
+        let style = if story.stalled() { theme.error() } else { Style::new() };
+        return Line::styled(narration::line(story, width as usize), style);
+    }
+    let success = alvis
+        .ending
+        .as_ref()
+        .filter(|e| alvis.success && e.at == alvis.total_iterations);
+    if let Some(ending) = success {
+        return Line::raw(format!(" {}", narration::ended(ending)));
+    }
+    let text = match view.mode {
+        Mode::Paused => " paused: → steps one iteration and says what it did · space runs".to_string(),
+        _ => format!(
+            " {} so that learning shows within a minute · - slows down to watch single moves, space pauses, → steps",
+            view.speed.label()
         ),
     };
     Line::styled(text, theme.dim())
@@ -146,6 +203,23 @@ fn message_line(app: &App, theme: Theme) -> Line<'static> {
     Line::from(spans)
 }
 
+/// What takes the keys before the screen's table, if anything.
+fn overlay(app: &App) -> Option<Overlay> {
+    if app.prompt.is_some() {
+        Some(Overlay::Load)
+    } else if app.help {
+        Some(Overlay::Help)
+    } else if app.goto.is_some() {
+        Some(Overlay::GoTo)
+    } else {
+        match &app.panel {
+            Some(panel) if panel.typing.is_some() => Some(Overlay::Typing),
+            Some(_) => Some(Overlay::Panel),
+            None => None,
+        }
+    }
+}
+
 /// Draw the three bottom lines.
 pub fn render(frame: &mut Frame<'_>, areas: &Areas, app: &App, view: &View, theme: Theme) {
     let line = match &view.scene {
@@ -164,10 +238,10 @@ pub fn render(frame: &mut Frame<'_>, areas: &Areas, app: &App, view: &View, them
         (None, false) => message_line(app, theme),
         (None, true) => match app.partner.as_ref().and_then(|p| Some((p, p.alvis()?))) {
             Some((partner, alvis)) => partner_line(partner, alvis, theme),
-            None => idle_line(view, theme),
+            None => idle_line(view, theme, areas.message.width),
         },
     };
     frame.render_widget(Paragraph::new(message), areas.message);
-    let keys = bindings::footer(app.screen(), areas.footer.width);
+    let keys = bindings::footer_in(app.screen(), overlay(app), areas.footer.width);
     frame.render_widget(Paragraph::new(Line::styled(keys, theme.dim())), areas.footer);
 }

@@ -1,10 +1,13 @@
-//! The live time-per-goal pane (Figure 7, as it happens). Three views: the
-//! recent goals (each goal's time faintly, a moving average boldly), the
-//! whole run in bins (as Figure 7 bins by ten), and each key's first and
-//! later times drawn on the keypad (the paper's "peripheral targets"); each
-//! against the run's mean and the random baseline, on a linear or log axis.
-//! Side by side both runs share the axis, aligned by goal number. Every
-//! line has its own marker, named in the legend, so no colour is needed.
+//! The live time-per-goal pane (Figure 7, as it happens). Four views: the
+//! recent goals and the first goals (each goal's time faintly, a moving
+//! average boldly), the whole run in bins (as Figure 7 bins by ten), and
+//! each key's first and later times drawn on the keypad (the paper's
+//! "peripheral targets"); each against the run's mean and the random
+//! baseline, on a linear or log axis whose labels sit at their values. Side
+//! by side both runs share one goal axis: goal n of one against goal n of
+//! the other (they are posed the same goals), over the goals both have
+//! ended. Every line has its own marker, named once in the legend, so no
+//! colour is needed.
 
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -39,7 +42,9 @@ pub fn render(
         keys(frame, area, (goals, first), theme);
         return;
     }
-    let lines: Vec<Lines> = views.iter().map(|v| lines_of(v, chart.mode)).collect();
+    // Side by side, only the goals every run has ended: goal n against goal n.
+    let shared = views.iter().map(|v| v.achieved + v.capped).min().unwrap_or(0) as f64;
+    let lines: Vec<Lines> = views.iter().map(|v| lines_of(v, chart.mode).upto(shared)).collect();
     let all = lines.iter().flat_map(|l| l.faint.iter().chain(&l.bold));
     let (lo, hi) = all.fold((f64::MAX, 0.0_f64), |(lo, hi), p| (lo.min(p.0), hi.max(p.0)));
     let x = if hi > 0.0 { [lo, hi.max(lo + 1.0)] } else { [0.0, 1.0] };
@@ -52,21 +57,22 @@ pub fn render(
         .fold(first.random_baseline, f64::max)
         .max(1.0)
         * 1.3;
-    let scale = Scale { log: chart.log, top };
+    let scale = Scale::new(chart.log, top);
     let level = |v: f64| vec![(x[0], scale.y(v)), (x[1], scale.y(v))];
     let baseline = level(first.random_baseline);
     let mean = first.mean_time.map(level).unwrap_or_default();
     let lines: Vec<Lines> = lines.into_iter().map(|l| scale.lines(l)).collect();
-    let mut datasets = vec![dataset(&baseline, Marker::HalfBlock, theme.baseline(), GraphType::Line)];
+    let mut datasets = Vec::new();
     if views.len() == 1 {
         datasets.push(dataset(&mean, Marker::Dot, theme.arm(), GraphType::Line));
     }
     for (i, l) in lines.iter().enumerate() {
         let (faint, bold) = colors(i, theme);
         datasets.push(dataset(&l.faint, Marker::Braille, faint, GraphType::Scatter));
-        let marker = if i == 0 { Marker::Braille } else { Marker::Dot };
-        datasets.push(dataset(&l.bold, marker, bold, GraphType::Line));
+        datasets.push(dataset(&l.bold, bold_marker(i), bold, GraphType::Line));
     }
+    // Last, so that no other line breaks it.
+    datasets.push(dataset(&baseline, Marker::HalfBlock, theme.baseline(), GraphType::Line));
     let block = Block::bordered()
         .title(title(views, chart.mode, theme))
         .title_bottom(legend(views, chart, theme));
@@ -77,37 +83,57 @@ pub fn render(
             Line::from(format!("{:.0}", x[0])),
             Line::from(format!("goal {:.0}", x[1])).right_aligned(),
         ]))
-        .y_axis(Axis::default().bounds([0.0, scale.y(top)]).labels(scale.labels()));
+        .y_axis(Axis::default().bounds([0.0, scale.y_top()]).labels(scale.labels()));
     frame.render_widget(chart, area);
+}
+
+/// The bold line's marker of run `i`.
+fn bold_marker(i: usize) -> Marker {
+    if i == 0 { Marker::Braille } else { Marker::Dot }
+}
+
+impl Lines {
+    /// Only the goals up to goal `n`.
+    fn upto(self, n: f64) -> Self {
+        let keep = |pts: Vec<(f64, f64)>| pts.into_iter().filter(|p| p.0 <= n).collect();
+        Self {
+            faint: keep(self.faint),
+            bold: keep(self.bold),
+        }
+    }
 }
 
 /// The faint and bold points of a run in `mode`.
 fn lines_of(view: &AlvisView, mode: ChartMode) -> Lines {
-    let ended = view.achieved + view.capped;
-    if mode == ChartMode::Whole {
-        return Lines {
+    match mode {
+        ChartMode::Whole => Lines {
             faint: Vec::new(),
             bold: view.curve.iter().map(|(g, t)| (*g as f64, *t)).collect(),
-        };
+        },
+        ChartMode::First => each_and_average(&view.first_times, 1),
+        _ => {
+            let ended = view.achieved + view.capped;
+            each_and_average(&view.recent_times, ended + 1 - view.recent_times.len() as u64)
+        }
     }
-    let first = ended + 1 - view.recent_times.len() as u64;
+}
+
+/// Each of `times` (goal `first` on) and their moving average.
+fn each_and_average(times: &[u64], first: u64) -> Lines {
     let at = |i: usize| (first + i as u64) as f64;
-    let faint = view
-        .recent_times
-        .iter()
-        .enumerate()
-        .map(|(i, t)| (at(i), *t as f64))
-        .collect();
-    let bold = view
-        .recent_times
-        .windows(AVERAGE.min(view.recent_times.len()).max(1))
+    let faint = times.iter().enumerate().map(|(i, t)| (at(i), *t as f64)).collect();
+    let bold = times
+        .windows(AVERAGE.min(times.len()).max(1))
         .enumerate()
         .map(|(i, w)| (at(i + w.len() - 1), w.iter().sum::<u64>() as f64 / w.len() as f64))
         .collect();
     Lines { faint, bold }
 }
 
-/// Linear or log10 iterations on the y axis.
+/// Linear or log10 iterations on the y axis. ratatui spaces an axis's
+/// labels evenly from bottom to top, so each scale chooses its top to put
+/// them at their values: whole decades on the log axis (1, 10, 100, 1000),
+/// halves on the linear one.
 #[derive(Clone, Copy)]
 struct Scale {
     log: bool,
@@ -115,8 +141,36 @@ struct Scale {
 }
 
 impl Scale {
+    fn new(log: bool, top: f64) -> Self {
+        let top = if log {
+            10f64.powf(top.max(10.0).log10().ceil())
+        } else {
+            top
+        };
+        Self { log, top }
+    }
+
     fn y(self, v: f64) -> f64 {
         if self.log { v.max(1.0).log10() } else { v }
+    }
+
+    fn y_top(self) -> f64 {
+        self.y(self.top)
+    }
+
+    /// The labels, bottom to top, each at its value.
+    fn labels(self) -> Vec<Line<'static>> {
+        if self.log {
+            (0..=self.y_top().round() as i32)
+                .map(|k| Line::from(decade(k)))
+                .collect()
+        } else {
+            vec![
+                Line::from("0"),
+                Line::from(format!("{:.0}", self.top / 2.0)),
+                Line::from(format!("{:.0}", self.top)),
+            ]
+        }
     }
 
     fn lines(self, l: Lines) -> Lines {
@@ -126,17 +180,14 @@ impl Scale {
             bold: map(l.bold),
         }
     }
+}
 
-    fn labels(self) -> Vec<Line<'static>> {
-        if self.log {
-            vec![
-                Line::from("1"),
-                Line::from(format!("{:.0}", self.top)),
-                Line::from("log"),
-            ]
-        } else {
-            vec![Line::from("0"), Line::from(format!("{:.0}", self.top))]
-        }
+/// 10^k in few characters: 1, 10, 100, 1000, 10k, 100k, 1M.
+fn decade(k: i32) -> String {
+    match k {
+        0..=3 => format!("{}", 10u64.pow(k as u32)),
+        4..=5 => format!("{}k", 10u64.pow(k as u32 - 3)),
+        _ => format!("1e{k}"),
     }
 }
 
@@ -157,51 +208,59 @@ fn colors(i: usize, theme: Theme) -> (Color, Color) {
     }
 }
 
-/// The numbers first, so that they survive a narrow pane.
+/// The numbers first, so that they survive a narrow pane; each in the
+/// colour of its line.
 fn title(views: &[&AlvisView], mode: ChartMode, theme: Theme) -> Line<'static> {
     let mut spans = vec![Span::raw(" Time per goal · ")];
     for (i, v) in views.iter().enumerate() {
         let mean = v.mean_time.map_or("-".to_string(), |m| format!("{m:.0}"));
-        let who = if views.len() > 1 {
-            format!("{} ", v.policy.name().to_uppercase())
+        let (who, color) = if views.len() > 1 {
+            (format!("{} ", v.policy.name().to_uppercase()), colors(i, theme).1)
         } else {
-            String::new()
+            (String::new(), theme.arm())
         };
-        spans.push(Span::styled(
-            format!("{who}mean {mean}"),
-            Style::new().fg(colors(i, theme).1),
-        ));
+        spans.push(Span::styled(format!("{who}mean {mean}"), Style::new().fg(color)));
         spans.push(Span::raw(" · "));
     }
     spans.push(Span::styled(
-        format!("random {:.0}", views[0].random_baseline),
+        format!("random baseline {:.0}", views[0].random_baseline),
         Style::new().fg(theme.baseline()),
     ));
-    let ended = views.iter().map(|v| v.achieved + v.capped).max().unwrap_or(0);
+    let ended = views.iter().map(|v| v.achieved + v.capped).min().unwrap_or(0);
     let what = match mode {
         ChartMode::Whole => format!(" · whole run, {} goals in bins of {} ", ended, views[0].bin_width),
-        _ => format!(" · last {} of {ended} goals ", views[0].recent_times.len()),
+        ChartMode::First => format!(" · first {} goals ", views[0].first_times.len().min(ended as usize)),
+        _ => format!(
+            " · last {} of {ended} goals ",
+            views[0].recent_times.len().min(ended as usize)
+        ),
     };
     spans.push(Span::raw(what));
     Line::from(spans)
 }
 
-/// What each marker is.
+/// What each marker is, each named once.
 fn legend(views: &[&AlvisView], chart: ChartView, theme: Theme) -> Line<'static> {
-    let bold = match chart.mode {
-        ChartMode::Whole => "⠤ bins".to_string(),
-        _ => format!("⠂ each goal ⠤ avg of {AVERAGE}"),
+    let bold = |marker: &str| match chart.mode {
+        ChartMode::Whole => format!("{marker} bins"),
+        _ => format!("{marker} avg of {AVERAGE}"),
     };
-    let mut spans = vec![Span::raw(format!(" {bold}"))];
-    if views.len() > 1 {
-        spans.push(Span::styled(
-            format!(" • {}", views[1].policy.name()),
-            Style::new().fg(theme.dont_be()),
-        ));
+    let mut spans = vec![Span::raw(if chart.mode == ChartMode::Whole {
+        " ".to_string()
     } else {
-        spans.push(Span::styled(" • mean", Style::new().fg(theme.arm())));
+        " ⠂ each goal · ".to_string()
+    })];
+    if views.len() > 1 {
+        for (i, v) in views.iter().enumerate() {
+            let marker = if i == 0 { "⠤" } else { "•" };
+            let text = format!("{} {} · ", v.policy.name().to_uppercase(), bold(marker));
+            spans.push(Span::styled(text, Style::new().fg(colors(i, theme).1)));
+        }
+    } else {
+        spans.push(Span::styled(format!("{} · ", bold("⠤")), Style::new().fg(theme.goal())));
+        spans.push(Span::styled("• mean · ", Style::new().fg(theme.arm())));
     }
-    spans.push(Span::styled(" ▀ random", Style::new().fg(theme.baseline())));
+    spans.push(Span::styled("▀ random baseline", Style::new().fg(theme.baseline())));
     spans.push(Span::raw(if chart.log { " · log " } else { " " }));
     Line::from(spans)
 }

@@ -8,7 +8,7 @@ use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
 mod table;
 
-pub use table::BINDINGS;
+pub use table::{BINDINGS, OVERLAYS};
 
 use super::protocol::{Command, Screen};
 
@@ -115,6 +115,40 @@ pub fn lookup(key: &KeyEvent, screen: Screen) -> Lookup {
     } else {
         Lookup::Unbound
     }
+}
+
+/// What takes the keys before the screen's table: an overlay or a prompt.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Overlay {
+    /// The help.
+    Help,
+    /// The live parameter panel.
+    Panel,
+    /// A value being typed in the panel.
+    Typing,
+    /// The go-to prompt.
+    GoTo,
+    /// The load prompt.
+    Load,
+}
+
+/// The footer in `width` columns where `overlay` (if any) takes the keys
+/// on `screen`: the overlay's own keys, then the screen's that still act.
+pub fn footer_in(screen: Screen, overlay: Option<Overlay>, width: u16) -> String {
+    let Some(overlay) = overlay else {
+        return footer(screen, width);
+    };
+    let own = OVERLAYS
+        .iter()
+        .find(|(o, _)| *o == overlay)
+        .map_or("", |(_, keys)| *keys);
+    let mut text = format!(" {own}");
+    // The panel passes the run's keys on: pause and step still act.
+    if overlay == Overlay::Panel {
+        text.push_str(" │");
+        text.push_str(&footer(screen, width.saturating_sub(text.chars().count() as u16)));
+    }
+    text.chars().take(width as usize).collect()
 }
 
 /// The footer of `screen` in `width` columns: the long form when it fits,

@@ -4,7 +4,7 @@
 
 use crossterm::event::KeyCode;
 
-use super::{Action, Binding, Key};
+use super::{Action, Binding, Key, Overlay};
 use crate::app::protocol::{Command, Screen, Seek};
 
 const ALL: &[Screen] = &[Screen::Alvis, Screen::Reach, Screen::Compare];
@@ -191,8 +191,8 @@ pub static BINDINGS: &[Binding] = &[
         screens: RUNS,
         keys: "0-9 * #",
         help: "pose that key's goal now (step 1, chosen by you)",
-        footer: None,
-        short: None,
+        footer: Some("0-9*# pose"),
+        short: Some("0-9:pose"),
         acts: &[
             (Key::Char('1'), Action::Pose('1')),
             (Key::Char('2'), Action::Pose('2')),
@@ -211,7 +211,7 @@ pub static BINDINGS: &[Binding] = &[
     Binding {
         screens: RUNS,
         keys: "c",
-        help: "time per goal: recent goals / whole run / by key",
+        help: "time per goal: recent goals / first goals / whole run / by key",
         footer: Some("c chart"),
         short: Some("c:chart"),
         acts: &[(Key::Char('c'), Action::Chart)],
@@ -244,8 +244,8 @@ pub static BINDINGS: &[Binding] = &[
         screens: ALVIS,
         keys: "Tab",
         help: "live parameters: change them while it runs",
-        footer: None,
-        short: None,
+        footer: Some("Tab params"),
+        short: Some("Tab:params"),
         acts: &[(Key::Code(KeyCode::Tab), Action::Panel)],
     },
     Binding {
@@ -265,7 +265,7 @@ pub static BINDINGS: &[Binding] = &[
         screens: ALVIS,
         keys: "t",
         help: "go to an iteration (1234) or a goal's end (g12)",
-        footer: None,
+        footer: Some("t go to"),
         short: None,
         acts: &[(Key::Char('t'), Action::GoTo)],
     },
@@ -273,7 +273,7 @@ pub static BINDINGS: &[Binding] = &[
         screens: ALVIS,
         keys: "m",
         help: "reaching through the network (Figures 2, 3)",
-        footer: None,
+        footer: Some("m reaching"),
         short: None,
         acts: &[(Key::Char('m'), worker(Command::ToggleMode))],
     },
@@ -322,6 +322,30 @@ pub static BINDINGS: &[Binding] = &[
         short: None,
         acts: QUIT,
     },
+];
+
+/// The keys the overlays and prompts take before the table, as their
+/// footers list them (each takes them in its own module: the panel and the
+/// go-to prompt in `app/panel.rs`, the load prompt in `app/prompt.rs`, the
+/// help in `app/state.rs`).
+pub static OVERLAYS: &[(Overlay, &str)] = &[
+    (
+        Overlay::Help,
+        "Tab other page · ↑↓ PgUp PgDn or wheel scroll · Esc close · q quit",
+    ),
+    (
+        Overlay::Panel,
+        "↑↓ pick · +/- change · Enter type · d preset's · Esc close",
+    ),
+    (Overlay::Typing, "type a value · Enter set · Esc drop"),
+    (
+        Overlay::GoTo,
+        "type an iteration (1234) or a goal (g12) · Enter go · Esc drop",
+    ),
+    (
+        Overlay::Load,
+        "type a path · Enter load (the newest without one) · Esc cancel",
+    ),
 ];
 
 const QUIT: &[(Key, Action)] = &[(Key::Char('q'), Action::Quit), (Key::Ctrl('c'), Action::Quit)];

@@ -21,8 +21,8 @@ pub trait Scene: Send {
     /// below may take it.
     fn handle(&mut self, command: &Command) -> Option<Effect>;
 
-    /// Up to `n` iterations; with `to_goal`, stop after the one that ends
-    /// the current goal.
+    /// Up to `n` iterations; with `to_goal`, stop after the one that
+    /// achieves the current goal (a goal given up at the cap goes on).
     fn advance(&mut self, n: u32, to_goal: bool) -> Advanced;
 
     /// What the screen shows of the scene now.
@@ -69,7 +69,8 @@ impl Effect {
 pub struct Advanced {
     /// Iterations done.
     pub done: u32,
-    /// Whether the current goal ended (for reaching: the reach did).
+    /// Whether the current goal was achieved (for reaching: the reach
+    /// converged).
     pub ended: bool,
     /// Why the scene stopped short, if its state went bad.
     pub fault: Option<Notice>,

@@ -7,6 +7,7 @@ use super::files::SnapshotPlace;
 use super::reach::ReachScene;
 use super::record::Recording;
 use super::{Advanced, Effect, Scene};
+use crate::app::events::{Before, Ending, Iteration, ending, strength_now};
 use crate::app::live_view::{ParamView, TimelineView};
 use crate::app::protocol::{Command, Notice, SceneKind, Seek};
 use crate::app::tally::Tally;
@@ -16,7 +17,7 @@ use crate::app::view::{AlvisView, SceneView};
 use crate::sim::journal::{Change, Journal};
 use crate::sim::live;
 use crate::sim::preset::Preset;
-use crate::sim::run::Run;
+use crate::sim::run::{Event, Run};
 
 /// The ALVIS run on screen.
 pub struct AlvisScene {
@@ -25,6 +26,10 @@ pub struct AlvisScene {
     tally: Tally,
     files: SnapshotPlace,
     recording: Recording,
+    /// The story of the iteration whose result is on screen, if it was told.
+    last: Option<Iteration>,
+    /// The newest goal to end, for the message line and the success frame.
+    ending: Option<Ending>,
 }
 
 impl AlvisScene {
@@ -39,6 +44,8 @@ impl AlvisScene {
             trail: Trail::default(),
             files,
             recording: Recording::default(),
+            last: None,
+            ending: None,
         }
     }
 
@@ -63,7 +70,26 @@ impl AlvisScene {
         self.timeline = Timeline::new(run, journal);
         self.tally = self.timeline.tally();
         self.trail.clear();
+        self.forget();
         self.recording.start(&self.timeline)
+    }
+
+    /// The stories no longer match the screen (a restart, a change).
+    fn forget(&mut self) {
+        self.last = None;
+        self.ending = None;
+    }
+
+    /// One iteration on the timeline, told; the goals it ended go into
+    /// `ended`.
+    fn step_told(&mut self, ended: &mut Vec<crate::sim::run::GoalRecord>) -> Event {
+        let before = Before::of(self.run());
+        let event = self.timeline.step(ended);
+        let story = before.told(self.run(), &event);
+        self.ending = story.ending.clone().or(self.ending.take());
+        self.last = Some(story);
+        self.trail.push(self.run().tip());
+        event
     }
 
     fn seek(&mut self, to: Seek) -> Notice {
@@ -73,8 +99,18 @@ impl AlvisScene {
         }
     }
 
+    /// Show iteration `target`, its story told: the one before it
+    /// replayed, then it.
     fn go_to(&mut self, target: u64) -> Notice {
-        let shown = self.timeline.seek(target, &mut self.trail);
+        let (base, frontier) = (self.timeline.base(), self.timeline.frontier());
+        let shown = target.clamp(base, frontier);
+        self.forget();
+        if shown > base {
+            self.timeline.seek(shown - 1, &mut self.trail);
+            self.step_told(&mut Vec::new());
+        } else {
+            self.timeline.seek(shown, &mut self.trail);
+        }
         self.tally = self.timeline.tally();
         if target < shown {
             return self.timeline_starts(shown);
@@ -111,6 +147,7 @@ impl AlvisScene {
             Ok(changed) => changed,
             Err(e) => return Notice::Refused(e.to_string()),
         };
+        self.forget();
         if let Some(record) = changed.ended {
             self.tally.add(&record);
         }
@@ -208,15 +245,26 @@ impl Scene for AlvisScene {
         })
     }
 
+    /// Up to `n` iterations; the last is told, and so is every goal's end.
+    /// Running to a goal stops on a success, never on a goal given up.
     fn advance(&mut self, n: u32, to_goal: bool) -> Advanced {
         let mut ended = Vec::new();
         for done in 1..=n {
-            let event = self.timeline.step(&mut ended);
+            let event = if done == n {
+                self.step_told(&mut ended)
+            } else {
+                let strength = strength_now(self.run());
+                let event = self.timeline.step(&mut ended);
+                if let Some(record) = event.ended() {
+                    self.ending = Some(ending(self.run(), record, strength));
+                }
+                self.trail.push(self.run().tip());
+                event
+            };
             ended.extend(event.ended());
             for record in ended.drain(..) {
                 self.tally.add(&record);
             }
-            self.trail.push(self.run().tip());
             if let Err(e) = self.run().check_after(&event) {
                 return Advanced {
                     done,
@@ -224,7 +272,7 @@ impl Scene for AlvisScene {
                     fault: Some(Notice::Stopped(e.to_string())),
                 };
             }
-            if to_goal && event.ended().is_some() {
+            if to_goal && matches!(event, Event::Achieved(_)) {
                 return Advanced {
                     done,
                     ended: true,
@@ -242,7 +290,13 @@ impl Scene for AlvisScene {
     fn view(&self) -> SceneView {
         let run = self.run();
         let back = run.total_iterations - self.timeline.base();
+        let now = run.total_iterations;
         let mut view = AlvisView::of(run, self.trail.points(), &self.tally, back);
+        view.last = self.last.clone().filter(|l| l.at == now);
+        view.ending.clone_from(&self.ending);
+        if let Some(success) = self.ending.as_ref().filter(|e| e.at == now && !e.record.capped) {
+            view.show_success(run, success.record);
+        }
         view.timeline = TimelineView::of(&self.timeline);
         view.params = ParamView::rows(&run.preset, &self.timeline.journal().start);
         SceneView::Alvis(Box::new(view))

@@ -5,10 +5,10 @@
 //! story only of the iteration whose result is on screen, and of each goal
 //! that ends, so the loop pays almost nothing for it.
 
-use crate::sim::forces::Forces;
-use crate::sim::policy::Policy;
-use crate::sim::robot::{Angles, Config, JOINTS};
-use crate::sim::run::{Event, GoalRecord, Run, body};
+use crate::sim::model::agent::forces::Forces;
+use crate::sim::model::agent::policy::Policy;
+use crate::sim::model::body::robot::{Angles, Config, JOINTS};
+use crate::sim::model::run::{Event, GoalRecord, Run, body};
 
 /// How a goal ended, for the message line.
 #[derive(Clone, Debug, PartialEq)]
@@ -205,7 +205,7 @@ pub fn strength_now(run: &Run) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::run::tests::run;
+    use crate::sim::model::run::tests::run;
 
     #[test]
     fn a_story_says_who_won_how_far_it_moved_and_how_the_strengths_changed() {

@@ -10,7 +10,7 @@ use ratatui::widgets::{Block, Clear, Paragraph, Wrap};
 
 use super::theme::Theme;
 use crate::app::{App, Screen, View, bindings};
-use crate::sim::alvis::Variant;
+use crate::sim::model::agent::alvis::Variant;
 
 /// The overlay's widest box.
 const WIDTH: u16 = 76;

@@ -160,7 +160,7 @@ pub fn grouped(n: u64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::run::GoalRecord;
+    use crate::sim::model::run::GoalRecord;
 
     fn story() -> Iteration {
         Iteration {

@@ -2,8 +2,8 @@
 
 use super::narration::{ended, grouped};
 use crate::app::{Notice, SceneKind, Screen};
-use crate::sim::goal_bins::KEEP;
-use crate::sim::reaching::Errors;
+use crate::sim::model::reaching::Errors;
+use crate::sim::model::run::bins::KEEP;
 
 /// What the message line says for `notice`.
 pub fn text(notice: &Notice) -> String {

@@ -11,7 +11,7 @@ use super::notice;
 use super::theme::Theme;
 use crate::app::bindings::{self, Overlay};
 use crate::app::{AlvisView, App, Mode, ReachView, SceneView, Speed, Tone, View};
-use crate::sim::reaching::Errors;
+use crate::sim::model::reaching::Errors;
 
 /// From this width on the status line takes its long form; below it the
 /// short one, whatever the numbers, so that it never switches form as they

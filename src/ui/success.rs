@@ -10,7 +10,7 @@ use ratatui::widgets::canvas::{Context, Points};
 use super::shapes;
 use super::theme::Theme;
 use crate::app::{AlvisView, View};
-use crate::sim::robot::Robot;
+use crate::sim::model::body::robot::Robot;
 
 /// The arm pane's title: the goal sought, or the goal just touched.
 pub fn title(name: &str, view: &View, alvis: &AlvisView) -> Line<'static> {

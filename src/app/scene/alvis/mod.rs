@@ -14,10 +14,10 @@ use crate::app::tally::Tally;
 use crate::app::timeline::Timeline;
 use crate::app::trail::Trail;
 use crate::app::view::{AlvisView, SceneView};
-use crate::sim::journal::{Change, Journal};
-use crate::sim::live;
-use crate::sim::preset::Preset;
-use crate::sim::run::{Event, Run};
+use crate::sim::model::preset::Preset;
+use crate::sim::model::run::{Event, Run};
+use crate::sim::model::run::journal::{Change, Journal};
+use crate::sim::model::run::live;
 
 /// The ALVIS run on screen.
 pub struct AlvisScene {
@@ -82,7 +82,7 @@ impl AlvisScene {
 
     /// One iteration on the timeline, told; the goals it ended go into
     /// `ended`.
-    fn step_told(&mut self, ended: &mut Vec<crate::sim::run::GoalRecord>) -> Event {
+    fn step_told(&mut self, ended: &mut Vec<crate::sim::model::run::GoalRecord>) -> Event {
         let before = Before::of(self.run());
         let event = self.timeline.step(ended);
         let story = before.told(self.run(), &event);

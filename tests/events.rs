@@ -86,7 +86,10 @@ fn g_never_stops_on_a_goal_given_up() {
     w.handle(Command::Step);
     let app = app_seeing(w.view());
     let screen = render_to_string(&app, 120, 40);
-    assert!(screen.contains("gave up on") && screen.contains("after 1 iterations"), "{screen}");
+    assert!(
+        screen.contains("gave up on") && screen.contains("after 1 iterations"),
+        "{screen}"
+    );
 }
 
 #[test]
@@ -124,7 +127,10 @@ fn the_literal_stall_says_why_on_screen() {
         let last = w.view().alvis().unwrap().last.clone().unwrap();
         if last.stalled() {
             let screen = render_to_string(&app_seeing(w.view()), 120, 40);
-            assert!(screen.contains("stalled: the winning don't-be's output weights"), "{screen}");
+            assert!(
+                screen.contains("stalled: the winning don't-be's output weights"),
+                "{screen}"
+            );
             stalled = true;
             break;
         }

@@ -5,19 +5,21 @@
 
 use super::files::SnapshotPlace;
 use super::reach::ReachScene;
-use super::record::Recording;
+use super::record::JournalRecording;
 use super::{Advanced, Effect, Scene};
 use crate::app::events::{Before, Ending, Iteration, ending, strength_now};
 use crate::app::live_view::{ParamView, TimelineView};
-use crate::app::protocol::{Command, Notice, SceneKind, Seek};
+use crate::app::protocol::{Command, Notice};
 use crate::app::tally::Tally;
+use crate::app::timeline::Seek;
 use crate::app::timeline::Timeline;
 use crate::app::trail::Trail;
+use crate::app::view::SceneKind;
 use crate::app::view::{AlvisView, SceneView};
 use crate::sim::model::preset::Preset;
-use crate::sim::model::run::{Event, Run};
 use crate::sim::model::run::journal::{Change, Journal};
 use crate::sim::model::run::live;
+use crate::sim::model::run::{Event, Run};
 
 /// The ALVIS run on screen.
 pub struct AlvisScene {
@@ -25,7 +27,7 @@ pub struct AlvisScene {
     trail: Trail,
     tally: Tally,
     files: SnapshotPlace,
-    recording: Recording,
+    recording: JournalRecording,
     /// The story of the iteration whose result is on screen, if it was told.
     last: Option<Iteration>,
     /// The newest goal to end, for the message line and the success frame.
@@ -43,7 +45,7 @@ impl AlvisScene {
             timeline,
             trail: Trail::default(),
             files,
-            recording: Recording::default(),
+            recording: JournalRecording::default(),
             last: None,
             ending: None,
         }
@@ -55,7 +57,7 @@ impl AlvisScene {
     pub fn open(run: Run, journal: Option<Journal>, record: Option<&std::path::Path>, files: SnapshotPlace) -> Self {
         let mut scene = Self::new(run, journal, files);
         if let Some(path) = record {
-            scene.recording = Recording::to(path, &scene.timeline).unwrap_or_default();
+            scene.recording = JournalRecording::to(path, &scene.timeline).unwrap_or_default();
         }
         scene
     }

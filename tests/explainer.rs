@@ -75,7 +75,11 @@ fn the_help_explains_the_panes_and_the_preset() {
 fn the_whole_run_and_each_key_on_the_chart() {
     let run = grown(300, 0);
     for (w, h) in SIZES {
-        for (mode, name) in [(ChartMode::Whole, "whole_run"), (ChartMode::Keys, "by_key")] {
+        for (mode, name) in [
+            (ChartMode::Whole, "whole_run"),
+            (ChartMode::Keys, "by_key"),
+            (ChartMode::First, "first_goals"),
+        ] {
             let mut a = app(AlvisView::still(&run, Vec::new()));
             a.chart.mode = mode;
             a.chart.zoom = name == "by_key" && w == 80;
@@ -99,7 +103,8 @@ fn side_by_side_the_runs_are_aligned_by_goal() {
         a.partner = Some(AlvisView::still(&random, Vec::new()));
         a.side_by_side = true;
         let screen = render_to_string(&a, w, h);
-        assert!(screen.contains("ALVIS mean") && screen.contains("RANDOM mean") && screen.contains("random 493"));
+        assert!(screen.contains("ALVIS mean") && screen.contains("RANDOM mean") && screen.contains("random baseline 493"));
+        assert_eq!(screen.matches("RANDOM").count(), 2, "named once in the title, once in the legend");
         insta::assert_snapshot!(format!("compare_{w}x{h}"), screen);
     }
 }
@@ -120,4 +125,65 @@ fn without_colour_the_goal_key_and_the_forces_still_stand_out() {
     // The push is dotted: its arrows leave gaps a solid line would not.
     let screen = render_to_string(&a, 120, 40);
     assert!(screen.contains("┄ push"));
+}
+
+/// The row of the first cell in the chart's plot (right of column
+/// `from`) that holds `symbol`.
+fn row_of(screen: &str, symbol: char, from: usize) -> Option<usize> {
+    screen
+        .lines()
+        .position(|l| l.chars().skip(from).any(|c| c == symbol))
+}
+
+/// The row whose y-axis label (left of the axis line) is `label`.
+fn label_row(screen: &str, label: &str) -> Option<usize> {
+    screen.lines().position(|l| {
+        let axis = l.split('│').nth(1).unwrap_or("");
+        axis.trim() == label
+    })
+}
+
+#[test]
+fn the_log_axis_labels_sit_at_their_values() {
+    let run = grown(300, 0);
+    for (w, h) in SIZES {
+        let mut view = AlvisView::still(&run, Vec::new());
+        if let alvis_tui::app::SceneView::Alvis(a) = &mut view.scene {
+            // Lines at exactly 100 (the baseline) and 1000 (the mean).
+            a.random_baseline = 100.0;
+            a.mean_time = Some(1000.0);
+            a.recent_times.clear();
+        }
+        let mut a = app(view);
+        a.chart.log = true;
+        a.chart.zoom = true;
+        let screen = render_to_string(&a, w, h);
+        let baseline = row_of(&screen, '▀', 8).or_else(|| row_of(&screen, '▄', 8));
+        assert_eq!(baseline, label_row(&screen, "100"), "the baseline at 100, {w}x{h}:\n{screen}");
+        assert_eq!(row_of(&screen, '•', 8), label_row(&screen, "1000"), "the mean at 1000, {w}x{h}:\n{screen}");
+        for label in ["1", "10", "100", "1000", "10k"] {
+            assert!(label_row(&screen, label).is_some(), "{label} on the axis, {w}x{h}:\n{screen}");
+        }
+        insta::assert_snapshot!(format!("log_chart_{w}x{h}"), screen);
+    }
+}
+
+#[test]
+fn the_help_s_explanation_opens_in_plain_words_and_scrolls_to_the_formulas() {
+    let run = grown(20, 10);
+    for (w, h) in SIZES {
+        let mut a = app(AlvisView::still(&run, Vec::new()));
+        a.help = true;
+        a.help_page = 1;
+        let top = render_to_string(&a, w, h);
+        assert!(top.contains("is told to touch one of twelve keys"), "{top}");
+        a.scroll_help(200);
+        alvis_tui::ui::clamp_help(&mut a, ratatui::layout::Rect::new(0, 0, w, h));
+        let bottom = render_to_string(&a, w, h);
+        assert!(bottom.contains("stalls.)"), "{bottom}");
+        if a.help_scroll > 0 {
+            assert!(top.contains("↓ more"), "a page that does not fit says so:\n{top}");
+        }
+        insta::assert_snapshot!(format!("help_scrolled_{w}x{h}"), bottom);
+    }
 }

@@ -143,13 +143,30 @@ pub fn footer_in(screen: Screen, overlay: Option<Overlay>, width: u16) -> String
         .find(|(o, _)| *o == overlay)
         .map_or("", |(_, keys)| *keys);
     let mut text = format!(" {own}");
-    // The panel passes the run's keys on: pause and step still act.
+    // The panel passes on the run's keys it does not take: pause and step
+    // still act, + and - change the value instead of the speed.
     if overlay == Overlay::Panel {
-        text.push_str(" │");
-        text.push_str(&footer(screen, width.saturating_sub(text.chars().count() as u16)));
+        let passed: Vec<&str> = rows(screen)
+            .filter(|b| !b.acts.iter().any(|(k, _)| PANEL_KEYS.contains(k)))
+            .filter_map(|b| b.short)
+            .collect();
+        text.push_str(" │ ");
+        text.push_str(&passed.join(" "));
     }
     text.chars().take(width as usize).collect()
 }
+
+/// The keys the live parameter panel takes before the table.
+const PANEL_KEYS: &[Key] = &[
+    Key::Char('+'),
+    Key::Char('='),
+    Key::Char('-'),
+    Key::Char('d'),
+    Key::Char('j'),
+    Key::Char('k'),
+    Key::Code(KeyCode::Tab),
+    Key::Code(KeyCode::Esc),
+];
 
 /// The footer of `screen` in `width` columns: the long form when it fits,
 /// else the short one, dropping entries before the last two (help, quit)
@@ -260,8 +277,13 @@ mod tests {
         );
         assert_eq!(
             footer(Screen::Compare, 120),
-            " space pause · → step · ← back · g to goal · +/- speed · s save both · r reset · c chart · ? help · q quit"
+            " space pause · → step · ← back · g to goal · +/- speed · s save both · r reset · 0-9*# pose · c chart · ? help · q quit"
         );
+        assert!(footer(Screen::Alvis, 200).contains("0-9*# pose · c chart · p policy · Tab params · t go to · m reaching"));
+        let panel = footer_in(Screen::Alvis, Some(Overlay::Panel), 120);
+        assert!(panel.starts_with(" ↑↓ pick · +/- change") && panel.contains("␣:pause"), "{panel}");
+        assert!(!panel.contains("speed"), "in the panel + and - change the value: {panel}");
+        assert!(footer_in(Screen::Alvis, Some(Overlay::Help), 120).contains("wheel scroll"));
     }
 
     #[test]

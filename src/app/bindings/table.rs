@@ -193,7 +193,7 @@ pub static BINDINGS: &[Binding] = &[
         keys: "0-9 * #",
         help: "pose that key's goal now (step 1, chosen by you)",
         footer: Some("0-9*# pose"),
-        short: Some("0-9:pose"),
+        short: None,
         acts: &[
             (Key::Char('1'), Action::Pose('1')),
             (Key::Char('2'), Action::Pose('2')),

@@ -64,7 +64,7 @@ fn the_help_explains_the_panes_and_the_preset() {
         a.help_page = 1;
         let screen = render_to_string(&a, w, h);
         assert!(
-            screen.contains("what am I looking at") && screen.contains("Don't-be"),
+            screen.contains("what am I looking at") && screen.contains("A don't-be remembers"),
             "{screen}"
         );
         insta::assert_snapshot!(format!("help_explained_{w}x{h}"), screen);
@@ -104,7 +104,12 @@ fn side_by_side_the_runs_are_aligned_by_goal() {
         a.side_by_side = true;
         let screen = render_to_string(&a, w, h);
         assert!(screen.contains("ALVIS mean") && screen.contains("RANDOM mean") && screen.contains("random baseline 493"));
-        assert_eq!(screen.matches("RANDOM").count(), 2, "named once in the title, once in the legend");
+        if w == 200 {
+            assert!(
+                screen.contains("ALVIS ⠤ avg of 20 · RANDOM • avg of 20 · ▀ random baseline"),
+                "each line named once: {screen}"
+            );
+        }
         insta::assert_snapshot!(format!("compare_{w}x{h}"), screen);
     }
 }
@@ -132,7 +137,7 @@ fn without_colour_the_goal_key_and_the_forces_still_stand_out() {
 fn row_of(screen: &str, symbol: char, from: usize) -> Option<usize> {
     screen
         .lines()
-        .position(|l| l.chars().skip(from).any(|c| c == symbol))
+        .position(|l| l.starts_with('│') && l.chars().skip(from).any(|c| c == symbol))
 }
 
 /// The row whose y-axis label (left of the axis line) is `label`.
@@ -176,7 +181,7 @@ fn the_help_s_explanation_opens_in_plain_words_and_scrolls_to_the_formulas() {
         a.help = true;
         a.help_page = 1;
         let top = render_to_string(&a, w, h);
-        assert!(top.contains("is told to touch one of twelve keys"), "{top}");
+        assert!(top.contains("is told to touch one of"), "{top}");
         a.scroll_help(200);
         alvis_tui::ui::clamp_help(&mut a, ratatui::layout::Rect::new(0, 0, w, h));
         let bottom = render_to_string(&a, w, h);

@@ -22,23 +22,20 @@ pub fn line(story: &Iteration, width: usize) -> String {
     text
 }
 
-/// What the iteration did, most telling first.
+/// What the iteration did, most telling first: a goal's end, then who
+/// won step 2, the move, and the reinforcement of step 6.
 fn parts(story: &Iteration) -> Vec<String> {
     if story.stalled() {
         return vec![STALLED.to_string()];
     }
-    let mut parts = Vec::new();
+    let mut parts: Vec<String> = story.ending.iter().map(ended).collect();
     match &story.push {
         Some(push) => parts.push(won(push)),
-        None => parts.push("the random baseline moved each joint by a uniform draw in ±q".into()),
+        None => parts.push("a random step in ±q per joint".into()),
     }
     parts.push(moved(story));
-    match (&story.ending, &story.push) {
-        (Some(ending), _) => parts.push(ended(ending)),
-        (None, Some(push)) => parts.push(failed(push, story.pull)),
-        (None, None) => {}
-    }
-    if story.push.is_some() && story.ending.is_none() {
+    if let (None, Some(push)) = (&story.ending, &story.push) {
+        parts.push(failed(push, story.pull));
         parts.push(pulled(story.pull));
     }
     parts

@@ -37,21 +37,28 @@ fn preset_name(view: &View, alvis: &AlvisView) -> String {
     name
 }
 
-/// The speed asked for and the speed measured, told apart.
-fn speeds(view: &View, long: bool) -> String {
+/// The speed asked for and the speed measured, told apart, in the form
+/// for `width`.
+fn speeds(view: &View, width: u16) -> String {
     let target = view.speed.label();
     let rate = if view.rate >= 1e5 {
         format!("{:.2}M", view.rate / 1e6)
     } else {
         format!("{:.0}", view.rate)
     };
-    match (view.mode, long) {
-        (Mode::Paused, true) => format!("speed {target} when running"),
-        (Mode::Paused, false) => format!("speed {target}"),
-        (_, true) => format!("speed {target}, measured {rate} it/s"),
-        (_, false) => format!("{target} (at {rate}/s)"),
+    match (view.mode, width) {
+        (Mode::Paused, LONG_STATUS..) => format!("speed {target} when running"),
+        (Mode::Paused, MEDIUM_STATUS..) => format!("speed {target}"),
+        (Mode::Paused, _) => target,
+        (_, LONG_STATUS..) => format!("speed {target}, measured {rate} it/s"),
+        (_, MEDIUM_STATUS..) => format!("{target} (at {rate}/s)"),
+        _ => format!("{target}→{rate}"),
     }
 }
+
+/// From this width on the status line takes its medium form, below it
+/// the narrow one.
+const MEDIUM_STATUS: u16 = 110;
 
 /// The status line of the ALVIS run: one form per width.
 fn status_line(view: &View, alvis: &AlvisView, theme: Theme, width: u16) -> Line<'static> {
@@ -67,20 +74,15 @@ fn status_line(view: &View, alvis: &AlvisView, theme: Theme, width: u16) -> Line
         view.label(alvis.goal),
         grouped(alvis.total_iterations),
     );
-    let text = if width >= LONG_STATUS {
-        format!(
-            " {policy} · preset {preset} · goal {goal} · {} achieved, {} given up · iteration {iteration} · mean {mean} · {}",
-            alvis.achieved,
-            alvis.capped,
-            speeds(view, true),
-        )
-    } else {
-        format!(
-            " {policy} {preset} │ goal {goal} │ {} done, {} given up │ it {iteration} │ mean {mean} │ {}",
-            alvis.achieved,
-            alvis.capped,
-            speeds(view, false),
-        )
+    let (done, capped, speed) = (alvis.achieved, alvis.capped, speeds(view, width));
+    let text = match width {
+        LONG_STATUS.. => format!(
+            " {policy} · preset {preset} · goal {goal} · {done} achieved, {capped} given up · iteration {iteration} · mean {mean} · {speed}"
+        ),
+        MEDIUM_STATUS.. => format!(
+            " {policy} {preset} │ goal {goal} │ {done} done, {capped} given up │ it {iteration} │ mean {mean} │ {speed}"
+        ),
+        _ => format!(" {policy} {preset} │ goal {goal} │ {done} done, {capped} capped │ it {iteration} │ mean {mean} │ {speed}"),
     };
     Line::from(vec![
         Span::styled(
@@ -203,6 +205,14 @@ fn message_line(app: &App, theme: Theme) -> Line<'static> {
     Line::from(spans)
 }
 
+/// While paused on an iteration whose story is told, the story says more
+/// than the notices of goals that ended before it (it tells its own goal's
+/// end itself).
+fn told_instead(app: &App, view: &View) -> bool {
+    let told = view.mode == Mode::Paused && view.alvis().is_some_and(|a| a.last.is_some());
+    told && app.messages.iter().all(|m| matches!(m.notice, crate::app::Notice::Ended(_)))
+}
+
 /// What takes the keys before the screen's table, if anything.
 fn overlay(app: &App) -> Option<Overlay> {
     if app.prompt.is_some() {
@@ -227,7 +237,7 @@ pub fn render(frame: &mut Frame<'_>, areas: &Areas, app: &App, view: &View, them
         SceneView::Alvis(alvis) => status_line(view, alvis, theme, areas.status.width),
     };
     frame.render_widget(Paragraph::new(line), areas.status);
-    let message = match (&app.prompt, app.messages.is_empty()) {
+    let message = match (&app.prompt, app.messages.is_empty() || told_instead(app, view)) {
         (Some(prompt), _) => Line::from(vec![
             Span::styled(
                 " load snapshot (type a path, or Enter for the picked file; Esc: cancel): ",

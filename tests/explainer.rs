@@ -103,7 +103,9 @@ fn side_by_side_the_runs_are_aligned_by_goal() {
         a.partner = Some(AlvisView::still(&random, Vec::new()));
         a.side_by_side = true;
         let screen = render_to_string(&a, w, h);
-        assert!(screen.contains("ALVIS mean") && screen.contains("RANDOM mean") && screen.contains("random baseline 493"));
+        assert!(
+            screen.contains("ALVIS mean") && screen.contains("RANDOM mean") && screen.contains("random baseline 493")
+        );
         if w == 200 {
             assert!(
                 screen.contains("ALVIS ⠤ avg of 20 · RANDOM • avg of 20 · ▀ random baseline"),
@@ -164,10 +166,21 @@ fn the_log_axis_labels_sit_at_their_values() {
         a.chart.zoom = true;
         let screen = render_to_string(&a, w, h);
         let baseline = row_of(&screen, '▀', 8).or_else(|| row_of(&screen, '▄', 8));
-        assert_eq!(baseline, label_row(&screen, "100"), "the baseline at 100, {w}x{h}:\n{screen}");
-        assert_eq!(row_of(&screen, '•', 8), label_row(&screen, "1000"), "the mean at 1000, {w}x{h}:\n{screen}");
+        assert_eq!(
+            baseline,
+            label_row(&screen, "100"),
+            "the baseline at 100, {w}x{h}:\n{screen}"
+        );
+        assert_eq!(
+            row_of(&screen, '•', 8),
+            label_row(&screen, "1000"),
+            "the mean at 1000, {w}x{h}:\n{screen}"
+        );
         for label in ["1", "10", "100", "1000", "10k"] {
-            assert!(label_row(&screen, label).is_some(), "{label} on the axis, {w}x{h}:\n{screen}");
+            assert!(
+                label_row(&screen, label).is_some(),
+                "{label} on the axis, {w}x{h}:\n{screen}"
+            );
         }
         insta::assert_snapshot!(format!("log_chart_{w}x{h}"), screen);
     }

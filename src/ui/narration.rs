@@ -24,7 +24,7 @@ pub fn line(story: &Iteration, width: usize) -> String {
 
 /// What the iteration did, most telling first: a goal's end, then who
 /// won step 2, the move, and the reinforcement of step 6.
-fn parts(story: &Iteration) -> Vec<String> {
+pub fn parts(story: &Iteration) -> Vec<String> {
     if story.stalled() {
         return vec![STALLED.to_string()];
     }

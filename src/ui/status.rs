@@ -82,7 +82,9 @@ fn status_line(view: &View, alvis: &AlvisView, theme: Theme, width: u16) -> Line
         MEDIUM_STATUS.. => format!(
             " {policy} {preset} │ goal {goal} │ {done} done, {capped} given up │ it {iteration} │ mean {mean} │ {speed}"
         ),
-        _ => format!(" {policy} {preset} │ goal {goal} │ {done} done, {capped} capped │ it {iteration} │ mean {mean} │ {speed}"),
+        _ => format!(
+            " {policy} {preset} │ goal {goal} │ {done} done, {capped} capped │ it {iteration} │ mean {mean} │ {speed}"
+        ),
     };
     Line::from(vec![
         Span::styled(
@@ -210,7 +212,10 @@ fn message_line(app: &App, theme: Theme) -> Line<'static> {
 /// end itself).
 fn told_instead(app: &App, view: &View) -> bool {
     let told = view.mode == Mode::Paused && view.alvis().is_some_and(|a| a.last.is_some());
-    told && app.messages.iter().all(|m| matches!(m.notice, crate::app::Notice::Ended(_)))
+    told && app
+        .messages
+        .iter()
+        .all(|m| matches!(m.notice, crate::app::Notice::Ended(_)))
 }
 
 /// What takes the keys before the screen's table, if anything.

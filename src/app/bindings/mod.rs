@@ -279,10 +279,18 @@ mod tests {
             footer(Screen::Compare, 120),
             " space pause · → step · ← back · g to goal · +/- speed · s save both · r reset · 0-9*# pose · c chart · ? help · q quit"
         );
-        assert!(footer(Screen::Alvis, 200).contains("0-9*# pose · c chart · p policy · Tab params · t go to · m reaching"));
+        assert!(
+            footer(Screen::Alvis, 200).contains("0-9*# pose · c chart · p policy · Tab params · t go to · m reaching")
+        );
         let panel = footer_in(Screen::Alvis, Some(Overlay::Panel), 120);
-        assert!(panel.starts_with(" ↑↓ pick · +/- change") && panel.contains("␣:pause"), "{panel}");
-        assert!(!panel.contains("speed"), "in the panel + and - change the value: {panel}");
+        assert!(
+            panel.starts_with(" ↑↓ pick · +/- change") && panel.contains("␣:pause"),
+            "{panel}"
+        );
+        assert!(
+            !panel.contains("speed"),
+            "in the panel + and - change the value: {panel}"
+        );
         assert!(footer_in(Screen::Alvis, Some(Overlay::Help), 120).contains("wheel scroll"));
     }
 

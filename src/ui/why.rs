@@ -32,19 +32,36 @@ pub fn render(frame: &mut Frame<'_>, area: Rect, alvis: &AlvisView, theme: Theme
     let bar = inner_width.saturating_sub(2 + 4 * NUMBER + 1).min(21);
     let mut lines = vec![header(bar, theme)];
     lines.extend((0..JOINTS).map(|j| row(forces, j, bar, theme)));
-    // Room under the joints: the last iteration told, one part a line.
-    if let Some(story) = &alvis.last {
-        lines.push(Line::raw(""));
-        let what = super::narration::parts(story);
-        lines.extend(what.into_iter().map(|p| Line::styled(format!("· {p}"), theme.dim())));
-    }
     let title = if inner_width >= 46 {
         format!(" Why it moves · k_r·e(θ) per joint, clip ±{} ", forces.q)
     } else {
         format!(" Why it moves · clip ±{} ", forces.q)
     };
-    let text = Paragraph::new(lines).wrap(ratatui::widgets::Wrap { trim: false });
-    frame.render_widget(text.block(Block::bordered().title(title)), area);
+    let block = Block::bordered().title(title);
+    let inner = block.inner(area);
+    frame.render_widget(block, area);
+    let table = lines.len() as u16;
+    frame.render_widget(
+        Paragraph::new(lines),
+        Rect {
+            height: table.min(inner.height),
+            ..inner
+        },
+    );
+    // Room under the joints: the last iteration told, one part a line.
+    if let Some(story) = alvis.last.as_ref().filter(|_| inner.height > table + 1) {
+        let what = super::narration::parts(story);
+        let told: Vec<Line<'static>> = what
+            .into_iter()
+            .map(|p| Line::styled(format!("· {p}"), theme.dim()))
+            .collect();
+        let rest = Rect {
+            y: inner.y + table + 1,
+            height: inner.height - table - 1,
+            ..inner
+        };
+        frame.render_widget(Paragraph::new(told).wrap(ratatui::widgets::Wrap { trim: false }), rest);
+    }
 }
 
 fn header(bar: usize, theme: Theme) -> Line<'static> {

@@ -37,7 +37,31 @@ pub fn render(frame: &mut Frame<'_>, area: Rect, alvis: &AlvisView, theme: Theme
     } else {
         format!(" Why it moves · clip ±{} ", forces.q)
     };
-    frame.render_widget(Paragraph::new(lines).block(Block::bordered().title(title)), area);
+    let block = Block::bordered().title(title);
+    let inner = block.inner(area);
+    frame.render_widget(block, area);
+    let table = lines.len() as u16;
+    frame.render_widget(
+        Paragraph::new(lines),
+        Rect {
+            height: table.min(inner.height),
+            ..inner
+        },
+    );
+    // Room under the joints: the last iteration told, one part a line.
+    if let Some(story) = alvis.last.as_ref().filter(|_| inner.height > table + 1) {
+        let what = super::narration::parts(story);
+        let told: Vec<Line<'static>> = what
+            .into_iter()
+            .map(|p| Line::styled(format!("· {p}"), theme.dim()))
+            .collect();
+        let rest = Rect {
+            y: inner.y + table + 1,
+            height: inner.height - table - 1,
+            ..inner
+        };
+        frame.render_widget(Paragraph::new(told).wrap(ratatui::widgets::Wrap { trim: false }), rest);
+    }
 }
 
 fn header(bar: usize, theme: Theme) -> Line<'static> {

@@ -44,6 +44,7 @@ pub mod run_checks;
 pub mod run_edits;
 pub mod run_goal_inputs;
 pub mod schedule;
+pub mod schema;
 pub mod snapshot;
 pub mod temporaries;
 pub mod units;

@@ -18,7 +18,7 @@ use serde_json::Value;
 
 use super::choice::kebab;
 use super::error::FieldError;
-use super::preset::{BUILTIN_PRESETS, Preset};
+use super::preset::Preset;
 
 /// The preset with `assignment` (`name=value`) applied and validated.
 pub fn apply(preset: &Preset, assignment: &str) -> Result<Preset, FieldError> {
@@ -41,33 +41,38 @@ pub fn apply(preset: &Preset, assignment: &str) -> Result<Preset, FieldError> {
     Ok(changed)
 }
 
-/// Every name `--set` takes, sorted: the fields of `preset` and those the
-/// shipped presets write out (a field left at its default, such as
-/// `robot.kind`, is not written).
-pub fn names(preset: &Preset) -> Vec<String> {
-    let mut out = Vec::new();
-    leaves(
-        &serde_json::to_value(preset).expect("a preset always serialises"),
-        "",
-        &mut out,
-    );
-    for (_, text) in BUILTIN_PRESETS {
-        if let Ok(other) = ron::from_str::<Preset>(text) {
-            leaves(
-                &serde_json::to_value(&other).expect("a preset always serialises"),
-                "",
-                &mut out,
-            );
-        }
-    }
-    out.sort();
-    out.dedup();
-    out
+/// Every name `--set` takes, sorted, from the preset types themselves.
+pub fn names() -> Vec<String> {
+    super::schema::names()
 }
 
+/// An unknown name, with the nearest known one when it is close (a typo)
+/// and every known one.
 fn unknown(name: &str) -> FieldError {
-    let (preset, _) = Preset::load(super::preset::DEFAULT_PRESET).expect("the default preset loads");
-    FieldError::new(name, format!("unknown parameter; known: {}", names(&preset).join(", ")))
+    let known = names();
+    let nearest = known
+        .iter()
+        .map(|k| (edit_distance(name, k), k))
+        .min()
+        .filter(|(d, _)| *d <= 2.max(name.len() / 4))
+        .map_or(String::new(), |(_, k)| format!(" (did you mean {k}?)"));
+    FieldError::new(name, format!("unknown parameter{nearest}; known: {}", known.join(", ")))
+}
+
+/// Levenshtein distance, in characters.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut diagonal = row[0];
+        row[0] = i + 1;
+        for (j, cb) in b.iter().enumerate() {
+            let substituted = diagonal + usize::from(ca != *cb);
+            diagonal = row[j + 1];
+            row[j + 1] = substituted.min(row[j] + 1).min(diagonal + 1);
+        }
+    }
+    row[b.len()]
 }
 
 /// The node a dotted path names; a missing field of a struct is added (as
@@ -108,22 +113,6 @@ fn node<'a>(tree: &'a mut Value, path: &str) -> Option<&'a mut Value> {
 /// {...}}`), which is set whole.
 fn is_struct(fields: &serde_json::Map<String, Value>) -> bool {
     !(fields.len() == 1 && fields.keys().all(|k| k.starts_with(|c: char| c.is_ascii_uppercase())))
-}
-
-fn leaves(tree: &Value, prefix: &str, out: &mut Vec<String>) {
-    match tree {
-        Value::Object(fields) if is_struct(fields) => {
-            for (key, value) in fields {
-                let name = if prefix.is_empty() {
-                    key.clone()
-                } else {
-                    format!("{prefix}.{key}")
-                };
-                leaves(value, &name, out);
-            }
-        }
-        _ => out.push(prefix.to_string()),
-    }
 }
 
 /// The value's text as the tree node it replaces: RON for numbers, lists,
@@ -204,6 +193,7 @@ mod tests {
     use super::*;
     use crate::sim::alvis::Variant;
     use crate::sim::policy::Policy;
+    use crate::sim::preset::BUILTIN_PRESETS;
     use crate::sim::reaching::{Errors, Target};
     use crate::sim::robot::Kind;
 
@@ -258,7 +248,7 @@ mod tests {
         let p = paper();
         let err = set(&p, "alvis.kr=2").unwrap_err();
         assert!(
-            err.starts_with("alvis.kr: unknown parameter; known: ") && err.contains("alvis.k_r"),
+            err.starts_with("alvis.kr: unknown parameter (did you mean alvis.k_r?); known: "),
             "{err}"
         );
         assert!(err.contains("robot.kind") && err.contains("goals.both_hands"), "{err}");
@@ -287,25 +277,105 @@ mod tests {
         );
     }
 
+    /// Values for the names no shipped preset writes (each at its default).
+    const UNWRITTEN: &[(&str, &str)] = &[
+        ("alvis.goals_as", "inputs"),
+        ("alvis.goal_net.rate", "0.25"),
+        ("alvis.goal_net.steps", "20"),
+        ("alvis.recording", "inside-margin"),
+        ("alvis.record_margin", "0.25"),
+        ("alvis.record_rate", "0.75"),
+        ("goals.extra", "[(0.5, 0.5)]"),
+        ("schedule", "(training_goals: 10, held_out: [0])"),
+    ];
+
+    /// Every listed name is taken: set to its own value in each shipped
+    /// preset that writes it (which then changes nothing), or, for a field
+    /// none writes, to the value above.
     #[test]
-    fn every_field_of_every_shipped_preset_can_be_set() {
-        for (name, _) in BUILTIN_PRESETS {
-            let preset = Preset::load(name).unwrap().0;
-            let tree = serde_json::to_value(&preset).unwrap();
-            for field in names(&preset) {
-                // Fields another preset writes and this one leaves at their default.
-                let Some(current) = node(&mut tree.clone(), &field)
-                    .map(|v| v.clone())
-                    .filter(|v| !v.is_null())
-                else {
+    fn every_listed_name_is_accepted() {
+        let presets: Vec<Preset> = BUILTIN_PRESETS
+            .iter()
+            .map(|(n, _)| Preset::load(n).unwrap().0)
+            .collect();
+        for field in names() {
+            let mut tried = false;
+            for preset in &presets {
+                let tree = serde_json::to_value(preset).unwrap();
+                let Some(current) = node(&mut tree.clone(), &field).filter(|v| !v.is_null()).cloned() else {
                     continue;
                 };
-                // Setting a field to its own value (written as RON) changes nothing.
                 let text = ron_text(&current);
-                let same = set(&preset, &format!("{field}={text}"));
-                assert_eq!(same.as_ref(), Ok(&preset), "{name}: {field}={text}");
+                let same = set(preset, &format!("{field}={text}"));
+                assert_eq!(same.as_ref(), Ok(preset), "{}: {field}={text}", preset.name);
+                tried = true;
+            }
+            if let Some((_, text)) = UNWRITTEN.iter().find(|(n, _)| *n == field) {
+                let changed = set(&presets[0], &format!("{field}={text}"));
+                assert!(
+                    changed.as_ref().is_ok_and(|p| p != &presets[0]),
+                    "{field}={text}: {changed:?}"
+                );
+                tried = true;
+            }
+            assert!(
+                tried,
+                "{field} is listed but no test value sets it: add one to UNWRITTEN"
+            );
+        }
+    }
+
+    /// Every name the preset types accept is listed: at the root and in every
+    /// struct on a listed path, serde's own refusal of an unknown field says
+    /// which fields it takes, and each is listed (or leads to listed names).
+    #[test]
+    fn every_accepted_name_is_listed() {
+        let listed = names();
+        let listed_or_leads_to = |name: &str| listed.iter().any(|n| n == name || n.starts_with(&format!("{name}.")));
+        let mut structs: Vec<String> = vec![String::new()];
+        for name in &listed {
+            let parts: Vec<&str> = name.split('.').collect();
+            structs.extend((1..parts.len()).map(|k| parts[..k].join(".")));
+        }
+        structs.sort();
+        structs.dedup();
+        for prefix in structs {
+            let bogus = if prefix.is_empty() {
+                "no_such_field".to_string()
+            } else {
+                format!("{prefix}.no_such_field")
+            };
+            let mut tree = serde_json::to_value(paper()).unwrap();
+            *node(&mut tree, &bogus).unwrap() = Value::from(1);
+            let message = serde_json::from_value::<Preset>(tree).unwrap_err().to_string();
+            assert!(
+                message.starts_with("unknown field `no_such_field`"),
+                "{bogus}: {message}"
+            );
+            let expected = message.split_once("expected").unwrap().1;
+            for field in expected.split('`').skip(1).step_by(2) {
+                let full = if prefix.is_empty() {
+                    field.to_string()
+                } else {
+                    format!("{prefix}.{field}")
+                };
+                assert!(listed_or_leads_to(&full), "{full} is accepted but not listed");
             }
         }
+    }
+
+    #[test]
+    fn a_near_miss_is_named() {
+        let err = set(&paper(), "alvis.recordin=replace").unwrap_err();
+        assert!(
+            err.starts_with("alvis.recordin: unknown parameter (did you mean alvis.recording?); known: "),
+            "{err}"
+        );
+        let far = set(&paper(), "colour=blue").unwrap_err();
+        assert!(far.starts_with("colour: unknown parameter; known: "), "{far}");
+        assert_eq!(edit_distance("k_r", "kr"), 1);
+        assert_eq!(edit_distance("", "abc"), 3);
+        assert_eq!(edit_distance("flaw", "lawn"), 2);
     }
 
     /// A tree node written back as the RON a user would type.

@@ -25,11 +25,7 @@ pub fn render(frame: &mut Frame<'_>, areas: ReachAreas, view: &View, reach: &Rea
 
 fn arm(frame: &mut Frame<'_>, area: Rect, view: &View, reach: &ReachView, theme: Theme) {
     let (x, y) = shapes::workspace(&view.trunk, &view.goals, area);
-    let title = if reach.strobe.is_empty() {
-        " Reaching "
-    } else {
-        " Reaching · strobe after iterations 1, 2, 4, …, 256 "
-    };
+    let title = format!(" Reaching{} ", strobe_title(reach.strobe.len()));
     let canvas = Canvas::default()
         .block(Block::bordered().title(title))
         .marker(Marker::Braille)
@@ -55,6 +51,16 @@ fn arm(frame: &mut Frame<'_>, area: Rect, view: &View, reach: &ReachView, theme:
             shapes::joints(ctx, &reach.arm, theme.arm());
         });
     frame.render_widget(canvas, area);
+}
+
+/// The strobe's iterations as drawn: the powers of two the reach ran to.
+fn strobe_title(ghosts: usize) -> String {
+    let powers: Vec<String> = (0..ghosts).map(|k| (1u64 << k).to_string()).collect();
+    match powers.as_slice() {
+        [] => String::new(),
+        [_, _, _, _, ..] => format!(" · strobe after iterations 1, 2, 4, …, {}", powers[ghosts - 1]),
+        few => format!(" · strobe after iterations {}", few.join(", ")),
+    }
 }
 
 fn info(frame: &mut Frame<'_>, area: Rect, reach: &ReachView, theme: Theme) {
@@ -120,4 +126,17 @@ fn errors(frame: &mut Frame<'_>, area: Rect, reach: &ReachView, theme: Theme) {
                 .labels([Line::from("0"), Line::from(format!("{y_max:.2}"))]),
         );
     frame.render_widget(chart, area);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::strobe_title;
+
+    #[test]
+    fn the_strobe_title_ends_at_the_last_ghost_drawn() {
+        assert_eq!(strobe_title(0), "");
+        assert_eq!(strobe_title(2), " · strobe after iterations 1, 2");
+        assert_eq!(strobe_title(8), " · strobe after iterations 1, 2, 4, …, 128");
+        assert_eq!(strobe_title(9), " · strobe after iterations 1, 2, 4, …, 256");
+    }
 }

@@ -2,8 +2,8 @@
 //! (<https://docs.asciinema.org/manual/asciicast/v2/>): a JSON header line,
 //! then one `[time, "o", text]` event per frame, each frame the `--render`
 //! screen of that iteration after a clear. A frame every N iterations, N
-//! chosen so that the recording has at most [`FRAMES`] frames a tenth of a
-//! second apart: about a minute, whatever the run's length.
+//! chosen so that the recording has the first screen and at most [`FRAMES`]
+//! more, a tenth of a second apart: about a minute, whatever the run's length.
 
 use std::fs::File;
 use std::io::{BufWriter, Write};
@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 
 use crate::sim::error::LoadError;
 
-/// Frames in a recording, at most.
+/// Frames in a recording after the first, at most.
 pub(crate) const FRAMES: u64 = 600;
 /// Seconds between frames.
 const FRAME_SECONDS: f64 = 0.1;

@@ -62,10 +62,10 @@ pub(crate) fn compare(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
         progress.set_position(done);
     });
     progress.finish_and_clear();
-    let table = comparison::markdown(&rows) + &per_key_tables(&rows);
+    let table = comparison::markdown(&rows, true) + &per_key_tables(&rows);
     let written_table = args.out.as_ref().map(|path| {
         if path.extension().is_some_and(|e| e == "md") {
-            table.clone()
+            comparison::markdown(&rows, false) + &per_key_tables(&rows)
         } else {
             comparison::csv(&rows)
         }

@@ -159,10 +159,13 @@ fn against_alvis(rows: &[Row]) -> impl Iterator<Item = (&Row, (f64, f64, bool))>
     rows.iter().map(move |row| (row, difference(&row.summary, alvis)))
 }
 
-/// The table as Markdown.
-pub fn markdown(rows: &[Row]) -> String {
-    let mut out = String::from(
-        "| run | mean per goal | steady state | steady vs ALVIS | capped goals | iterations/s |\n|---|---|---|---|---|---|\n",
+/// The table as Markdown: with `rate`, the iterations per second, which
+/// depend on the machine and its load and so stay out of a file meant to
+/// be committed (regenerating it leaves the checkout clean).
+pub fn markdown(rows: &[Row], rate: bool) -> String {
+    let (rate_head, rate_rule) = if rate { (" iterations/s |", "---|") } else { ("", "") };
+    let mut out = format!(
+        "| run | mean per goal | steady state | steady vs ALVIS | capped goals |{rate_head}\n|---|---|---|---|---|{rate_rule}\n",
     );
     for (row, (diff, ci, differs)) in against_alvis(rows) {
         let s = &row.summary;
@@ -174,16 +177,20 @@ pub fn markdown(rows: &[Row]) -> String {
                 if differs { "differs" } else { "no difference shown" }
             )
         };
+        let rate = if rate {
+            format!(" {:.2} M |", s.iterations_per_second / 1e6)
+        } else {
+            String::new()
+        };
         let _ = writeln!(
             out,
-            "| {} | {:.1} ± {:.1} | {:.1} ± {:.1} | {versus} | {} | {:.2} M |",
+            "| {} | {:.1} ± {:.1} | {:.1} ± {:.1} | {versus} | {} |{rate}",
             row.name,
             s.mean_iterations_per_goal,
             s.mean_ci95,
             s.steady_iterations_per_goal,
             s.steady_ci95,
             s.capped_goals,
-            s.iterations_per_second / 1e6
         );
     }
     out

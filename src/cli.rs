@@ -40,6 +40,10 @@ pub struct Cli {
     /// Sharding across machines.
     #[command(flatten)]
     pub(crate) shard: ShardArgs,
+    /// The top-level and global options given on the command line (long
+    /// names), for the combination check: a default is not given.
+    #[arg(skip)]
+    pub(crate) given: Vec<String>,
 }
 
 /// `--preset`'s help, naming every shipped preset.
@@ -184,9 +188,14 @@ pub struct SnapshotArgs {
 pub enum Command {
     /// Train the forward-kinematics network for the preset's trunk.
     Train {
-        /// Where to write the network (RON) [default: the preset's own network file]
+        /// Where to write the network (RON) [default: the preset's network
+        /// file name, e.g. trunk-net.ron, in the current directory]
         #[arg(long, value_name = "FILE")]
         out: Option<PathBuf>,
+        /// Replace FILE if it exists (regenerating a shipped network is
+        /// `--out presets/trunk-net.ron --force`).
+        #[arg(long)]
+        force: bool,
         /// Adam steps (16 random configurations each).
         #[arg(long, default_value_t = 300_000, value_name = "N")]
         steps: u64,
@@ -208,6 +217,15 @@ pub enum Command {
     Sensitivity(crate::headless::Request),
     /// Combine the JSON lines of `--shard` runs into one run's summary, CSV and plot, or sweep table.
     Merge(MergeArgs),
+    /// Print a shell's completion script, e.g. `alvis-tui completions bash >
+    /// ~/.local/share/bash-completion/completions/alvis-tui`.
+    Completions {
+        /// The shell.
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
+    },
+    /// Print the manual page (roff), e.g. `alvis-tui man > alvis-tui.1; man -l alvis-tui.1`.
+    Man,
 }
 
 const EXAMPLES: &[(&str, &str)] = &[
@@ -252,8 +270,11 @@ const EXAMPLES: &[(&str, &str)] = &[
 /// The text after `--help`: the explorer's keys and a few examples.
 fn epilogue() -> String {
     let mut text = String::from("Explorer keys:\n");
-    for b in bindings::rows(Screen::Alvis) {
-        let _ = writeln!(text, "  {:<10} {}", b.keys, b.help);
+    let rows: Vec<_> = bindings::rows(Screen::Alvis).collect();
+    // As wide as the widest keys, so every description starts in one column.
+    let width = rows.iter().map(|b| b.keys.chars().count()).max().unwrap_or(0);
+    for b in rows {
+        let _ = writeln!(text, "  {:<width$} {}", b.keys, b.help);
     }
     text.push_str("\nExamples:\n");
     for (command, what) in EXAMPLES {
@@ -270,9 +291,34 @@ impl Cli {
 
     /// Parse the process's arguments (exits with usage on error).
     pub fn parse_args() -> Self {
-        let matches = Self::command_with_help().get_matches();
-        Self::from_arg_matches(&matches).unwrap_or_else(|e| e.exit())
+        Self::parse_from_args(std::env::args_os()).unwrap_or_else(|e| e.exit())
     }
+
+    /// Parse `args` (the program's name first), noting which options were given.
+    pub(crate) fn parse_from_args<I, T>(args: I) -> Result<Self, clap::Error>
+    where
+        I: IntoIterator<Item = T>,
+        T: Into<std::ffi::OsString> + Clone,
+    {
+        let command = Self::command_with_help();
+        let matches = command.clone().try_get_matches_from(args)?;
+        let mut cli = Self::from_arg_matches(&matches)?;
+        cli.given = command
+            .get_arguments()
+            .filter(|a| given(&matches, a.get_id().as_str()))
+            .filter_map(|a| a.get_long().map(str::to_string))
+            .collect();
+        Ok(cli)
+    }
+}
+
+/// Whether option `id` was typed, at the top level or (a global one) after
+/// the subcommand.
+fn given(matches: &clap::ArgMatches, id: &str) -> bool {
+    let typed = |m: &clap::ArgMatches| {
+        m.try_contains_id(id).unwrap_or(false) && m.value_source(id) == Some(clap::parser::ValueSource::CommandLine)
+    };
+    typed(matches) || matches.subcommand().is_some_and(|(_, sub)| typed(sub))
 }
 
 fn parse_size(s: &str) -> Result<(u16, u16), String> {
@@ -291,6 +337,20 @@ mod tests {
     #[test]
     fn argument_definitions_are_consistent() {
         Cli::command_with_help().debug_assert();
+    }
+
+    #[test]
+    fn the_help_keys_line_up() {
+        let text = epilogue();
+        let keys: Vec<&str> = text.lines().skip(1).take_while(|l| !l.is_empty()).collect();
+        let column = |line: &str| {
+            let b = bindings::rows(Screen::Alvis)
+                .find(|b| line[2..].starts_with(b.keys))
+                .unwrap();
+            line[2 + b.keys.len()..].len() - line[2 + b.keys.len()..].trim_start().len() + b.keys.chars().count()
+        };
+        assert!(keys.len() > 10, "{text}");
+        assert!(keys.iter().all(|l| column(l) == column(keys[0])), "{text}");
     }
 
     #[test]

@@ -1,105 +1,153 @@
-//! Option combinations that clap cannot refuse because they depend on the
-//! preset (a reaching preset ignores the experiment's outputs) or on a
-//! subcommand that takes no notice of a global option. Each is refused with
-//! one line and exit code 2 instead of being silently ignored.
+//! Options a command or mode would ignore are refused with one line and
+//! exit code 2, by the table in [`crate::takes`]: clap refuses what it can
+//! see alone (`requires`, `conflicts_with`); this refuses what depends on the
+//! subcommand or on the preset's mode.
 
-use crate::cli::{Cli, Command};
+use crate::cli::Cli;
 use crate::error::{Error, Result};
-use crate::sim::preset::{Preset, RunMode};
+use crate::sim::preset::RunMode;
+use crate::takes::Context;
 
-fn refuse(option: &str, reason: &str) -> Result<()> {
-    Err(Error::Options(format!("{option} {reason}")))
+/// Refuse every option given that the command line's context does not
+/// take; `mode` is the preset's (`None` for a subcommand, checked before
+/// any preset is loaded).
+pub fn check(cli: &Cli, mode: Option<RunMode>) -> Result<()> {
+    let context = Context::of(cli, mode);
+    if let Some(option) = cli.given.iter().find(|o| !context.takes(o)) {
+        return Err(Error::Options(format!(
+            "--{option} does nothing to {}, which takes {}",
+            context.name(),
+            context.taken()
+        )));
+    }
+    if context == Context::Generalise
+        && let Some(set) = cli.setup.set.iter().find(|s| s.trim_start().starts_with("schedule"))
+    {
+        return Err(Error::Options(format!(
+            "--set {set} does nothing to --generalise, which sets its own schedule (nine keys trained, three held out)"
+        )));
+    }
+    Ok(())
 }
 
-/// Refuse global options that a subcommand would ignore.
-pub fn check_command(cli: &Cli) -> Result<()> {
-    let setup = &cli.setup;
-    match &cli.command {
-        Some(Command::Train { .. }) => {
-            for (given, option) in [
-                (setup.seed.is_some(), "--seed"),
-                (setup.policy.is_some(), "--policy"),
-                (setup.mode.is_some(), "--mode"),
-            ] {
-                if given {
-                    return refuse(option, "does nothing to `train`, which uses only the preset's robot");
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::setup::Setup;
+
+    /// A command line of each context.
+    const BASES: &[(Context, &[&str])] = &[
+        (Context::Explorer, &[]),
+        (Context::ExplorerCompare, &["--compare"]),
+        (Context::ExplorerReplay, &["--replay", "j"]),
+        (Context::ExplorerReach, &["--mode", "reach"]),
+        (Context::Experiment, &["--headless"]),
+        (Context::Shard, &["--headless", "--shard", "0/2"]),
+        (Context::Compare, &["--headless", "--compare"]),
+        (Context::PerKey, &["--headless", "--per-key"]),
+        (Context::Generalise, &["--headless", "--generalise"]),
+        (Context::SingleRun, &["--headless", "--steps", "5"]),
+        (Context::Replay, &["--headless", "--replay", "j"]),
+        (Context::Reach, &["--headless", "--mode", "reach"]),
+        (Context::Train, &["train"]),
+        (Context::Sweep, &["sweep", "--grid", "alvis.k_r=1"]),
+        (Context::Sensitivity, &["sensitivity"]),
+        (Context::Merge, &["merge", "a.jsonl"]),
+        (Context::Manual, &["man"]),
+    ];
+
+    /// A value each top-level option would accept, for those taking one.
+    fn value(option: &str) -> Option<&'static str> {
+        match option {
+            "preset" => Some("fast"),
+            "seed" | "reps" | "goals" | "threads" | "steps" => Some("3"),
+            "policy" => Some("random"),
+            "mode" => Some("alvis"),
+            "set" => Some("alvis.k_r=2"),
+            "out" => Some("o.csv"),
+            "plot" | "plot-keys" => Some("p.svg"),
+            "cast" => Some("c.cast"),
+            "contenders" => Some("edge"),
+            "size" => Some("80x24"),
+            "load" => Some("s.ron"),
+            "save" => Some("t.ron"),
+            "record" => Some("r.journal"),
+            "replay" => Some("j"),
+            "snapshot-dir" => Some("d"),
+            "shard" => Some("1/2"),
+            _ => None,
+        }
+    }
+
+    /// The command line's result: clap's refusal, the check's, or accepted.
+    fn outcome(args: &[&str]) -> std::result::Result<Context, String> {
+        let cli = Cli::parse_from_args(std::iter::once("alvis-tui").chain(args.iter().copied()))
+            .map_err(|e| e.to_string())?;
+        let mode = match cli.command {
+            Some(_) => None,
+            None => Some(Setup::preset_from_args(&cli.setup).map_err(|e| e.to_string())?.0.mode),
+        };
+        check(&cli, mode).map_err(|e| e.to_string())?;
+        Ok(Context::of(&cli, mode))
+    }
+
+    /// Every pair of a context and a top-level option either works (the
+    /// option is in the table of the context it ends in) or is refused: by
+    /// clap, or in one line naming the option.
+    #[test]
+    fn every_option_in_every_context_takes_effect_or_is_refused() {
+        let options: Vec<String> = Cli::command_with_help()
+            .get_arguments()
+            .filter_map(|a| a.get_long().map(str::to_string))
+            .filter(|o| !matches!(o.as_str(), "help" | "version"))
+            .collect();
+        assert!(options.len() > 25, "{options:?}");
+        assert_eq!(BASES.len(), Context::all().count(), "a base command line per context");
+        let mut accepted = 0;
+        for (context, base) in BASES {
+            assert_eq!(outcome(base), Ok(*context), "{base:?}");
+            for option in &options {
+                if base.contains(&format!("--{option}").as_str()) {
+                    assert!(context.takes(option), "{context:?} is made with --{option}");
+                    continue;
+                }
+                // Before a subcommand, so it is the top level's option.
+                let long = format!("--{option}");
+                let mut args: Vec<&str> = vec![&long];
+                args.extend(value(option));
+                args.extend(base.iter().copied());
+                match outcome(&args) {
+                    Ok(ended) => {
+                        assert!(
+                            ended.takes(option),
+                            "{args:?} accepted but {ended:?} ignores --{option}"
+                        );
+                        accepted += 1;
+                    }
+                    Err(message) if message.starts_with("error:") => {}
+                    Err(message) => {
+                        let line = message.trim_end();
+                        assert!(!line.contains('\n'), "{args:?}: {message}");
+                        assert!(line.starts_with(&format!("{long} ")), "{args:?}: {message}");
+                    }
                 }
             }
-            Ok(())
         }
-        Some(Command::Sweep { .. }) if setup.mode.is_some() => refuse(
-            "--mode",
-            "does nothing to `sweep`, which always runs the ALVIS experiment",
-        ),
-        Some(Command::Sensitivity(_)) => sensitivity(cli),
-        _ => Ok(()),
+        assert!(accepted > 60, "{accepted} pairs accepted");
     }
-}
 
-/// `sensitivity` takes its bases from `--around` and runs both policies in
-/// one process.
-fn sensitivity(cli: &Cli) -> Result<()> {
-    let setup = &cli.setup;
-    if setup.preset != crate::sim::preset::DEFAULT_PRESET {
-        return refuse(
-            "--preset",
-            "does nothing to `sensitivity`: name the base presets with --around",
+    #[test]
+    fn generalise_keeps_its_own_schedule() {
+        let refused = outcome(&[
+            "--headless",
+            "--generalise",
+            "--set",
+            "schedule=(training_goals:1,held_out:[0])",
+        ]);
+        assert!(refused.unwrap_err().contains("sets its own schedule"));
+        assert_eq!(
+            outcome(&["--headless", "--generalise", "--set", "alvis.k_r=2"]),
+            Ok(Context::Generalise)
         );
     }
-    for (given, option) in [
-        (setup.policy.is_some(), "--policy"),
-        (setup.mode.is_some(), "--mode"),
-        (cli.shard.shard.is_some(), "--shard"),
-    ] {
-        if given {
-            return refuse(
-                option,
-                "does nothing to `sensitivity`, which runs ALVIS and the random baseline at every point",
-            );
-        }
-    }
-    Ok(())
-}
-
-/// Refuse a comparison it cannot make, and headless outputs that a preset
-/// in reaching mode would ignore.
-pub fn check_run(cli: &Cli, preset: &Preset) -> Result<()> {
-    let h = &cli.headless;
-    if h.compare && cli.setup.policy.is_some() {
-        return refuse(
-            "--policy",
-            "does nothing to --compare, which runs both policies (and, headless, every ablation)",
-        );
-    }
-    if h.generalise && cli.setup.policy.is_some() {
-        return refuse(
-            "--policy",
-            "does nothing to --generalise, which runs local ALVIS and the goal network",
-        );
-    }
-    if h.compare && preset.mode == RunMode::Reach {
-        return refuse(
-            "--compare",
-            &format!(
-                "compares ALVIS runs; preset '{}' is a reaching demonstration",
-                preset.name
-            ),
-        );
-    }
-    if !h.headless || preset.mode != RunMode::Reach {
-        return Ok(());
-    }
-    for (given, option) in [
-        (h.out.is_some(), "--out"),
-        (h.plot.is_some(), "--plot"),
-        (h.compare, "--compare"),
-        (h.per_key, "--per-key"),
-        (h.generalise, "--generalise"),
-        (cli.snapshot.save.is_some(), "--save"),
-    ] {
-        if given {
-            return refuse(option, "does nothing in reaching mode (use --json or --render)");
-        }
-    }
-    Ok(())
 }

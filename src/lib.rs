@@ -24,10 +24,12 @@ mod combinations;
 mod error;
 mod explorer;
 mod headless;
+mod manual;
 pub mod report;
 mod setup;
 mod signals;
 pub mod sim;
+mod takes;
 pub mod ui;
 
 pub use cli::Cli;
@@ -47,13 +49,16 @@ use sim::preset::RunMode;
 /// Carry out what the command line asks.
 pub fn run(cli: &Cli) -> Result<(), Error> {
     let h = &cli.headless;
-    combinations::check_command(cli)?;
+    if cli.command.is_some() {
+        combinations::check(cli, None)?;
+    }
     match &cli.command {
         // Training makes the network, so it must not need one.
-        Some(Command::Train { out, steps }) => {
-            let (preset, origin) = Setup::preset_from_args(&cli.setup)?;
-            let out = out.clone().unwrap_or_else(|| origin.network_path(&preset.network));
-            headless::train(&preset, &out, *steps)
+        Some(Command::Train { out, steps, force }) => {
+            let (preset, _) = Setup::preset_from_args(&cli.setup)?;
+            // A new file in the current directory, never the shipped one by accident.
+            let out = out.clone().unwrap_or_else(|| preset.network.clone().into());
+            headless::train(&preset, &out, *steps, *force)
         }
         Some(Command::Sweep { grid, reps, goals }) => headless::sweep(
             &Setup::from_args(&cli.setup)?,
@@ -65,9 +70,11 @@ pub fn run(cli: &Cli) -> Result<(), Error> {
         ),
         Some(Command::Sensitivity(request)) => headless::sensitivity(&cli.setup, request, h.threads),
         Some(Command::Merge(args)) => report::merge::run(args),
+        Some(Command::Completions { shell }) => manual::print(&manual::completions(*shell)),
+        Some(Command::Man) => manual::print(&manual::page()),
         None => {
             let setup = Setup::from_args(&cli.setup)?;
-            combinations::check_run(cli, &setup.preset)?;
+            combinations::check(cli, Some(setup.preset.mode))?;
             match setup.preset.mode {
                 _ if !h.headless => explorer::run(setup, &cli.snapshot, h.compare),
                 RunMode::Reach => headless::reach(&setup, h),

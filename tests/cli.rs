@@ -391,6 +391,10 @@ fn compare_writes_its_table_and_plot() {
     assert!(out.status.success(), "{}", stderr(&out));
     let table = fs::read_to_string(dir.join("t.md")).unwrap();
     assert!(table.starts_with("| run |") && table.contains("ALVIS without do-bes"));
+    // The machine's rate is printed, but kept out of the file, so a committed
+    // table regenerates byte for byte.
+    assert!(!table.contains("iterations/s") && !table.contains(" M |"), "{table}");
+    assert!(stdout(&out).contains("| iterations/s |"), "{}", stdout(&out));
     assert_eq!(stdout(&out).matches("| ALVIS").count(), 5);
     let svg = fs::read_to_string(dir.join("t.svg")).unwrap();
     assert_eq!(svg.matches("<polyline").count(), 6);
@@ -399,21 +403,49 @@ fn compare_writes_its_table_and_plot() {
     assert!(fs::read_to_string(dir.join("t.csv")).unwrap().starts_with("run,mean,"));
 }
 
+/// `train` writes a new file in the current directory (so it works outside
+/// the checkout) and replaces an existing one, a shipped network above all,
+/// only when told to with `--force`.
 #[test]
-fn train_writes_the_presets_own_network_by_default() {
+fn train_never_replaces_a_network_by_accident() {
     let dir = common::temp_dir("train-default");
-    fs::create_dir_all(dir.join("presets")).unwrap();
     let out = common::alvis(&["train", "--preset", "pincer", "--steps", "20"], &dir);
     assert!(out.status.success(), "{}", common::stderr(&out));
-    assert!(dir.join("presets/pincer-net.ron").is_file(), "{}", common::stdout(&out));
+    let written = fs::read_to_string(dir.join("pincer-net.ron")).unwrap();
     assert!(
-        !dir.join("presets/trunk-net.ron").exists(),
-        "the trunk's network is left alone"
+        common::stdout(&out).contains("wrote pincer-net.ron"),
+        "{}",
+        common::stdout(&out)
     );
-    // A preset file's network goes beside it.
-    fs::write(dir.join("mine.ron"), alvis_tui::sim::preset::BUILTIN_PRESETS[0].1).unwrap();
-    let out = common::alvis(&["train", "--preset", "mine.ron", "--steps", "20"], &dir);
-    assert!(out.status.success(), "{}", common::stderr(&out));
+    // Again: refused in one line before any training, the file untouched.
+    let again = common::alvis(&["train", "--preset", "pincer", "--steps", "30"], &dir);
+    assert_eq!(again.status.code(), Some(2));
+    assert_eq!(
+        common::stderr(&again),
+        "alvis-tui: pincer-net.ron: exists; pass --force to replace it\n"
+    );
+    assert!(common::stdout(&again).is_empty());
+    assert_eq!(fs::read_to_string(dir.join("pincer-net.ron")).unwrap(), written);
+    // The shipped layout: presets/trunk-net.ron is replaced only with --force.
+    fs::create_dir_all(dir.join("presets")).unwrap();
+    fs::write(dir.join("presets/trunk-net.ron"), "shipped").unwrap();
+    let out_shipped = ["train", "--steps", "20", "--out", "presets/trunk-net.ron"];
+    let refused = common::alvis(&out_shipped, &dir);
+    assert_eq!(refused.status.code(), Some(2), "{}", common::stdout(&refused));
+    assert_eq!(
+        fs::read_to_string(dir.join("presets/trunk-net.ron")).unwrap(),
+        "shipped"
+    );
+    let forced = common::alvis(&[&out_shipped[..], &["--force"]].concat(), &dir);
+    assert!(forced.status.success(), "{}", common::stderr(&forced));
+    assert!(
+        fs::read_to_string(dir.join("presets/trunk-net.ron"))
+            .unwrap()
+            .starts_with('(')
+    );
+    // The default for the trunk is trunk-net.ron here, not in presets/.
+    let trunk = common::alvis(&["train", "--steps", "20"], &dir);
+    assert!(trunk.status.success(), "{}", common::stderr(&trunk));
     assert!(dir.join("trunk-net.ron").is_file());
 }
 

@@ -1,21 +1,25 @@
 //! `train`: fit the forward-kinematics network to the preset's robot and
-//! write it, by default over the preset's own network file.
+//! write it to a new file: an existing one (a shipped network above all) is
+//! replaced only with `--force`.
 
 use std::path::Path;
 
 use super::bar;
 use crate::error::Result;
 use crate::report::outputs::Outputs;
-use crate::sim::error::LoadError;
+use crate::sim::error::{FileProblem, LoadError};
 use crate::sim::fk_train::{self, TrainConfig};
 use crate::sim::net_file::{NETWORK_FORMAT, NetworkFile};
 use crate::sim::preset::Preset;
 use crate::sim::validate::all_finite;
 
 /// `train`: fit a network to the preset's trunk and write it.
-pub(crate) fn train(preset: &Preset, out: &Path, steps: u64) -> Result<()> {
+pub(crate) fn train(preset: &Preset, out: &Path, steps: u64, force: bool) -> Result<()> {
     // Fail before the training, not after it, when the output cannot be written.
     let outputs = Outputs::check(&[Some(out)])?;
+    if !force && std::fs::metadata(out).is_ok_and(|m| m.is_file()) {
+        return Err(LoadError::file(out, FileProblem::Exists).into());
+    }
     let config = TrainConfig {
         steps,
         ..TrainConfig::default()

@@ -139,6 +139,9 @@ pub enum FileProblem {
     /// The text is not UTF-8.
     #[error("cannot read: it is not UTF-8 text")]
     NotText,
+    /// A file that only an explicit `--force` may replace (a trained network).
+    #[error("exists; pass --force to replace it")]
+    Exists,
     /// Two outputs cannot share standard output.
     #[error("only one output can be standard output ('-')")]
     TwoStdouts,

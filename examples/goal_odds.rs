@@ -1,5 +1,5 @@
 //! How hard each goal is for blind search: the fraction of uniformly random
-//! legal joint vectors that satisfy it (README, "The two-handed pincer").
+//! legal joint vectors that satisfy it (docs/results-pincer.md).
 //! A random walk needs at least about the inverse of this many iterations
 //! however large its steps, so it bounds the random baseline from below.
 //!

@@ -1,5 +1,5 @@
-//! The strength traces behind the pincer's diagnosis (README, "The two-handed
-//! pincer"): for each goal of a few repetitions, the do-be's strength s⁺ and
+//! The strength traces behind the pincer's diagnosis (docs/results-pincer.md):
+//! for each goal of a few repetitions, the do-be's strength s⁺ and
 //! the strongest don't-be's strength s⁻ of the goal posed, when the goal is
 //! posed and at their peak during its search, how often the winning
 //! don't-be pushes harder than the do-be pulls and how often the arm rests

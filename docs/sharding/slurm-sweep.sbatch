@@ -1,5 +1,5 @@
 #!/bin/bash
-# The first calibration sweep of the README (60 grid points x 20 repetitions)
+# The first calibration sweep (docs/results-figure7.md, "Calibration") (60 grid points x 20 repetitions)
 # as a Slurm job array: array task i runs shard i of the array's size, and its
 # standard output is the shard file. Submit from a directory with `shards/`:
 #

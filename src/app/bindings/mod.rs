@@ -1,8 +1,8 @@
 //! The one key table, after the conventions of MuJoCo's viewer and terminal
 //! simulators. Each row is a binding: the screens it acts on, its keys as
 //! shown and as matched, what it does, and its words for the help overlay,
-//! the footer and the README. The key dispatch, the help, the footer,
-//! `--help` and the README's tables all come from [`BINDINGS`].
+//! the footer and the guide. The key dispatch, the help, the footer,
+//! `--help` and the key tables of docs/explorer.md all come from [`BINDINGS`].
 
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
@@ -133,7 +133,7 @@ pub fn footer(screen: Screen, width: u16) -> String {
     join(&short, " ")
 }
 
-/// The keys of `screen` as a Markdown table, as the README shows them.
+/// The keys of `screen` as a Markdown table, as docs/explorer.md shows them.
 #[cfg(test)]
 fn markdown(screen: Screen) -> String {
     use std::fmt::Write;
@@ -231,8 +231,8 @@ mod tests {
     }
 
     #[test]
-    fn the_readme_key_tables_are_the_table() {
-        let readme = include_str!("../../../README.md");
+    fn the_guide_key_tables_are_the_table() {
+        let readme = include_str!("../../../docs/explorer.md");
         for (screen, name) in [
             (Screen::Alvis, "alvis"),
             (Screen::Reach, "reach"),
@@ -240,13 +240,13 @@ mod tests {
         ] {
             let open = format!("<!-- keys:{name} -->\n");
             let close = format!("<!-- /keys:{name} -->");
-            let start = readme.find(&open).expect("the README marks each key table") + open.len();
+            let start = readme.find(&open).expect("docs/explorer.md marks each key table") + open.len();
             let end = readme[start..].find(&close).expect("each key table is closed") + start;
             let expected = markdown(screen);
             assert_eq!(
                 &readme[start..end],
                 expected,
-                "README key table '{name}' differs from src/app/bindings.rs; it should read:\n{expected}"
+                "docs/explorer.md key table '{name}' differs from src/app/bindings/; it should read:\n{expected}"
             );
         }
     }

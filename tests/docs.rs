@@ -1,0 +1,186 @@
+//! The README and the guide in docs/ say what is true: every relative link
+//! and anchor resolves, and what the README shows that is cheap to make (the
+//! grown-up run's screen, the reaches of Figures 2 and 3) is made again and
+//! compared. The key tables are compared by `app::bindings`'s own test.
+
+mod common;
+
+use std::fs;
+use std::path::{Path, PathBuf};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The README and every page of the guide.
+fn pages() -> Vec<PathBuf> {
+    let mut pages = vec![root().join("README.md")];
+    let mut docs: Vec<PathBuf> = fs::read_dir(root().join("docs"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "md"))
+        .collect();
+    docs.sort();
+    pages.extend(docs);
+    pages
+}
+
+/// GitHub's anchor for a heading: lower case, punctuation dropped, spaces
+/// as hyphens.
+fn anchor(heading: &str) -> String {
+    heading
+        .trim()
+        .to_lowercase()
+        .chars()
+        .filter(|c| c.is_alphanumeric() || matches!(c, ' ' | '-' | '_'))
+        .map(|c| if c == ' ' { '-' } else { c })
+        .collect()
+}
+
+/// The anchors of a Markdown file's headings (outside code blocks).
+fn anchors(text: &str) -> Vec<String> {
+    let mut fenced = false;
+    let mut out = Vec::new();
+    for line in text.lines() {
+        if line.starts_with("```") {
+            fenced = !fenced;
+        } else if !fenced && line.starts_with('#') {
+            out.push(anchor(line.trim_start_matches('#')));
+        }
+    }
+    out
+}
+
+/// Every `[text](target)` outside code blocks and inline code.
+fn links(text: &str) -> Vec<String> {
+    let mut fenced = false;
+    let mut out = Vec::new();
+    for line in text.lines() {
+        if line.starts_with("```") {
+            fenced = !fenced;
+            continue;
+        }
+        if fenced {
+            continue;
+        }
+        let prose: String = line.split('`').step_by(2).collect::<Vec<_>>().join(" ");
+        let mut rest = prose.as_str();
+        while let Some(i) = rest.find("](") {
+            let after = &rest[i + 2..];
+            let Some(end) = after.find(')') else { break };
+            out.push(after[..end].to_string());
+            rest = &after[end..];
+        }
+    }
+    out
+}
+
+/// What is wrong with `target` written in `page`, if anything.
+fn broken(page: &Path, target: &str) -> Option<String> {
+    if target.starts_with("http://") || target.starts_with("https://") {
+        return None;
+    }
+    let (file, fragment) = target.split_once('#').unwrap_or((target, ""));
+    let path = if file.is_empty() {
+        page.to_path_buf()
+    } else {
+        page.parent().unwrap().join(file)
+    };
+    if !path.exists() {
+        return Some(format!("{} does not exist", path.display()));
+    }
+    if fragment.is_empty() {
+        return None;
+    }
+    let text = fs::read_to_string(&path).ok()?;
+    (!anchors(&text).iter().any(|a| a == fragment)).then(|| format!("{} has no heading #{fragment}", path.display()))
+}
+
+#[test]
+fn every_relative_link_and_anchor_resolves() {
+    let mut problems = Vec::new();
+    let mut checked = 0;
+    for page in pages() {
+        let text = fs::read_to_string(&page).unwrap();
+        for target in links(&text) {
+            checked += 1;
+            if let Some(problem) = broken(&page, &target) {
+                problems.push(format!("{}: ({target}): {problem}", page.display()));
+            }
+        }
+    }
+    assert!(checked > 50, "only {checked} links found");
+    assert!(problems.is_empty(), "broken links:\n{}", problems.join("\n"));
+}
+
+#[test]
+fn the_link_check_catches_a_broken_link() {
+    let readme = root().join("README.md");
+    assert!(broken(&readme, "docs/guide.md").is_none());
+    assert!(broken(&readme, "docs/no-such-page.md").is_some());
+    assert!(broken(&readme, "docs/explorer.md#no-such-heading").is_some());
+    assert!(broken(&readme, "#usage").is_none());
+    assert_eq!(anchor(" Results: Figure 7"), "results-figure-7");
+    assert_eq!(
+        anchor("Change it while it runs, and go back to the beginning"),
+        "change-it-while-it-runs-and-go-back-to-the-beginning"
+    );
+}
+
+/// The README's block of text after `marker`, up to the closing fence.
+fn block_after<'a>(text: &'a str, marker: &str) -> &'a str {
+    let start = text.find(marker).expect("the README shows it");
+    let open = text[start..].find("```text\n").unwrap() + start + "```text\n".len();
+    let close = text[open..].find("```\n").unwrap() + open;
+    &text[open..close]
+}
+
+#[test]
+fn the_readme_screen_is_the_programs() {
+    let readme = fs::read_to_string(root().join("README.md")).unwrap();
+    let command = "alvis-tui --headless --steps 50111 --render --size 120x40";
+    assert!(readme.contains(&format!("`{command}`")), "the README names its command");
+    let dir = common::temp_dir("readme-screen");
+    let args: Vec<&str> = command.split(' ').skip(1).collect();
+    let out = common::alvis(&args, &dir);
+    assert!(out.status.success(), "{}", common::stderr(&out));
+    let shown = block_after(&readme, "## A grown-up run");
+    let made = common::stdout(&out);
+    assert!(
+        shown == made,
+        "the README's screen differs from `{command}`; it should read:\n{made}"
+    );
+}
+
+/// Each reach the guide shows with its outcome in a comment prints that outcome.
+#[test]
+fn the_guides_reaches_are_the_programs() {
+    let paper = fs::read_to_string(root().join("docs/paper.md")).unwrap();
+    let dir = common::temp_dir("guide-reaches");
+    let mut checked = 0;
+    for line in paper
+        .lines()
+        .filter(|l| l.starts_with("alvis-tui --headless --preset figure"))
+    {
+        let (command, said) = line.split_once('#').unwrap();
+        let args: Vec<&str> = command.split_whitespace().skip(1).collect();
+        let out = common::alvis(&args, &dir);
+        let printed = common::stdout(&out);
+        assert!(printed.contains(said.trim()), "`{}` printed {printed}", command.trim());
+        checked += 1;
+    }
+    assert_eq!(checked, 3);
+}
+
+/// The journal example names the shipped network's digest, as a real journal would.
+#[test]
+fn the_journal_example_names_the_shipped_network() {
+    use alvis_tui::sim::{journal_file::net_digest, preset::Preset};
+    let (preset, origin) = Preset::load("paper").unwrap();
+    let digest = net_digest(&preset.load_network(&origin).unwrap());
+    let explorer = fs::read_to_string(root().join("docs/explorer.md")).unwrap();
+    assert!(
+        explorer.contains(&format!("Start(format_version:1,net:\"{digest}\"")),
+        "{digest}"
+    );
+}

@@ -5,8 +5,8 @@
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 
-use alvis_tui::sim::experiment::{self, Plan};
-use alvis_tui::sim::preset::Preset;
+use alvis_tui::sim::lab::experiment::{self, Plan};
+use alvis_tui::sim::model::preset::Preset;
 
 /// Goals per repetition: enough for the learned regime, short enough for a
 /// benchmark sample.
@@ -16,8 +16,8 @@ fn one_core(c: &mut Criterion) {
     let mut group = c.benchmark_group("batched");
     group.sample_size(10);
     for name in ["paper", "figure4-literal"] {
-        let (preset, origin) = Preset::load(name).unwrap();
-        let net = preset.load_network(&origin).unwrap();
+        let preset = Preset::builtin(name).unwrap();
+        let net = preset.builtin_network().unwrap();
         let plan = Plan {
             reps: 75,
             goals: GOALS,

@@ -6,14 +6,14 @@ use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 use alvis_tui::app::{Command, Options, Speed, Update, Worker};
-use alvis_tui::sim::preset::Preset;
-use alvis_tui::sim::run::Run;
+use alvis_tui::sim::model::preset::Preset;
+use alvis_tui::sim::model::run::Run;
 
 const SECONDS: f64 = 3.0;
 
 fn fresh() -> Run {
-    let (preset, origin) = Preset::load("paper").unwrap();
-    let net = preset.load_network(&origin).unwrap();
+    let preset = Preset::builtin("paper").unwrap();
+    let net = preset.builtin_network().unwrap();
     Run::new(preset, net)
 }
 

@@ -5,7 +5,7 @@
 
 use crate::cli::Cli;
 use crate::error::{Error, Result};
-use crate::sim::preset::RunMode;
+use crate::sim::model::preset::RunMode;
 use crate::takes::Context;
 
 /// Refuse every option given that the command line's context does not

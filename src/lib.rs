@@ -44,7 +44,7 @@ pub fn error_line(error: &Error) -> String {
 
 use cli::Command;
 use setup::Setup;
-use sim::preset::RunMode;
+use sim::model::preset::RunMode;
 
 /// Carry out what the command line asks.
 pub fn run(cli: &Cli) -> Result<(), Error> {
@@ -69,7 +69,7 @@ pub fn run(cli: &Cli) -> Result<(), Error> {
             cli.shard.shard,
         ),
         Some(Command::Sensitivity(request)) => headless::sensitivity(&cli.setup, request, h.threads),
-        Some(Command::Merge(args)) => report::merge::run(args),
+        Some(Command::Merge(args)) => headless::merge(args),
         Some(Command::Completions { shell }) => manual::print(&manual::completions(*shell)),
         Some(Command::Man) => manual::print(&manual::page()),
         None => {
@@ -87,7 +87,7 @@ pub fn run(cli: &Cli) -> Result<(), Error> {
                 {
                     headless::steps(&setup, h, &cli.snapshot)
                 }
-                RunMode::Alvis if let Some(part) = cli.shard.shard => report::shard::experiment(&setup, h, part),
+                RunMode::Alvis if let Some(part) = cli.shard.shard => headless::shard_experiment(&setup, h, part),
                 RunMode::Alvis if h.generalise => headless::generalise(&setup, h),
                 RunMode::Alvis if h.per_key => headless::per_key(&setup, h),
                 RunMode::Alvis if h.compare => headless::compare(&setup, h),

@@ -7,7 +7,7 @@ use clap_complete::Shell;
 
 use crate::cli::Cli;
 use crate::error::Result;
-use crate::sim::error::LoadError;
+use crate::sim::model::error::LoadError;
 
 /// The program's name as a shell and `man` know it.
 const NAME: &str = "alvis-tui";

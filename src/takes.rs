@@ -3,7 +3,7 @@
 //! command line is silently ignored.
 
 use crate::cli::{Cli, Command};
-use crate::sim::preset::RunMode;
+use crate::sim::model::preset::RunMode;
 
 /// What a command line asks for, as far as the options it takes go.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -175,9 +175,9 @@ fn the_guides_reaches_are_the_programs() {
 /// The journal example names the shipped network's digest, as a real journal would.
 #[test]
 fn the_journal_example_names_the_shipped_network() {
-    use alvis_tui::sim::{journal_file::net_digest, preset::Preset};
-    let (preset, origin) = Preset::load("paper").unwrap();
-    let digest = net_digest(&preset.load_network(&origin).unwrap());
+    use alvis_tui::sim::{model::preset::Preset, store::journal_file::net_digest};
+    let preset = Preset::builtin("paper").unwrap();
+    let digest = net_digest(&preset.builtin_network().unwrap());
     let explorer = fs::read_to_string(root().join("docs/explorer.md")).unwrap();
     assert!(
         explorer.contains(&format!("Start(format_version:1,net:\"{digest}\"")),

@@ -10,7 +10,8 @@ use crossterm::event::{KeyCode, KeyEvent};
 use super::bindings::{Action, Lookup, lookup};
 use super::chart::ChartView;
 use super::prompt::{Outcome, Prompt};
-use super::protocol::{Command, Notice, SceneKind, Screen, Update};
+use super::protocol::{Command, Notice, Screen, Update};
+use super::view::SceneKind;
 use super::view::View;
 
 /// The explorer's state.
@@ -293,16 +294,16 @@ mod tests {
 
     use super::*;
     use crate::app::view::AlvisView;
-    use crate::sim::preset::Preset;
-    use crate::sim::run::Run;
+    use crate::sim::model::preset::Preset;
+    use crate::sim::model::run::Run;
 
     fn key(code: KeyCode) -> KeyEvent {
         KeyEvent::new(code, KeyModifiers::NONE)
     }
 
     fn view() -> View {
-        let (preset, origin) = Preset::load("paper").unwrap();
-        let net = preset.load_network(&origin).unwrap();
+        let preset = Preset::builtin("paper").unwrap();
+        let net = preset.builtin_network().unwrap();
         AlvisView::still(&Run::new(preset, net), Vec::new())
     }
 

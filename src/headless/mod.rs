@@ -5,24 +5,28 @@
 mod cast;
 mod experiment;
 mod generalise;
+mod merge;
 mod per_key;
 mod replay;
 mod sensitivity;
+mod shard;
 mod steps;
 mod sweep;
 mod train;
 
 pub(crate) use experiment::{compare, experiment};
 pub(crate) use generalise::generalise;
+pub(crate) use merge::merge;
 pub(crate) use per_key::per_key;
-pub(crate) use sensitivity::{Request, sensitivity};
+pub(crate) use sensitivity::sensitivity;
+pub(crate) use shard::experiment as shard_experiment;
 pub(crate) use steps::{reach, steps};
 pub(crate) use sweep::sweep;
 pub(crate) use train::train;
 
 use crate::report::progress::bar;
 use crate::setup::Setup;
-use crate::sim::experiment::{self as runner, Outcome, Plan, threads};
+use crate::sim::lab::experiment::{self as runner, Outcome, Plan, threads};
 
 /// The plan of `reps` repetitions of `goals` goals from the preset's seed,
 /// on `--threads` threads or every core.

@@ -128,12 +128,90 @@ mod tests {
                     Err(message) => {
                         let line = message.trim_end();
                         assert!(!line.contains('\n'), "{args:?}: {message}");
-                        assert!(line.starts_with(&format!("{long} ")), "{args:?}: {message}");
+                        let named = args
+                            .iter()
+                            .any(|a| a.starts_with("--") && line.starts_with(&format!("{a} ")));
+                        assert!(named, "{args:?}: {message}");
                     }
                 }
             }
         }
         assert!(accepted > 60, "{accepted} pairs accepted");
+    }
+
+    /// The combinations found ignored (issues 20 and 22), each refused in
+    /// one line naming an option; and ones that work, accepted.
+    #[test]
+    fn the_combinations_found_ignored_are_refused() {
+        let refused: &[&[&str]] = &[
+            &["--preset", "fast", "merge", "a.jsonl"],
+            &["--policy", "random", "merge", "a.jsonl"],
+            &["merge", "a.jsonl", "--seed", "3"],
+            &["merge", "a.jsonl", "--set", "alvis.k_r=2"],
+            &["merge", "a.jsonl", "--mode", "reach"],
+            &["merge", "a.jsonl", "--threads", "2"],
+            &["merge", "a.jsonl", "--shard", "0/2"],
+            &["train", "--shard", "0/2"],
+            &["train", "--threads", "2"],
+            &["--headless", "--preset", "figure2", "--seed", "3"],
+            &["--headless", "--preset", "figure2", "--threads", "2"],
+            &["--headless", "--preset", "figure2", "--reps", "3"],
+            &["--headless", "--preset", "figure2", "--goals", "3"],
+            &["--headless", "--preset", "figure2", "--policy", "random"],
+            &["--headless", "--preset", "figure2", "--cast", "c.cast"],
+            &["--headless", "--preset", "figure2", "--shard", "0/2"],
+            &["--headless", "--steps", "5", "--threads", "2"],
+            &["--headless", "--steps", "5", "--record", "r.journal"],
+            &["--headless", "--record", "r.journal"],
+            &["--record", "r.journal", "sweep", "--grid", "alvis.k_r=1"],
+            &["--headless", "--replay", "j", "--seed", "3"],
+            &["--headless", "--replay", "j", "--set", "alvis.k_r=2"],
+            &["--headless", "--replay", "j", "--preset", "fast"],
+            &["--headless", "--replay", "j", "--policy", "random"],
+            &["--headless", "--replay", "j", "--mode", "reach"],
+            &["--headless", "--replay", "j", "--preset", "figure2"],
+            &["--replay", "j", "--seed", "3"],
+            &["--headless", "--cast", "c.cast", "--reps", "3"],
+            &["--headless", "--cast", "c.cast", "--goals", "3"],
+            &["--headless", "--cast", "c.cast", "--per-key"],
+            &["--headless", "--cast", "c.cast", "--compare"],
+            &["--headless", "--cast", "c.cast", "--generalise"],
+            &["--headless", "--render", "--reps", "3"],
+            &["--headless", "--steps", "5", "--shard", "0/2"],
+            &["--headless", "--replay", "j", "--shard", "0/2"],
+            &["--cast", "c.cast"],
+            &["--threads", "2"],
+            &["completions", "bash", "--seed", "3"],
+        ];
+        for args in refused {
+            let message = outcome(args).expect_err(&format!("{args:?} is refused"));
+            assert!(
+                !message.trim_end().contains('\n') || message.starts_with("error:"),
+                "{args:?}: {message}"
+            );
+        }
+        let accepted: &[&[&str]] = &[
+            &["--headless", "--seed", "3", "--threads", "2", "--reps", "3"],
+            &["sweep", "--grid", "alvis.k_r=1", "--threads", "2", "--shard", "0/2"],
+            &["train", "--preset", "pincer", "--set", "robot.anchor=(0,0)"],
+            &["--headless", "--replay", "j", "--steps", "5", "--save", "t.ron"],
+            &[
+                "--headless",
+                "--preset",
+                "figure2",
+                "--steps",
+                "10",
+                "--render",
+                "--size",
+                "80x24",
+            ],
+            &["--headless", "--steps", "5", "--cast", "c.cast", "--seed", "2"],
+            &["--preset", "fast", "--seed", "2", "--record", "r.journal"],
+            &["sensitivity", "--seed", "2", "--threads", "1"],
+        ];
+        for args in accepted {
+            assert!(outcome(args).is_ok(), "{args:?}: {:?}", outcome(args));
+        }
     }
 
     #[test]

@@ -61,9 +61,12 @@ mod tests {
         for sub in ["train", "sweep", "sensitivity", "merge", "completions", "man"] {
             assert!(bash.contains(sub), "bash lacks {sub}");
         }
-        for shell in [Shell::Zsh, Shell::Fish] {
-            assert!(String::from_utf8(completions(shell)).unwrap().contains("--preset"));
-        }
+        assert!(String::from_utf8(completions(Shell::Zsh)).unwrap().contains("--preset"));
+        assert!(
+            String::from_utf8(completions(Shell::Fish))
+                .unwrap()
+                .contains("-l preset")
+        );
         assert!(page.starts_with(".ie \\n(.g .ds Aq"), "{}", &page[..80]);
     }
 }

@@ -360,20 +360,20 @@ impl Cli {
         let mut cli = Self::from_arg_matches(&matches)?;
         cli.given = command
             .get_arguments()
-            .filter(|a| given(&matches, a.get_id().as_str()))
+            .filter(|a| given(&matches, a.get_id().as_str(), a.is_global_set()))
             .filter_map(|a| a.get_long().map(str::to_string))
             .collect();
         Ok(cli)
     }
 }
 
-/// Whether option `id` was typed, at the top level or (a global one) after
-/// the subcommand.
-fn given(matches: &clap::ArgMatches, id: &str) -> bool {
+/// Whether option `id` was typed at the top level or, a global one, after
+/// the subcommand (a subcommand's own option of the same name is its own).
+fn given(matches: &clap::ArgMatches, id: &str, global: bool) -> bool {
     let typed = |m: &clap::ArgMatches| {
         m.try_contains_id(id).unwrap_or(false) && m.value_source(id) == Some(clap::parser::ValueSource::CommandLine)
     };
-    typed(matches) || matches.subcommand().is_some_and(|(_, sub)| typed(sub))
+    typed(matches) || (global && matches.subcommand().is_some_and(|(_, sub)| typed(sub)))
 }
 
 fn parse_size(s: &str) -> Result<(u16, u16), String> {

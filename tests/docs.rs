@@ -75,6 +75,11 @@ fn links(text: &str) -> Vec<String> {
     out
 }
 
+/// Pages linked before they land (the architecture page is being written on
+/// another branch); one that exists must leave this list, so it is checked
+/// like any other.
+const PENDING: &[&str] = &["docs/architecture.md"];
+
 /// What is wrong with `target` written in `page`, if anything.
 fn broken(page: &Path, target: &str) -> Option<String> {
     if target.starts_with("http://") || target.starts_with("https://") {
@@ -86,14 +91,33 @@ fn broken(page: &Path, target: &str) -> Option<String> {
     } else {
         page.parent().unwrap().join(file)
     };
+    let pending = PENDING.iter().any(|p| root().join(p) == normalised(&path));
     if !path.exists() {
-        return Some(format!("{} does not exist", path.display()));
+        return (!pending).then(|| format!("{} does not exist", path.display()));
+    }
+    if pending {
+        return Some(format!("{} exists now: take it out of PENDING", path.display()));
     }
     if fragment.is_empty() {
         return None;
     }
     let text = fs::read_to_string(&path).ok()?;
     (!anchors(&text).iter().any(|a| a == fragment)).then(|| format!("{} has no heading #{fragment}", path.display()))
+}
+
+/// `path` without its `.` and `..` parts.
+fn normalised(path: &Path) -> PathBuf {
+    let mut out = PathBuf::new();
+    for part in path.components() {
+        match part {
+            std::path::Component::ParentDir => {
+                out.pop();
+            }
+            std::path::Component::CurDir => {}
+            other => out.push(other),
+        }
+    }
+    out
 }
 
 #[test]

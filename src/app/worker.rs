@@ -285,7 +285,7 @@ mod tests {
         while figure3.mode == Mode::ToGoal {
             figure3.advance(64);
         }
-        // The README's figure: errors on every joint reach figure3's target in 552.
+        // docs/paper.md's figure: errors on every joint reach figure3's target in 552.
         assert_eq!(figure3.view().reach().unwrap().iterations, 552);
     }
 

@@ -1,5 +1,5 @@
 //! `sensitivity`: the study of which open values move the steady ratio
-//! (README, "What matters"), as a Markdown table and a tornado chart.
+//! (docs/results-sensitivity.md), as a Markdown table and a tornado chart.
 
 use super::{bar, plan};
 use crate::cli::{SensitivityArgs, SetupArgs};

@@ -356,7 +356,7 @@ mod tests {
         );
         assert!(t.sparse.len() >= SPARSE / 2, "the sparse ones cover the run");
         assert!(t.spacing <= 2 * 300_000 / SPARSE as u64, "spacing {}", t.spacing);
-        assert_eq!(std::mem::size_of::<GoalRecord>(), 16, "the README's bytes a goal");
+        assert_eq!(std::mem::size_of::<GoalRecord>(), 16, "docs/explorer.md's bytes a goal");
         let goals = t.goals().len();
         assert_eq!(goals, t.run().history.len(), "the goal records are all else");
         assert!(goals < KEEP, "short of the fold");

@@ -1,4 +1,4 @@
-//! The sensitivity study (README, "What matters"): which of the values the
+//! The sensitivity study (docs/results-sensitivity.md): which of the values the
 //! paper leaves open move Figure 7's steady ratio, steady time per goal over
 //! the random baseline, most. Each parameter is varied one at a time around
 //! a base preset, then a coarse grid covers the two that move it most.

@@ -42,7 +42,7 @@ fn intro(arounds: &[Around], (reps, goals): (u32, u32)) -> String {
         "# What moves the steady ratio\n\nEach parameter varied one at a time around {}, {reps} repetitions x {goals} goals per point on the base's seeds. \
          A point's ratio is ALVIS's steady state (goals {}-{goals}) over the random baseline's mean time per goal, the baseline re-run at the same point on the same seeds \
          (`q` and the segment lengths change the random walk too). `xF` is F times the base's value (every segment, for the lengths); \
-         \"highest / lowest\" ranks the parameters. Made by `alvis-tui sensitivity` (README, \"What matters\").\n\n",
+         \"highest / lowest\" ranks the parameters. Made by `alvis-tui sensitivity` (docs/results-sensitivity.md).\n\n",
         names.join(" and "),
         goals / 5 + 1
     )

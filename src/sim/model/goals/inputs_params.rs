@@ -53,7 +53,7 @@ pub struct GoalNetParams {
 }
 
 impl Default for GoalNetParams {
-    /// Chosen by the sweep in the README ("Goals as inputs").
+    /// Chosen by the sweep in docs/results-goals-as-inputs.md.
     fn default() -> Self {
         Self { rate: 0.3, steps: 30 }
     }

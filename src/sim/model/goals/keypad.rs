@@ -93,8 +93,7 @@ impl Keypad {
     /// The largest key the layout takes: one key a hand keeps to the pitch,
     /// so keys never overlap; a two-handed goal is told apart by its pair of
     /// keys and which hand goes where, so its keys may overlap (the pincer's
-    /// calibration needs keys larger than the pitch: README, "The two-handed
-    /// pincer").
+    /// calibration needs keys larger than the pitch: docs/results-pincer.md).
     fn largest_key(&self) -> f64 {
         if self.both_hands {
             limits::COORDINATE

@@ -233,8 +233,12 @@ mod ablations {
         let (diff, _, differs) = compare::difference(get("random joint changes"), get("ALVIS"));
         assert!(diff > 0.0 && differs, "random minus ALVIS: {diff}");
         assert!(get("ALVIS without don't-bes").capped_goals > 1_000);
-        let table = compare::markdown(&rows);
+        let table = compare::markdown(&rows, true);
         assert_eq!(table.lines().count(), 2 + compare::CONTENDERS.len());
+        // The file's table is the same without the machine's rate.
+        let file = compare::markdown(&rows, false);
+        assert_eq!(file.lines().count(), table.lines().count());
+        assert!(table.contains("iterations/s") && !file.contains("iterations/s"));
     }
 }
 

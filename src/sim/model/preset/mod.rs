@@ -7,6 +7,7 @@
 //! is looked up beside it first, then among the shipped networks.
 
 pub(crate) mod overrides;
+pub(crate) mod schema;
 
 use std::path::{Path, PathBuf};
 

@@ -49,10 +49,10 @@ fn speeds(view: &View, width: u16) -> String {
     match (view.mode, width) {
         (Mode::Paused, LONG_STATUS..) => format!("speed {target} when running"),
         (Mode::Paused, MEDIUM_STATUS..) => format!("speed {target}"),
-        (Mode::Paused, _) => target,
+        // Narrow: the target alone; the measured speed needs the room.
+        (_, ..MEDIUM_STATUS) => target,
         (_, LONG_STATUS..) => format!("speed {target}, measured {rate} it/s"),
-        (_, MEDIUM_STATUS..) => format!("{target} (at {rate}/s)"),
-        _ => format!("{target}→{rate}"),
+        _ => format!("{target} (at {rate}/s)"),
     }
 }
 

@@ -12,7 +12,7 @@ use crossterm::event::{
 use ratatui::DefaultTerminal;
 use ratatui::layout::Rect;
 
-use crate::app::{App, Command, Link, Options, Pointer, Speed};
+use crate::app::{App, Command, Lens, Link, Options, Pointer, Speed};
 use crate::cli::SnapshotArgs;
 use crate::error::{Error, Result};
 use crate::setup::Setup;
@@ -155,15 +155,14 @@ fn pointer(terminal: &DefaultTerminal, app: &mut App, mouse: crossterm::event::M
         MouseEventKind::Down(MouseButton::Left) => Pointer::Press,
         MouseEventKind::Drag(MouseButton::Left) => Pointer::Drag,
         MouseEventKind::Up(MouseButton::Left) => Pointer::Release,
+        MouseEventKind::ScrollUp => Pointer::Wheel(Lens::In),
+        MouseEventKind::ScrollDown => Pointer::Wheel(Lens::Out),
         _ => return Ok(None),
     };
     let size = terminal.size()?;
     let screen = Rect::new(0, 0, size.width, size.height);
-    let at = app
-        .view
-        .as_ref()
-        .and_then(|v| ui::world_at(screen, v, app.screen(), mouse.column, mouse.row));
-    Ok(app.on_pointer(pointer, at))
+    let spot = ui::spot_at(screen, app, mouse.column, mouse.row);
+    Ok(app.on_pointer(pointer, spot))
 }
 
 fn event_loop(terminal: &mut DefaultTerminal, app: &mut App, links: &[Link]) -> Result<()> {

@@ -2,7 +2,7 @@
 
 mod common;
 
-use alvis_tui::app::{App, Command, Options, ReachScene, ReachView, Screen, Speed, Worker};
+use alvis_tui::app::{App, ArrowEnd, Command, Options, Pane, ReachScene, ReachView, Speed, Spot, Worker};
 use alvis_tui::sim::reaching::{Errors, Reacher};
 use alvis_tui::sim::run::{Run, body};
 use alvis_tui::ui::render_to_string;
@@ -104,7 +104,7 @@ fn the_reaching_mode_follows_the_keys() {
     assert_eq!(reach(&w).errors, Errors::AllJoints);
     let before = reach(&w);
     w.handle(Command::MoveArrow {
-        tail: false,
+        end: ArrowEnd::Head,
         dx: 1,
         dy: -1,
     });
@@ -115,11 +115,22 @@ fn the_reaching_mode_follows_the_keys() {
     assert_eq!(after.iterations, 0, "a new target restarts the count and the strobe");
     assert_eq!(after.pose, None, "an arrow target has no pose");
     w.handle(Command::MoveArrow {
-        tail: true,
+        end: ArrowEnd::Tail,
         dx: 0,
         dy: 2,
     });
     assert!((reach(&w).tail.1 - before.tail.1 - 0.04).abs() < 1e-12);
+    // alt+arrows move the whole arrow: its length and direction are kept.
+    let (head, tail) = (reach(&w).head, reach(&w).tail);
+    w.handle(Command::MoveArrow {
+        end: ArrowEnd::Both,
+        dx: -1,
+        dy: 1,
+    });
+    let moved = reach(&w);
+    for (now, was) in [(moved.head, head), (moved.tail, tail)] {
+        assert!((now.0 - was.0 + 0.02).abs() < 1e-12 && (now.1 - was.1 - 0.02).abs() < 1e-12);
+    }
     // The arm follows.
     let error = reach(&w).worst_error;
     for _ in 0..50 {
@@ -153,7 +164,14 @@ fn the_mouse_picks_the_nearer_end_and_drags_it() {
     app.view = Some(w.view());
     let reach = app.view.as_ref().unwrap().reach().cloned().unwrap();
     let near_tail = (reach.tail.0 + 0.01, reach.tail.1);
-    let press = app.on_pointer(Pointer::Press, Some(near_tail)).unwrap();
+    let spot = |at| {
+        Some(Spot {
+            pane: Pane::Arm,
+            at,
+            key: None,
+        })
+    };
+    let press = app.on_pointer(Pointer::Press, spot(near_tail)).unwrap();
     assert_eq!(
         press,
         Command::PlaceArrow {
@@ -162,13 +180,13 @@ fn the_mouse_picks_the_nearer_end_and_drags_it() {
         }
     );
     w.handle(press);
-    let drag = app.on_pointer(Pointer::Drag, Some((0.1, 0.2))).unwrap();
+    let drag = app.on_pointer(Pointer::Drag, spot((0.1, 0.2))).unwrap();
     w.handle(drag);
     assert_eq!(w.view().reach().unwrap().tail, (0.1, 0.2));
     assert_eq!(w.view().reach().unwrap().head, reach.head);
     assert_eq!(app.on_pointer(Pointer::Release, None), None);
     assert_eq!(
-        app.on_pointer(Pointer::Drag, Some((0.3, 0.3))),
+        app.on_pointer(Pointer::Drag, spot((0.3, 0.3))),
         None,
         "no drag after release"
     );
@@ -176,29 +194,35 @@ fn the_mouse_picks_the_nearer_end_and_drags_it() {
     // In ALVIS mode a press off the keys does nothing.
     w.handle(Command::ToggleMode);
     app.view = Some(w.view());
-    assert_eq!(app.on_pointer(Pointer::Press, Some((9.0, 9.0))), None);
+    assert_eq!(app.on_pointer(Pointer::Press, spot((9.0, 9.0))), None);
 }
 
 #[test]
 fn screen_cells_map_onto_the_arm_pane() {
-    use alvis_tui::ui::world_at;
+    use alvis_tui::app::Pointer;
+    use alvis_tui::ui::spot_at;
     use ratatui::layout::Rect;
     let w = worker();
-    let view = w.view();
+    let mut app = App::new(false);
+    app.view = Some(w.view());
     let screen = Rect::new(0, 0, 100, 30);
-    let at = |column, row| world_at(screen, &view, Screen::Reach, column, row);
+    let at = |app: &App, column, row| spot_at(screen, app, column, row).map(|s| s.at);
     // The borders and the info pane are not the arm pane.
-    assert_eq!(at(0, 0), None);
-    assert_eq!(at(90, 5), None);
+    assert_eq!(at(&app, 0, 0), None);
+    assert_eq!(at(&app, 90, 5), None);
+    let left = at(&app, 1, 10).unwrap();
+    let right = at(&app, 60, 10).unwrap();
+    let up = at(&app, 30, 1).unwrap();
+    let down = at(&app, 30, 18).unwrap();
+    assert!(left.0 < right.0 && (left.1 - right.1).abs() < 1e-12);
+    assert!(up.1 > down.1 && (up.0 - down.0).abs() < 1e-12);
+    // Side by side a press poses nothing, but the wheel zooms.
+    app.side_by_side = true;
+    let spot = spot_at(screen, &app, 30, 10);
+    assert!(spot.is_some());
     assert_eq!(
-        world_at(screen, &view, Screen::Compare, 30, 10),
+        app.on_pointer(Pointer::Press, spot),
         None,
         "side by side nothing is pointed at"
     );
-    let left = at(1, 10).unwrap();
-    let right = at(60, 10).unwrap();
-    let up = at(30, 1).unwrap();
-    let down = at(30, 18).unwrap();
-    assert!(left.0 < right.0 && (left.1 - right.1).abs() < 1e-12);
-    assert!(up.1 > down.1 && (up.0 - down.0).abs() < 1e-12);
 }

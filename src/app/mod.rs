@@ -8,6 +8,8 @@
 //! benches): the app state, the protocol, the views and the worker.
 pub(crate) mod bindings;
 pub(crate) mod chart;
+pub(crate) mod focus;
+pub(crate) mod framing;
 pub(crate) mod link;
 pub(crate) mod live_view;
 pub(crate) mod pace;
@@ -20,18 +22,21 @@ pub(crate) mod tally;
 pub(crate) mod timeline;
 pub(crate) mod trail;
 pub(crate) mod view;
+pub(crate) mod viewport;
 pub(crate) mod worker;
 
 pub use chart::{ChartMode, ChartView};
+pub use framing::{Frames, Framing, Lens, Pane};
 pub use link::Link;
 pub use live_view::{ParamView, TimelineView};
 pub use pace::Speed;
 pub use panel::Panel;
 pub use prompt::Prompt;
-pub use protocol::{Command, Mode, Notice, SceneKind, Screen, Seek, Tone, Update};
+pub use protocol::{ArrowEnd, Command, Mode, Notice, SceneKind, Screen, Seek, Tone, Update};
 pub use scene::reach::ReachScene;
-pub use state::{App, MESSAGE_TIME, Message, Pointer};
+pub use state::{App, MESSAGE_TIME, Message, Pointer, Spot};
 pub use timeline::Timeline;
 pub use trail::{TRAIL, Trail};
 pub use view::{AlvisView, ReachView, SceneView, UnitView, View};
+pub use viewport::{Bounds, Cells, Viewport};
 pub use worker::{Options, Worker};

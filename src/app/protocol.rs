@@ -42,8 +42,8 @@ pub enum Command {
     /// Reaching: move one end of the target arrow by steps of
     /// the reaching scene's `ARROW_STEP`.
     MoveArrow {
-        /// The tail (`b`'s target) rather than the head (`a`'s).
-        tail: bool,
+        /// The head (`a`'s target), the tail (`b`'s) or the whole arrow.
+        end: ArrowEnd,
         /// Steps right (negative: left).
         dx: i8,
         /// Steps up (negative: down).
@@ -69,6 +69,17 @@ pub enum Command {
     RestoreParams,
     /// Stop the thread.
     Quit,
+}
+
+/// Which end of the target arrow a key moves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ArrowEnd {
+    /// The head h, the tip's target.
+    Head,
+    /// The tail t, `b`'s target.
+    Tail,
+    /// Head and tail together, the arrow's length and direction kept.
+    Both,
 }
 
 /// Where in the run to go.

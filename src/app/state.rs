@@ -9,6 +9,8 @@ use crossterm::event::{KeyCode, KeyEvent};
 
 use super::bindings::{Action, Lookup, lookup};
 use super::chart::ChartView;
+use super::focus;
+use super::framing::{Frames, Lens, Pane};
 use super::prompt::{Outcome, Prompt};
 use super::protocol::{Command, Notice, SceneKind, Screen, Update};
 use super::view::View;
@@ -48,6 +50,8 @@ pub struct App {
     pub goto: Option<String>,
     /// How the time-per-goal pane shows the run.
     pub chart: ChartView,
+    /// How each pane frames the plane.
+    pub frames: Frames,
 }
 
 /// How long a notice stays on the message line.
@@ -73,6 +77,19 @@ pub enum Pointer {
     Drag,
     /// The left button came up.
     Release,
+    /// The wheel turned: in or out.
+    Wheel(Lens),
+}
+
+/// What the mouse points at in a pane showing the plane.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Spot {
+    /// The pane.
+    pub pane: Pane,
+    /// The point of the plane under the cell.
+    pub at: (f64, f64),
+    /// The key whose label or region is under the cell, if any.
+    pub key: Option<usize>,
 }
 
 impl App {
@@ -93,6 +110,7 @@ impl App {
             panel: None,
             goto: None,
             chart: ChartView::default(),
+            frames: Frames::default(),
         }
     }
 
@@ -105,18 +123,26 @@ impl App {
         }
     }
 
-    /// A mouse event over the screen, with the point of the plane under it
-    /// when it is inside the arm pane. On the ALVIS screen a press on a key
-    /// poses its goal. In reaching mode a press picks the nearer end of the
-    /// target arrow and puts it there; a drag moves it.
-    pub fn on_pointer(&mut self, pointer: Pointer, at: Option<(f64, f64)>) -> Option<Command> {
+    /// A mouse event over the screen, with what it points at when it is
+    /// inside a pane showing the plane. The wheel zooms the pane under it.
+    /// On the ALVIS screen a press on a key poses its goal. In reaching mode
+    /// a press picks the nearer end of the target arrow and puts it there; a
+    /// drag moves it.
+    pub fn on_pointer(&mut self, pointer: Pointer, spot: Option<Spot>) -> Option<Command> {
+        if let Pointer::Wheel(lens) = pointer {
+            // Under the help overlay the panes are hidden: nothing to zoom.
+            if let Some(spot) = spot.filter(|_| !self.help) {
+                self.frames.of_mut(spot.pane).lens(lens);
+            }
+            return None;
+        }
         let view = self.view.as_ref()?;
         if self.screen() == Screen::Alvis {
-            let goal = view.goals.goal_at(at.filter(|_| pointer == Pointer::Press)?)?;
+            let goal = spot.filter(|s| pointer == Pointer::Press && s.pane == Pane::Arm)?.key?;
             return Some(Command::PoseGoal(goal as u32));
         }
         let reach = view.reach()?;
-        match (pointer, at) {
+        match (pointer, spot.map(|s| s.at)) {
             (Pointer::Press, Some(p)) => {
                 let dist = |q: (f64, f64)| (q.0 - p.0).hypot(q.1 - p.1);
                 let tail = dist(reach.tail) < dist(reach.head);
@@ -128,7 +154,29 @@ impl App {
                 self.dragging = None;
                 None
             }
-            (_, None) => None,
+            _ => None,
+        }
+    }
+
+    /// Frame the panes of a new view: the arm, do-be and don't-be panes of
+    /// the first run, the arm pane of the second. A new scene starts afresh.
+    fn frame(&mut self, view: &View, from_partner: bool) {
+        let old = if from_partner { &self.partner } else { &self.view };
+        if old.as_ref().is_some_and(|v| v.kind() != view.kind()) {
+            self.frames = Frames::default();
+        }
+        let panes: &[Pane] = if from_partner {
+            &[Pane::Partner]
+        } else {
+            &[Pane::Arm, Pane::DoBe, Pane::DontBe]
+        };
+        for &pane in panes {
+            let target = focus::target(view, pane);
+            let framing = self.frames.of_mut(pane);
+            framing.follow(&target);
+            if let (Some(alvis), Pane::Arm | Pane::Partner) = (view.alvis(), pane) {
+                framing.follow_arrows(focus::arrows(alvis, view.trunk.anchor), &target);
+            }
         }
     }
 
@@ -136,8 +184,14 @@ impl App {
     /// by side.
     pub fn apply(&mut self, update: Update, from_partner: bool) {
         match update {
-            Update::View(view) if from_partner => self.partner = Some(*view),
-            Update::View(view) => self.view = Some(*view),
+            Update::View(view) => {
+                self.frame(&view, from_partner);
+                if from_partner {
+                    self.partner = Some(*view);
+                } else {
+                    self.view = Some(*view);
+                }
+            }
             Update::Notice(Notice::Snapshots(files)) => {
                 if let Some(prompt) = self.prompt.as_mut() {
                     prompt.files = files;
@@ -214,6 +268,10 @@ impl App {
             }
             Action::Zoom => {
                 self.chart.zoom = !self.chart.zoom;
+                None
+            }
+            Action::Lens(lens) => {
+                self.frames.lens_all(lens);
                 None
             }
             Action::Worker(command) => Some(command),
@@ -377,9 +435,31 @@ mod tests {
         assert_eq!(app.on_key(key(KeyCode::Char('5'))), Some(Command::PoseGoal(4)));
         assert_eq!(app.on_key(key(KeyCode::Char('#'))), Some(Command::PoseGoal(11)));
         let centre = app.view.as_ref().unwrap().goals.region(2).center;
-        assert_eq!(app.on_pointer(Pointer::Press, Some(centre)), Some(Command::PoseGoal(2)));
-        assert_eq!(app.on_pointer(Pointer::Drag, Some(centre)), None, "only a press poses");
-        assert_eq!(app.on_pointer(Pointer::Press, Some((9.0, 9.0))), None, "off the keys");
+        let spot = |pane, key| Some(Spot { pane, at: centre, key });
+        assert_eq!(
+            app.on_pointer(Pointer::Press, spot(Pane::Arm, Some(2))),
+            Some(Command::PoseGoal(2))
+        );
+        assert_eq!(
+            app.on_pointer(Pointer::Drag, spot(Pane::Arm, Some(2))),
+            None,
+            "only a press poses"
+        );
+        assert_eq!(
+            app.on_pointer(Pointer::Press, spot(Pane::Arm, None)),
+            None,
+            "off the keys"
+        );
+        assert_eq!(
+            app.on_pointer(Pointer::Press, spot(Pane::DoBe, Some(2))),
+            None,
+            "only in the arm pane"
+        );
+        assert_eq!(app.on_pointer(Pointer::Wheel(Lens::In), spot(Pane::DoBe, None)), None);
+        assert!(
+            app.frames.do_be.zoomed() && !app.frames.arm.zoomed(),
+            "the wheel zooms the pane under it"
+        );
     }
 
     #[test]

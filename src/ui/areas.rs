@@ -19,8 +19,6 @@
 
 use ratatui::layout::{Constraint, Layout, Rect};
 
-use crate::app::Screen;
-
 /// The smallest usable terminal.
 pub const MIN_SIZE: (u16, u16) = (60, 18);
 
@@ -159,16 +157,6 @@ impl Areas {
         let width = 86.min(self.panes.width);
         let height = rows.min(self.panes.height);
         Rect::new(self.panes.right() - width, self.panes.y, width, height)
-    }
-
-    /// The arm pane of `screen`, where the mouse can point (side by side
-    /// there is none to point into).
-    pub fn arm(&self, screen: Screen) -> Option<Rect> {
-        match screen {
-            Screen::Alvis => Some(self.alvis(false).arm),
-            Screen::Reach => Some(self.reach().arm),
-            Screen::Compare => None,
-        }
     }
 }
 

@@ -1,59 +1,125 @@
-//! The arm pane (the right-hand display of Figures 5 and 6): the keypad with
-//! the current goal marked, the trunk from its anchor to its tip, the tip's
-//! trail fading with age, and the forces of the next move drawn at each
-//! joint point: the do-be's pull as solid arrows, the winning don't-be's
-//! push as dotted ones.
+//! The arm pane (the right-hand display of Figures 5 and 6), framed on the
+//! keypad, the arm and its trail: the keys with the current goal marked and
+//! labelled where the keys are, the tip's trail fading with age, the forces
+//! of the next move under the arm at each free joint point (the do-be's
+//! pull solid with a filled head, the winning don't-be's push dotted with a
+//! double head), and the trunk over them, its limbs in two colours by turns,
+//! its joints as blocks, the anchor `◆` and the tip `●`.
 
 use ratatui::Frame;
-use ratatui::layout::Rect;
+use ratatui::buffer::Buffer;
+use ratatui::layout::{Margin, Rect};
 use ratatui::style::{Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Block;
 use ratatui::widgets::canvas::{Context, Points};
 
-use super::shapes;
+use super::labels::{self, KeyLabel};
+use super::plane;
+use super::shapes::{self, Head};
 use super::theme::Theme;
-use crate::app::{AlvisView, View};
+use crate::app::focus;
+use crate::app::{AlvisView, Framing, Pane, View, Viewport};
 use crate::sim::forces::Forces;
-use crate::sim::robot::{POINTS, Robot};
+use crate::sim::robot::{Config, POINTS, Robot};
 
-/// Draw the arm pane; `who` names the run when two are side by side.
-pub fn render(frame: &mut Frame<'_>, area: Rect, (view, alvis): (&View, &AlvisView), theme: Theme, who: Option<&str>) {
-    let (x, y) = shapes::workspace(&view.trunk, &view.goals, area);
-    let cells_per_key = view.goals.key_size / (x[1] - x[0]) * f64::from(area.width.saturating_sub(2));
+/// The anchor's mark.
+pub const ANCHOR: &str = "◆";
+/// The tip's mark.
+pub const TIP: &str = "●";
+
+/// Draw the arm pane through `framing`; `who` names the run when two are
+/// side by side.
+pub fn render(
+    frame: &mut Frame<'_>,
+    area: Rect,
+    (view, alvis): (&View, &AlvisView),
+    (framing, theme): (&Framing, Theme),
+    who: Option<&str>,
+) {
+    let vp = plane::viewport(framing, view, Pane::Arm, area.inner(Margin::new(1, 1)));
+    let target = focus::target(view, Pane::Arm);
+    let scale = framing.arrow_scale(focus::arrows(alvis, view.trunk.anchor), &target);
+    let keys = key_labels(&vp, view);
     let name = who.unwrap_or("Arm");
-    let title = Line::from(format!(" {name} · goal \"touch {}\" ", view.label(alvis.goal)));
-    let scale = alvis
-        .forces
-        .as_ref()
-        .and_then(|f| arrow_scale(f, view.trunk.total_length()));
-    let legend = match scale {
-        Some(s) => Line::from(vec![
-            Span::styled(" ─ pull", Style::new().fg(theme.do_be())),
-            Span::styled(" ┄ push", Style::new().fg(theme.winner())),
-            Span::raw(format!(" ×{} ", short(s))),
-        ]),
-        None => Line::from(" ◆ anchor · trail "),
-    };
+    let title = Line::from(format!(" {name} · goal \"touch {}\" ", goal_words(view, alvis.goal)));
     let count = Line::from(format!(" {} it ", alvis.iterations_this_goal)).right_aligned();
-    let canvas = shapes::canvas((x, y), |ctx| {
-        let pad = shapes::PadStyle::of(theme, true, cells_per_key >= 3.0);
-        shapes::keypad(ctx, &view.goals, alvis.goal, pad);
+    let block = Block::bordered()
+        .title(title)
+        .title_bottom(legend(scale, keys.is_some(), theme))
+        .title_bottom(count);
+    frame.render_widget(block, area);
+    let canvas = plane::canvas(&vp, |ctx| {
+        let outlines = view.goals.key_size >= 3.0 * 2.0 * vp.dot();
+        shapes::keypad(ctx, &view.goals, alvis.goal, ((theme.key(), theme.goal()), outlines));
         ctx.layer();
         trail(ctx, &alvis.trail, theme);
-        ctx.layer();
-        shapes::arm(ctx, &alvis.arm, theme.arm());
-        shapes::joints(ctx, &alvis.arm, theme.arm());
         if let (Some(forces), Some(s)) = (&alvis.forces, scale) {
             ctx.layer();
-            arrows(ctx, alvis, forces, (s, 0.025 * view.trunk.total_length()), theme);
+            arrows(ctx, (&alvis.arm, view.trunk.anchor), forces, (s, vp.dot()), theme);
         }
-        let anchor = view.trunk.anchor;
-        let style = Style::new().fg(theme.arm()).add_modifier(Modifier::BOLD);
-        ctx.print(anchor.0, anchor.1, Span::styled("◆", style));
-    })
-    .block(Block::bordered().title(title).title_bottom(legend).title_bottom(count));
-    frame.render_widget(canvas, area);
+        ctx.layer();
+        limbs(ctx, &alvis.arm, vp.dot(), theme);
+    });
+    frame.render_widget(canvas, plane::rect(&vp));
+    let buf = frame.buffer_mut();
+    key_text(buf, &vp, (view, alvis.goal), keys.as_deref(), theme);
+    ends(buf, &vp, (&alvis.arm, view.trunk.anchor), theme);
+}
+
+/// The goal's key in words: one key, or both for two hands.
+pub fn goal_words(view: &View, goal: usize) -> String {
+    let keys: Vec<&str> = view.goals.keys(goal).map(|g| view.label(g)).collect();
+    keys.join(" and ")
+}
+
+/// Where the key labels go in the arm pane's viewport, off the anchor; none
+/// when the keys are too small to label.
+pub fn key_labels(vp: &Viewport, view: &View) -> Option<Vec<KeyLabel>> {
+    let anchor: Vec<(u16, u16)> = vp.cell_of(view.trunk.anchor).into_iter().collect();
+    labels::keys(vp, &view.goals, &anchor)
+}
+
+fn legend(scale: Option<f64>, labelled: bool, theme: Theme) -> Line<'static> {
+    let mut spans = vec![Span::raw(format!(" {ANCHOR} anchor {TIP} tip"))];
+    if !labelled {
+        spans.push(Span::raw(" · keys too small to label"));
+    }
+    if let Some(s) = scale {
+        spans.push(Span::styled(" · ━▶ pull", Style::new().fg(theme.do_be())));
+        spans.push(Span::styled(" ┄≫ push", Style::new().fg(theme.winner())));
+        spans.push(Span::raw(format!(" ×{}", short(s))));
+    }
+    spans.push(Span::raw(" "));
+    Line::from(spans)
+}
+
+/// The trunk over everything else: limbs by turns, joints as blocks.
+pub fn limbs(ctx: &mut Context<'_>, arm: &Config, dot: f64, theme: Theme) {
+    shapes::arm(ctx, arm, theme.limbs());
+    shapes::joints(ctx, arm, dot, theme.arm());
+}
+
+/// The anchor and the free ends (the tip; both hands of the pincer).
+pub fn ends(buf: &mut Buffer, vp: &Viewport, (arm, anchor): (&Config, (f64, f64)), theme: Theme) {
+    let style = Style::new().fg(theme.arm()).add_modifier(Modifier::BOLD);
+    for i in focus::free_points(arm, anchor).filter(|&i| i == 0 || i == POINTS - 1) {
+        plane::mark(buf, vp, Robot::point(arm, i), TIP, style);
+    }
+    plane::mark(buf, vp, anchor, ANCHOR, style);
+}
+
+/// The keys' labels at their cells, the current goal's standing out.
+fn key_text(buf: &mut Buffer, vp: &Viewport, (view, goal): (&View, usize), keys: Option<&[KeyLabel]>, theme: Theme) {
+    let wanted: Vec<usize> = view.goals.keys(goal).collect();
+    for &(cell, g) in keys.unwrap_or_default() {
+        let style = if wanted.contains(&g) {
+            theme.goal_label()
+        } else {
+            theme.key_label()
+        };
+        plane::write(buf, vp, cell, view.label(g), style);
+    }
 }
 
 /// The tip's trail in three ages, each fainter and sparser than the next,
@@ -73,35 +139,25 @@ fn trail(ctx: &mut Context<'_>, trail: &[(f64, f64)], theme: Theme) {
     }
 }
 
-/// The pull and push at each joint point, `scale` times their length.
-fn arrows(ctx: &mut Context<'_>, alvis: &AlvisView, forces: &Forces, (scale, head): (f64, f64), theme: Theme) {
-    for i in 0..POINTS {
-        let p = Robot::point(&alvis.arm, i);
-        for (force, color, dotted) in [
-            (&forces.pull, theme.do_be(), false),
-            (&forces.push, theme.winner(), true),
+/// The pull and push at each free joint point, `scale` times their length.
+fn arrows(
+    ctx: &mut Context<'_>,
+    (arm, anchor): (&Config, (f64, f64)),
+    forces: &Forces,
+    (scale, dot): (f64, f64),
+    theme: Theme,
+) {
+    for i in focus::free_points(arm, anchor) {
+        let p = Robot::point(arm, i);
+        for (force, style) in [
+            (&forces.push, (Head::Double, theme.winner())),
+            (&forces.pull, (Head::Filled, theme.do_be())),
         ] {
             let v = Robot::point(force, i);
             let tip = (p.0 + scale * v.0, p.1 + scale * v.1);
-            shapes::arrow(ctx, (p, tip), head, color, dotted);
+            shapes::arrow(ctx, (p, tip), dot, style);
         }
     }
-}
-
-/// A round factor that draws the longest force a quarter of the arm's
-/// length; none when no force acts.
-pub fn arrow_scale(forces: &Forces, reach: f64) -> Option<f64> {
-    let longest = (0..POINTS)
-        .flat_map(|i| [Robot::point(&forces.pull, i), Robot::point(&forces.push, i)])
-        .map(|v| v.0.hypot(v.1))
-        .filter(|l| l.is_finite())
-        .fold(0.0, f64::max);
-    if longest <= 1e-12 {
-        return None;
-    }
-    let raw = 0.25 * reach / longest;
-    let mag = 10f64.powf(raw.log10().floor());
-    [5.0, 2.0, 1.0].iter().map(|m| m * mag).find(|s| *s <= raw)
 }
 
 /// A round factor in few characters: 0.05, 20, 2e3.

@@ -10,10 +10,18 @@ use ratatui::widgets::Paragraph;
 
 use super::theme::Theme;
 use super::{shapes, unit_pane};
-use crate::app::{AlvisView, View};
+use crate::app::{AlvisView, Framing, Pane, View};
 
-/// Draw the do-be pane.
-pub fn render(frame: &mut Frame<'_>, area: Rect, (view, alvis): (&View, &AlvisView), theme: Theme) {
+/// Lines of text under the canvas.
+pub const TEXT_ROWS: u16 = 3;
+
+/// Draw the do-be pane through `framing`.
+pub fn render(
+    frame: &mut Frame<'_>,
+    area: Rect,
+    (view, alvis): (&View, &AlvisView),
+    (framing, theme): (&Framing, Theme),
+) {
     let unit = &alvis.do_be;
     // In the goals-as-inputs variant the pane shows the goal network's
     // desired configuration for this goal instead, from the goal's start.
@@ -27,10 +35,19 @@ pub fn render(frame: &mut Frame<'_>, area: Rect, (view, alvis): (&View, &AlvisVi
         Some((_, depth)) => format!("{pull}· tip depth {depth:.2} "),
         None => pull.to_string(),
     };
-    let text_area = unit_pane::render(frame, area, ((title, &note), 3), (view, alvis.goal), theme, |ctx| {
-        shapes::arm(ctx, &unit.ghost, theme.do_be());
-        shapes::joints(ctx, &unit.ghost, theme.do_be());
-    });
+    let pane = (view, alvis.goal, Pane::DoBe);
+    let (_, text_area) = unit_pane::render(
+        frame,
+        area,
+        ((title, &note), TEXT_ROWS),
+        pane,
+        (framing, theme),
+        |ctx, vp| {
+            let color = theme.do_be();
+            shapes::arm(ctx, &unit.ghost, (color, color));
+            shapes::joints(ctx, &unit.ghost, vp.dot(), color);
+        },
+    );
     let text = vec![
         Line::styled(format!("strength s⁺ {:.3}", unit.strength), theme.strong()),
         Line::raw(format!("radius r⁺ {:.3}", unit.radius)),

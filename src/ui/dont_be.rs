@@ -1,58 +1,95 @@
 //! The don't-be subnetwork (the middle display of Figures 5 and 6): the m
-//! don't-be units of the current goal as ghost arms, the winner of step 2's
-//! competition drawn distinctly, each with its strength.
+//! don't-be units of the current goal as ghost arms, each numbered at its
+//! tip and drawn in the colour of its row in the table below, the winner of
+//! step 2's competition bracketed, bold and with its joints marked, so that
+//! a ghost can be pointed at and its strength, radius and activation read.
 
 use ratatui::Frame;
 use ratatui::layout::Rect;
-use ratatui::style::Style;
+use ratatui::style::{Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
+use super::labels::{self, Taken};
 use super::theme::Theme;
-use super::{shapes, unit_pane};
-use crate::app::{AlvisView, View};
+use super::{plane, shapes, unit_pane};
+use crate::app::{AlvisView, Framing, Pane, View, Viewport};
 use crate::sim::robot::Robot;
 
-/// Draw the don't-be pane.
-pub fn render(frame: &mut Frame<'_>, area: Rect, (view, alvis): (&View, &AlvisView), theme: Theme) {
-    // A header and one row per unit, keeping at least two canvas rows per
-    // text row.
-    let rows = (alvis.dont_bes.len() as u16 + 1).min(area.height.saturating_sub(5) / 2);
-    let title = if alvis.forces.is_some() {
+/// The table's rows in `area`: a header and one per unit, keeping at least
+/// two canvas rows per text row.
+pub fn text_rows(area: Rect, alvis: &AlvisView) -> u16 {
+    (alvis.dont_bes.len() as u16 + 1).min(area.height.saturating_sub(5) / 2)
+}
+
+/// Draw the don't-be pane through `framing`.
+pub fn render(
+    frame: &mut Frame<'_>,
+    area: Rect,
+    (view, alvis): (&View, &AlvisView),
+    (framing, theme): (&Framing, Theme),
+) {
+    let rows = text_rows(area, alvis);
+    let acting = alvis.forces.is_some();
+    let title = if acting {
         format!(" Don't-be · winner [{}] ", alvis.winner + 1)
     } else {
         " Don't-be · not acting (random) ".to_string()
     };
-    let note = if alvis.forces.is_some() {
-        " ► winner, pushes "
-    } else {
-        ""
-    };
-    let list_area = unit_pane::render(frame, area, ((title, note), rows), (view, alvis.goal), theme, |ctx| {
+    let note = if acting { " [n] winner, pushes " } else { "" };
+    let pane = (view, alvis.goal, Pane::DontBe);
+    let (vp, list_area) = unit_pane::render(frame, area, ((title, note), rows), pane, (framing, theme), |ctx, vp| {
         for (i, unit) in alvis.dont_bes.iter().enumerate().filter(|(i, _)| *i != alvis.winner) {
-            shapes::arm(ctx, &unit.ghost, theme.dont_be());
-            label(ctx, &unit.ghost, format!("{}", i + 1), Style::new().fg(theme.dont_be()));
+            let color = theme.unit(i);
+            shapes::arm(ctx, &unit.ghost, (color, color));
         }
         ctx.layer();
         if let Some(w) = alvis.dont_bes.get(alvis.winner) {
-            shapes::arm(ctx, &w.ghost, theme.winner());
-            shapes::joints(ctx, &w.ghost, theme.winner());
-            let bold = Style::new()
-                .fg(theme.winner())
-                .add_modifier(ratatui::style::Modifier::BOLD);
-            label(ctx, &w.ghost, format!("[{}]", alvis.winner + 1), bold);
+            shapes::arm(ctx, &w.ghost, (theme.winner(), theme.winner()));
+            shapes::joints(ctx, &w.ghost, vp.dot(), theme.winner());
         }
     });
+    numbers(frame.buffer_mut(), &vp, (view, alvis), theme);
     frame.render_widget(Paragraph::new(list(alvis, rows, area.width >= 32, theme)), list_area);
 }
 
-/// A header and one row per unit: strength, radius, activation, the winner
-/// marked; in words where the pane is wide enough.
+/// Each ghost's number beside its tip, the winner's first so that it keeps
+/// its place, none on another or on the anchor.
+fn numbers(buf: &mut ratatui::buffer::Buffer, vp: &Viewport, (view, alvis): (&View, &AlvisView), theme: Theme) {
+    let mut taken = Taken::with(vp.cell_of(view.trunk.anchor));
+    let order = std::iter::once(alvis.winner).chain((0..alvis.dont_bes.len()).filter(|&i| i != alvis.winner));
+    for i in order {
+        let Some(unit) = alvis.dont_bes.get(i) else {
+            continue;
+        };
+        let Some(tip) = vp.cell_of(Robot::tip(&unit.ghost)) else {
+            continue;
+        };
+        let (text, style) = tag(i, alvis, theme);
+        let width = text.chars().count() as u16;
+        if let Some(cell) = taken.take(labels::around(tip).filter(|&(c, r)| vp.cells.contains(c, r)), width) {
+            plane::write(buf, vp, cell, &text, style);
+        }
+    }
+}
+
+/// A unit's number and style, on its ghost and in its row alike.
+fn tag(i: usize, alvis: &AlvisView, theme: Theme) -> (String, Style) {
+    if i == alvis.winner && alvis.forces.is_some() {
+        let style = Style::new().fg(theme.winner()).add_modifier(Modifier::BOLD);
+        (format!("[{}]", i + 1), style)
+    } else {
+        (format!("{}", i + 1), Style::new().fg(theme.unit(i)))
+    }
+}
+
+/// A header and one row per unit: strength, radius, activation, each row's
+/// number in its ghost's style; in words where the pane is wide enough.
 fn list(alvis: &AlvisView, rows: u16, wide: bool, theme: Theme) -> Vec<Line<'static>> {
     let header = if wide {
-        " #  strength radius activation"
+        "  #  strength radius activation"
     } else {
-        "   str. rad. act."
+        "  #  str. rad. act."
     };
     let mut lines = vec![Line::styled(header, theme.dim())];
     lines.extend(
@@ -62,40 +99,18 @@ fn list(alvis: &AlvisView, rows: u16, wide: bool, theme: Theme) -> Vec<Line<'sta
             .enumerate()
             .take(rows.saturating_sub(1) as usize)
             .map(|(i, u)| {
-                let win = i == alvis.winner;
-                let mark = if win { "►" } else { " " };
-                let style = if win { theme.strong() } else { theme.dim() };
+                let (number, style) = tag(i, alvis, theme);
                 let text = if wide {
-                    format!(
-                        "{mark}{}   {:.3}   {:.2}   {:.3}",
-                        i + 1,
-                        u.strength,
-                        u.radius,
-                        u.activation
-                    )
+                    format!("  {:.3}   {:.2}   {:.3}", u.strength, u.radius, u.activation)
                 } else {
-                    format!(
-                        "{mark}{} {:4.2} {:4.2} {:4.2}",
-                        i + 1,
-                        u.strength,
-                        u.radius,
-                        u.activation
-                    )
+                    format!(" {:4.2} {:4.2} {:4.2}", u.strength, u.radius, u.activation)
                 };
-                Line::styled(text, style)
+                let body = if i == alvis.winner { theme.strong() } else { theme.dim() };
+                Line::from(vec![
+                    Span::styled(format!("{number:>4}"), style),
+                    Span::styled(text, body),
+                ])
             }),
     );
     lines
-}
-
-fn label(
-    ctx: &mut ratatui::widgets::canvas::Context<'_>,
-    ghost: &crate::sim::robot::Config,
-    text: String,
-    style: Style,
-) {
-    let tip = Robot::tip(ghost);
-    if tip.0.is_finite() && tip.1.is_finite() {
-        ctx.print(tip.0, tip.1, Span::styled(text, style));
-    }
 }

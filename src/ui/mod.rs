@@ -1,15 +1,18 @@
 //! Pure render functions: the app state into a ratatui frame. Nothing here
 //! reads a clock, a terminal or the simulation; the same code draws the live
 //! explorer and the headless `--render` screen. `areas` names the screen's
-//! areas once, for drawing and for the mouse alike.
+//! areas once, and `plane` each pane's viewport, for drawing and for the
+//! mouse alike.
 pub(crate) mod areas;
 mod arm;
 mod do_be;
 mod dont_be;
 mod help;
 mod hit;
+mod labels;
 mod notice;
 mod params;
+mod plane;
 mod prompt;
 mod reach;
 mod screen;
@@ -27,7 +30,7 @@ use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::buffer::Buffer;
 
-pub use hit::world_at;
+pub use hit::{canvases, spot_at};
 pub use screen::render;
 
 use crate::app::App;

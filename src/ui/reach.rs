@@ -3,58 +3,76 @@
 //! approach, the errors, and their fall over the iterations.
 
 use ratatui::Frame;
-use ratatui::layout::Rect;
+use ratatui::layout::{Margin, Rect};
 use ratatui::style::Style;
 use ratatui::symbols::Marker;
-use ratatui::text::Line;
-use ratatui::widgets::canvas::Canvas;
+use ratatui::text::{Line, Span};
 use ratatui::widgets::{Axis, Block, Chart, Dataset, GraphType, Paragraph, Wrap};
 
 use super::areas::ReachAreas;
-use super::shapes;
+use super::plane;
+use super::shapes::{self, Head};
 use super::theme::Theme;
-use crate::app::{ReachView, View};
+use crate::app::{Framing, Pane, ReachView, View};
 use crate::sim::reaching::Errors;
 
-/// Draw the three reaching panes into their areas.
-pub fn render(frame: &mut Frame<'_>, areas: ReachAreas, view: &View, reach: &ReachView, theme: Theme) {
-    arm(frame, areas.arm, view, reach, theme);
+/// Draw the three reaching panes into their areas, the arm through
+/// `framing`.
+pub fn render(
+    frame: &mut Frame<'_>,
+    areas: ReachAreas,
+    (view, reach): (&View, &ReachView),
+    (framing, theme): (&Framing, Theme),
+) {
+    arm(frame, areas.arm, (view, reach), (framing, theme));
     info(frame, areas.info, reach, theme);
     errors(frame, areas.chart, reach, theme);
 }
 
-fn arm(frame: &mut Frame<'_>, area: Rect, view: &View, reach: &ReachView, theme: Theme) {
-    let (x, y) = shapes::workspace(&view.trunk, &view.goals, area);
-    let title = if reach.strobe.is_empty() {
-        " Reaching "
-    } else {
-        " Reaching · strobe after iterations 1, 2, 4, …, 256 "
-    };
-    let canvas = Canvas::default()
-        .block(Block::bordered().title(title))
-        .marker(Marker::Braille)
-        .x_bounds(x)
-        .y_bounds(y)
-        .paint(|ctx| {
-            if let Some(pose) = &reach.pose {
-                let color = if reach.errors == Errors::AllJoints {
-                    theme.do_be()
-                } else {
-                    theme.key()
-                };
-                shapes::arm(ctx, pose, color);
-            }
-            ctx.layer();
-            for ghost in &reach.strobe {
-                shapes::arm(ctx, ghost, theme.trail(1));
-            }
-            ctx.layer();
-            shapes::arrow(ctx, (reach.tail, reach.head), 0.03, theme.goal(), false);
-            ctx.layer();
-            shapes::arm(ctx, &reach.arm, theme.arm());
-            shapes::joints(ctx, &reach.arm, theme.arm());
-        });
-    frame.render_widget(canvas, area);
+fn arm(frame: &mut Frame<'_>, area: Rect, (view, reach): (&View, &ReachView), (framing, theme): (&Framing, Theme)) {
+    let vp = plane::viewport(framing, view, Pane::Arm, area.inner(Margin::new(1, 1)));
+    let block = Block::bordered().title(" Reaching ").title_bottom(legend(reach, theme));
+    frame.render_widget(block, area);
+    let canvas = plane::canvas(&vp, |ctx| {
+        if let Some(pose) = &reach.pose {
+            let color = if reach.errors == Errors::AllJoints {
+                theme.do_be()
+            } else {
+                theme.key()
+            };
+            shapes::arm(ctx, pose, (color, color));
+        }
+        ctx.layer();
+        for ghost in &reach.strobe {
+            shapes::arm(ctx, ghost, (theme.trail(0), theme.trail(0)));
+        }
+        ctx.layer();
+        super::arm::limbs(ctx, &reach.arm, vp.dot(), theme);
+        // The target over the arm, so that it stays in sight once reached.
+        ctx.layer();
+        shapes::arrow(ctx, (reach.tail, reach.head), vp.dot(), (Head::Filled, theme.goal()));
+    });
+    frame.render_widget(canvas, plane::rect(&vp));
+    super::arm::ends(frame.buffer_mut(), &vp, (&reach.arm, view.trunk.anchor), theme);
+}
+
+/// What the pane's shapes are, in their own colours.
+fn legend(reach: &ReachView, theme: Theme) -> Line<'static> {
+    let mut spans = vec![
+        Span::styled(" ━▶ target", Style::new().fg(theme.goal())),
+        Span::raw(format!(" · {} anchor {} tip", super::arm::ANCHOR, super::arm::TIP)),
+    ];
+    if reach.pose.is_some() {
+        spans.push(Span::raw(" · pose"));
+    }
+    if !reach.strobe.is_empty() {
+        spans.push(Span::styled(
+            " · ⠉⠉ strobe: the arm after 1, 2, 4, …, 256 iterations",
+            Style::new().fg(theme.trail(0)),
+        ));
+    }
+    spans.push(Span::raw(" "));
+    Line::from(spans)
 }
 
 fn info(frame: &mut Frame<'_>, area: Rect, reach: &ReachView, theme: Theme) {

@@ -11,7 +11,7 @@ use super::theme::Theme;
 use super::{
     arm, do_be, dont_be, help, params, prompt, reach, side_by_side, status, time_per_goal, timeline, too_small, why,
 };
-use crate::app::{AlvisView, App, ChartView, SceneView, View};
+use crate::app::{AlvisView, App, ChartView, Frames, SceneView, View};
 
 /// Draw the whole screen for `app`.
 pub fn render(frame: &mut Frame<'_>, app: &App) {
@@ -33,13 +33,15 @@ pub fn render(frame: &mut Frame<'_>, app: &App) {
                     frame,
                     areas.compare(),
                     [(view, alvis), (partner, other)],
-                    app.chart,
+                    (app.chart, &app.frames),
                     theme,
                 );
             }
         }
-        (SceneView::Alvis(alvis), None) => alvis_panes(frame, &areas, (view, alvis), app.chart, theme),
-        (SceneView::Reach(reach_view), _) => reach::render(frame, areas.reach(), view, reach_view, theme),
+        (SceneView::Alvis(alvis), None) => alvis_panes(frame, &areas, (view, alvis), (app.chart, &app.frames), theme),
+        (SceneView::Reach(reach_view), _) => {
+            reach::render(frame, areas.reach(), (view, reach_view), (&app.frames.arm, theme));
+        }
     }
     status::render(frame, &areas, app, view, theme);
     live(frame, &areas, app, theme);
@@ -56,14 +58,14 @@ fn alvis_panes(
     frame: &mut Frame<'_>,
     areas: &Areas,
     (view, alvis): (&View, &AlvisView),
-    chart: ChartView,
+    (chart, frames): (ChartView, &Frames),
     theme: Theme,
 ) {
     let panes = areas.alvis(chart.zoom);
     if !chart.zoom {
-        arm::render(frame, panes.arm, (view, alvis), theme, None);
-        do_be::render(frame, panes.do_be, (view, alvis), theme);
-        dont_be::render(frame, panes.dont_be, (view, alvis), theme);
+        arm::render(frame, panes.arm, (view, alvis), (&frames.arm, theme), None);
+        do_be::render(frame, panes.do_be, (view, alvis), (&frames.do_be, theme));
+        dont_be::render(frame, panes.dont_be, (view, alvis), (&frames.dont_be, theme));
         why::render(frame, panes.why, alvis, theme);
     }
     time_per_goal::render(frame, panes.chart, (&view.goals, &[alvis]), chart, theme);

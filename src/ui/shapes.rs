@@ -1,111 +1,92 @@
-//! Canvas shapes shared by the panes: arms, ghost arms and target keys, and
-//! bounds that keep the workspace undistorted. Non-finite points are never
-//! handed to the canvas (a NaN line end can hang its line drawing).
+//! Canvas shapes shared by the panes: arms, ghost arms, arrows and target
+//! keys, sized in dots of the pane's viewport so that they read alike at
+//! every size. Non-finite points are never handed to the canvas (a NaN line
+//! end can hang its line drawing).
 
-use ratatui::layout::Rect;
-use ratatui::style::{Color, Modifier, Style};
-use ratatui::symbols::Marker;
-use ratatui::widgets::canvas::{Canvas, Context, Line, Points, Rectangle};
+use ratatui::style::Color;
+use ratatui::widgets::canvas::{Context, Line, Points, Rectangle};
 
-use crate::sim::goals::Region;
-use crate::sim::robot::{Config, Kind, POINTS, Robot};
-
-/// x and y bounds that show the box `x` × `y` inside `area` (borders
-/// included) without stretching it: braille dots are square when a cell is
-/// twice as tall as it is wide, so the shorter side is widened about its
-/// centre.
-pub fn fit(x: [f64; 2], y: [f64; 2], area: Rect) -> ([f64; 2], [f64; 2]) {
-    let w = f64::from(area.width.saturating_sub(2).max(1));
-    let h = f64::from(area.height.saturating_sub(2).max(1));
-    let aspect = w / (2.0 * h);
-    let (hx, hy) = ((x[1] - x[0]) / 2.0, (y[1] - y[0]) / 2.0);
-    let (hx, hy) = if hx >= hy * aspect {
-        (hx, hx / aspect)
-    } else {
-        (hy * aspect, hy)
-    };
-    let (cx, cy) = (f64::midpoint(x[0], x[1]), f64::midpoint(y[0], y[1]));
-    ([cx - hx, cx + hx], [cy - hy, cy + hy])
-}
-
-/// The part of the plane every pane shows: all the arm can reach, and the
-/// keypad, so that the whole arm is always in view. The trunk's first limb
-/// leaves its anchor upwards (its angle against the base line is within the
-/// joint limits), which bounds how low the rest can hang; the pincer's
-/// hands reach round their palm in every direction.
-pub fn workspace(trunk: &Robot, goals: &crate::sim::goals::Keypad, area: Rect) -> ([f64; 2], [f64; 2]) {
-    let reach = trunk.total_length();
-    let (ax, ay) = trunk.anchor;
-    let low = match trunk.kind {
-        Kind::Trunk => {
-            let first = trunk.segment_lengths[0];
-            ay + first * trunk.min_angle().sin().min(trunk.max_angle().sin()) - (reach - first)
-        }
-        Kind::Pincer => ay - reach,
-    };
-    let pad = goals.regions().fold((f64::MAX, f64::MIN, f64::MAX, f64::MIN), |b, r| {
-        (
-            b.0.min(r.center.0 - r.half),
-            b.1.max(r.center.0 + r.half),
-            b.2.min(r.center.1 - r.half),
-            b.3.max(r.center.1 + r.half),
-        )
-    });
-    let margin = 0.03 * reach;
-    let x = [(ax - reach).min(pad.0) - margin, (ax + reach).max(pad.1) + margin];
-    let y = [low.min(pad.2) - margin, (ay + reach).max(pad.3) + margin];
-    fit(x, y, area)
-}
+use crate::sim::goals::{Keypad, Region};
+use crate::sim::robot::{Config, POINTS, Robot};
 
 fn finite(p: (f64, f64)) -> bool {
     p.0.is_finite() && p.1.is_finite()
 }
 
-/// A chain of limbs through the six points of `x`, anchor to tip.
-pub fn arm(ctx: &mut Context<'_>, x: &Config, color: Color) {
+/// A chain of limbs through the six points of `x`, anchor to tip, in
+/// `colors` by turns so that neighbouring limbs are told apart.
+pub fn arm(ctx: &mut Context<'_>, x: &Config, colors: (Color, Color)) {
     for i in 0..POINTS - 1 {
         let (a, b) = (Robot::point(x, i), Robot::point(x, i + 1));
+        let color = if i % 2 == 0 { colors.0 } else { colors.1 };
         if finite(a) && finite(b) {
             ctx.draw(&Line::new(a.0, a.1, b.0, b.1, color));
         }
     }
 }
 
-/// An arrow from `tail` to `head` with a head `size` long: solid, or dotted
-/// so that it differs without colour.
-pub fn arrow(ctx: &mut Context<'_>, (tail, head): ((f64, f64), (f64, f64)), size: f64, color: Color, dotted: bool) {
+/// The four joints between the limbs of `x` as solid blocks of dots, three
+/// dots across (`dot` long each), so that the limbs can be counted.
+pub fn joints(ctx: &mut Context<'_>, x: &Config, dot: f64, color: Color) {
+    let coords: Vec<(f64, f64)> = (1..POINTS - 1)
+        .map(|i| Robot::point(x, i))
+        .filter(|p| finite(*p))
+        .flat_map(|p| {
+            (0..9).map(move |k| {
+                let (i, j) = (f64::from(k % 3) - 1.0, f64::from(k / 3) - 1.0);
+                (p.0 + i * dot, p.1 + j * dot)
+            })
+        })
+        .collect();
+    ctx.draw(&Points::new(&coords, color));
+}
+
+/// How an arrow is drawn, so that kinds differ without colour.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Head {
+    /// A solid shaft and a filled head (the do-be's pull, the target).
+    Filled,
+    /// A dotted shaft and a double open head (the don't-be's push).
+    Double,
+}
+
+/// An arrow from `tail` to `head`, its head four dots (`dot` long) long;
+/// none shorter than two dots.
+pub fn arrow(ctx: &mut Context<'_>, (tail, head): ((f64, f64), (f64, f64)), dot: f64, (kind, color): (Head, Color)) {
     if !(finite(tail) && finite(head)) {
         return;
     }
     let (dx, dy) = (head.0 - tail.0, head.1 - tail.1);
     let len = dx.hypot(dy);
-    if len <= f64::EPSILON {
+    if len < 2.0 * dot {
         return;
     }
-    if dotted {
-        let dots = ((len / size) * 3.0).ceil().clamp(2.0, 60.0) as usize;
-        let pts: Vec<(f64, f64)> = (0..=dots)
-            .filter(|i| i % 2 == 0)
-            .map(|i| {
-                let f = i as f64 / dots as f64;
-                (tail.0 + f * dx, tail.1 + f * dy)
-            })
-            .collect();
-        ctx.draw(&Points::new(&pts, color));
-    } else {
-        ctx.draw(&Line::new(tail.0, tail.1, head.0, head.1, color));
+    let (ux, uy) = (dx / len, dy / len);
+    let size = 4.0 * dot;
+    let at = |back: f64, side: f64| (head.0 - ux * back - uy * side, head.1 - uy * back + ux * side);
+    match kind {
+        Head::Filled => {
+            ctx.draw(&Line::new(tail.0, tail.1, head.0, head.1, color));
+            for k in -4..=4 {
+                let base = at(size, f64::from(k) * size / 8.0);
+                ctx.draw(&Line::new(head.0, head.1, base.0, base.1, color));
+            }
+        }
+        Head::Double => {
+            let dots = (len / (2.0 * dot)).floor().min(200.0) as u32;
+            let pts: Vec<(f64, f64)> = (0..=dots)
+                .map(|i| at(len * f64::from(i) / f64::from(dots.max(1)), 0.0))
+                .collect();
+            ctx.draw(&Points::new(&pts, color));
+            for back in [0.0, 0.6 * size] {
+                let apex = at(back, 0.0);
+                for side in [-0.6 * size, 0.6 * size] {
+                    let end = at(back + size, side);
+                    ctx.draw(&Line::new(apex.0, apex.1, end.0, end.1, color));
+                }
+            }
+        }
     }
-    let (ux, uy) = (dx / len * size, dy / len * size);
-    for (sx, sy) in [(-uy, ux), (uy, -ux)] {
-        let end = (head.0 - ux + sx * 0.6, head.1 - uy + sy * 0.6);
-        ctx.draw(&Line::new(head.0, head.1, end.0, end.1, color));
-    }
-}
-
-/// The joint points of `x`.
-pub fn joints(ctx: &mut Context<'_>, x: &Config, color: Color) {
-    let coords: Vec<(f64, f64)> = (0..POINTS).map(|i| Robot::point(x, i)).filter(|p| finite(*p)).collect();
-    ctx.draw(&Points::new(&coords, color));
 }
 
 /// The outline of a target key.
@@ -119,47 +100,10 @@ pub fn key(ctx: &mut Context<'_>, region: &Region, color: Color) {
     ));
 }
 
-/// A braille canvas over the plane's box `(x, y)`.
-pub fn canvas<F: Fn(&mut Context<'_>)>((x, y): ([f64; 2], [f64; 2]), paint: F) -> Canvas<'static, F> {
-    Canvas::default()
-        .marker(Marker::Braille)
-        .x_bounds(x)
-        .y_bounds(y)
-        .paint(paint)
-}
-
-/// How a keypad is drawn.
-#[derive(Clone, Copy)]
-pub struct PadStyle {
-    /// Other keys' colour, the current goal's colour.
-    pub colors: (Color, Color),
-    /// Each key's label at its centre.
-    pub labels: bool,
-    /// Outlines for every key; when keys are too small for both, labels win
-    /// and only the current goal keeps its outline.
-    pub outlines: bool,
-}
-
-impl PadStyle {
-    /// The theme's key colours, with or without labels and outlines.
-    pub fn of(theme: super::theme::Theme, labels: bool, outlines: bool) -> Self {
-        Self {
-            colors: (theme.key(), theme.goal()),
-            labels,
-            outlines,
-        }
-    }
-}
-
-/// Every key of the pad, the current goal's (both of them, for two hands)
-/// in the second colour with a doubled outline; with labels, the current
-/// goal's in reverse video, so that it stands out without colour too.
-pub fn keypad(ctx: &mut Context<'_>, goals: &crate::sim::goals::Keypad, current: usize, style: PadStyle) {
-    let PadStyle {
-        colors,
-        labels,
-        outlines,
-    } = style;
+/// Every key of the pad in `colors.0`, outlined when `outlines`, and the
+/// current goal's (both of them, for two hands) in `colors.1` with a
+/// doubled outline, so that it stands out without colour too.
+pub fn keypad(ctx: &mut Context<'_>, goals: &Keypad, current: usize, (colors, outlines): ((Color, Color), bool)) {
     let wanted: Vec<usize> = goals.keys(current).collect();
     for (g, region) in goals.regions().enumerate() {
         if outlines && !wanted.contains(&g) {
@@ -170,59 +114,10 @@ pub fn keypad(ctx: &mut Context<'_>, goals: &crate::sim::goals::Keypad, current:
     for &g in &wanted {
         let region = goals.region(g);
         key(ctx, &region, colors.1);
-        let inner = crate::sim::goals::Region {
+        let inner = Region {
             half: region.half * 0.8,
             ..region
         };
         key(ctx, &inner, colors.1);
-    }
-    if labels {
-        for (g, region) in goals.regions().enumerate() {
-            let style = if wanted.contains(&g) {
-                Style::new().fg(colors.1).add_modifier(Modifier::REVERSED)
-            } else {
-                Style::new().fg(colors.0)
-            };
-            ctx.print(
-                region.center.0,
-                region.center.1,
-                ratatui::text::Span::styled(goals.labels[g].clone(), style),
-            );
-        }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn bounds_keep_dots_square() {
-        // 42 x 12 cells inside borders: 40 x 10, so 80 x 40 dots.
-        let (x, y) = fit([-1.0, 1.0], [-1.0, 1.0], Rect::new(0, 0, 42, 12));
-        assert_eq!(y, [-1.0, 1.0]);
-        assert!(((x[1] - x[0]) / (y[1] - y[0]) - 2.0).abs() < 1e-12);
-        // A tall pane widens y instead.
-        let (x, y) = fit([0.0, 2.0], [-1.0, 1.0], Rect::new(0, 0, 12, 42));
-        assert_eq!(x, [0.0, 2.0]);
-        assert!(y[1] - y[0] > 2.0);
-    }
-
-    #[test]
-    fn the_whole_reach_is_in_view() {
-        let (preset, _) = crate::sim::preset::Preset::load("paper").unwrap();
-        let (x, y) = workspace(&preset.robot, &preset.goals, Rect::new(0, 0, 40, 20));
-        let mut rng = crate::sim::rng::SimRng::seed_from(5);
-        for _ in 0..5000 {
-            let theta = crate::sim::fk_train::random_angles(&preset.robot, &mut rng);
-            let arm = preset.robot.forward(&theta);
-            for i in 0..POINTS {
-                let (px, py) = Robot::point(&arm, i);
-                assert!(
-                    x[0] <= px && px <= x[1] && y[0] <= py && py <= y[1],
-                    "({px}, {py}) off the pane"
-                );
-            }
-        }
     }
 }

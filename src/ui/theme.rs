@@ -23,6 +23,34 @@ impl Theme {
     pub fn arm(self) -> Color {
         self.pick(Color::Cyan)
     }
+    /// The arm's limbs by turns: the arm's colour and a second one.
+    pub fn limbs(self) -> (Color, Color) {
+        (self.arm(), self.pick(Color::LightBlue))
+    }
+    /// A key's label: the terminal's own foreground, readable on light and
+    /// dark backgrounds alike.
+    #[allow(clippy::unused_self)]
+    pub fn key_label(self) -> Style {
+        Style::new().fg(Color::Reset)
+    }
+    /// The current goal's label: dark on the goal's colour, or in reverse
+    /// video without colour.
+    pub fn goal_label(self) -> Style {
+        if self.color {
+            Style::new()
+                .fg(Color::Black)
+                .bg(self.goal())
+                .add_modifier(Modifier::BOLD)
+        } else {
+            Style::new().add_modifier(Modifier::REVERSED | Modifier::BOLD)
+        }
+    }
+    /// A losing don't-be's ghost arm and its row in the table, one colour
+    /// per unit by turns.
+    pub fn unit(self, i: usize) -> Color {
+        const UNITS: [Color; 4] = [Color::Magenta, Color::LightBlue, Color::LightMagenta, Color::Blue];
+        self.pick(UNITS[i % UNITS.len()])
+    }
     /// Target keys.
     pub fn key(self) -> Color {
         self.pick(Color::DarkGray)
@@ -35,7 +63,7 @@ impl Theme {
     pub fn do_be(self) -> Color {
         self.pick(Color::Green)
     }
-    /// A losing don't-be's ghost arm.
+    /// A losing don't-be (the chart's first-goal marks).
     pub fn dont_be(self) -> Color {
         self.pick(Color::Magenta)
     }
@@ -43,9 +71,15 @@ impl Theme {
     pub fn winner(self) -> Color {
         self.pick(Color::LightRed)
     }
-    /// The tip trail, oldest to newest.
+    /// The tip trail, oldest to newest: the newer two in the terminal's
+    /// own foreground, where a fixed white would vanish on a light
+    /// background (age shows in how dense the dots are).
     pub fn trail(self, age: usize) -> Color {
-        self.pick([Color::DarkGray, Color::Gray, Color::White][age.min(2)])
+        if age == 0 {
+            self.pick(Color::DarkGray)
+        } else {
+            Color::Reset
+        }
     }
     /// The random-baseline level.
     pub fn baseline(self) -> Color {

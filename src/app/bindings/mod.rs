@@ -10,6 +10,7 @@ mod table;
 
 pub use table::BINDINGS;
 
+use super::framing::Lens;
 use super::protocol::{Command, Screen};
 
 /// What a key asks for: a command for the simulation worker, or something
@@ -34,6 +35,8 @@ pub enum Action {
     LogScale,
     /// The time per goal over the panes, or back.
     Zoom,
+    /// Zoom the panes that show the plane, or fit them again.
+    Lens(Lens),
     /// Close the help or the zoomed chart.
     Close,
     /// Leave.
@@ -54,15 +57,19 @@ pub enum Key {
     Shifted(KeyCode),
     /// Control and a letter.
     Ctrl(char),
+    /// Alt and a named key.
+    Alt(KeyCode),
 }
 
 impl Key {
     fn matches(self, key: &KeyEvent) -> bool {
         let ctrl = key.modifiers.contains(KeyModifiers::CONTROL);
         let shift = key.modifiers.contains(KeyModifiers::SHIFT);
+        let alt = key.modifiers.contains(KeyModifiers::ALT);
         match self {
             Key::Ctrl(c) => ctrl && key.code == KeyCode::Char(c),
-            _ if ctrl => false,
+            Key::Alt(code) => alt && !ctrl && key.code == code,
+            _ if ctrl || alt => false,
             Key::Char(c) => key.code == KeyCode::Char(c),
             Key::Code(code) => key.code == code,
             Key::Plain(code) => key.code == code && !shift,
@@ -148,6 +155,7 @@ fn markdown(screen: Screen) -> String {
 mod tests {
     use super::table::{arrow, worker};
     use super::*;
+    use crate::app::protocol::ArrowEnd;
 
     fn act(code: KeyCode, modifiers: KeyModifiers, screen: Screen) -> Lookup {
         lookup(&KeyEvent::new(code, modifiers), screen)
@@ -178,11 +186,15 @@ mod tests {
         );
         assert_eq!(
             act(KeyCode::Left, none, Screen::Reach),
-            Lookup::Acts(arrow(false, -1, 0))
+            Lookup::Acts(arrow(ArrowEnd::Head, -1, 0))
         );
         assert_eq!(
             act(KeyCode::Down, shift, Screen::Reach),
-            Lookup::Acts(arrow(true, 0, -1))
+            Lookup::Acts(arrow(ArrowEnd::Tail, 0, -1))
+        );
+        assert_eq!(
+            act(KeyCode::Up, KeyModifiers::ALT, Screen::Reach),
+            Lookup::Acts(arrow(ArrowEnd::Both, 0, 1))
         );
         assert_eq!(
             act(KeyCode::Char('?'), shift, Screen::Reach),

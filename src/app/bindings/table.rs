@@ -5,7 +5,8 @@
 use crossterm::event::KeyCode;
 
 use super::{Action, Binding, Key};
-use crate::app::protocol::{Command, Screen, Seek};
+use crate::app::framing::Lens;
+use crate::app::protocol::{ArrowEnd, Command, Screen, Seek};
 
 const ALL: &[Screen] = &[Screen::Alvis, Screen::Reach, Screen::Compare];
 const RUNS: &[Screen] = &[Screen::Alvis, Screen::Compare];
@@ -17,8 +18,8 @@ pub(super) const fn worker(command: Command) -> Action {
     Action::Worker(command)
 }
 
-pub(super) const fn arrow(tail: bool, dx: i8, dy: i8) -> Action {
-    Action::Worker(Command::MoveArrow { tail, dx, dy })
+pub(super) const fn arrow(end: ArrowEnd, dx: i8, dy: i8) -> Action {
+    Action::Worker(Command::MoveArrow { end, dx, dy })
 }
 
 /// Every key of the explorer, in the order the help lists them.
@@ -30,10 +31,10 @@ pub static BINDINGS: &[Binding] = &[
         footer: Some("arrows: head"),
         short: Some("←↑↓→:head"),
         acts: &[
-            (Key::Plain(KeyCode::Left), arrow(false, -1, 0)),
-            (Key::Plain(KeyCode::Right), arrow(false, 1, 0)),
-            (Key::Plain(KeyCode::Up), arrow(false, 0, 1)),
-            (Key::Plain(KeyCode::Down), arrow(false, 0, -1)),
+            (Key::Plain(KeyCode::Left), arrow(ArrowEnd::Head, -1, 0)),
+            (Key::Plain(KeyCode::Right), arrow(ArrowEnd::Head, 1, 0)),
+            (Key::Plain(KeyCode::Up), arrow(ArrowEnd::Head, 0, 1)),
+            (Key::Plain(KeyCode::Down), arrow(ArrowEnd::Head, 0, -1)),
         ],
     },
     Binding {
@@ -43,10 +44,23 @@ pub static BINDINGS: &[Binding] = &[
         footer: Some("shift+arrows: tail"),
         short: Some("⇧←↑↓→:tail"),
         acts: &[
-            (Key::Shifted(KeyCode::Left), arrow(true, -1, 0)),
-            (Key::Shifted(KeyCode::Right), arrow(true, 1, 0)),
-            (Key::Shifted(KeyCode::Up), arrow(true, 0, 1)),
-            (Key::Shifted(KeyCode::Down), arrow(true, 0, -1)),
+            (Key::Shifted(KeyCode::Left), arrow(ArrowEnd::Tail, -1, 0)),
+            (Key::Shifted(KeyCode::Right), arrow(ArrowEnd::Tail, 1, 0)),
+            (Key::Shifted(KeyCode::Up), arrow(ArrowEnd::Tail, 0, 1)),
+            (Key::Shifted(KeyCode::Down), arrow(ArrowEnd::Tail, 0, -1)),
+        ],
+    },
+    Binding {
+        screens: REACH,
+        keys: "alt+arrows",
+        help: "move the whole arrow, head and tail together",
+        footer: None,
+        short: None,
+        acts: &[
+            (Key::Alt(KeyCode::Left), arrow(ArrowEnd::Both, -1, 0)),
+            (Key::Alt(KeyCode::Right), arrow(ArrowEnd::Both, 1, 0)),
+            (Key::Alt(KeyCode::Up), arrow(ArrowEnd::Both, 0, 1)),
+            (Key::Alt(KeyCode::Down), arrow(ArrowEnd::Both, 0, -1)),
         ],
     },
     Binding {
@@ -231,6 +245,18 @@ pub static BINDINGS: &[Binding] = &[
         footer: None,
         short: None,
         acts: &[(Key::Char('z'), Action::Zoom)],
+    },
+    Binding {
+        screens: ALL,
+        keys: "i o f",
+        help: "zoom the arm panes in, out, fit again (or the wheel over a pane)",
+        footer: None,
+        short: None,
+        acts: &[
+            (Key::Char('i'), Action::Lens(Lens::In)),
+            (Key::Char('o'), Action::Lens(Lens::Out)),
+            (Key::Char('f'), Action::Lens(Lens::Fit)),
+        ],
     },
     Binding {
         screens: ALVIS,

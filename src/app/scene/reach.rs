@@ -3,7 +3,7 @@
 //! arrow or on every joint of a pose, the logarithmic strobe.
 
 use super::{Advanced, Effect, Scene};
-use crate::app::protocol::{Command, Notice, SceneKind};
+use crate::app::protocol::{ArrowEnd, Command, Notice, SceneKind};
 use crate::app::view::{ReachView, SceneView, View};
 use crate::sim::fk_net::FkNet;
 use crate::sim::inverse;
@@ -39,11 +39,16 @@ impl ReachScene {
         self.reacher.retarget(&body(&self.preset, &self.net), target, errors);
     }
 
-    /// Move one end of the arrow to `to(end)`; the target becomes an arrow.
-    fn shift_arrow(&mut self, tail: bool, to: impl Fn((f64, f64)) -> (f64, f64)) -> Effect {
+    /// Move an end of the arrow (or both) to `to(end)`; the target becomes
+    /// an arrow.
+    fn shift_arrow(&mut self, end: ArrowEnd, to: impl Fn((f64, f64)) -> (f64, f64)) -> Effect {
         let (mut head, mut tail_point) = self.reacher.settings.arrow(&self.preset.robot);
-        let end = if tail { &mut tail_point } else { &mut head };
-        *end = to(*end);
+        if end != ArrowEnd::Tail {
+            head = to(head);
+        }
+        if end != ArrowEnd::Head {
+            tail_point = to(tail_point);
+        }
         let was = self.reacher.settings.errors;
         self.retarget(Target::Arrow { head, tail: tail_point }, Errors::Arrow);
         if was == Errors::AllJoints {
@@ -134,13 +139,14 @@ impl Scene for ReachScene {
                 close: true,
                 ..Effect::notice(Notice::Scene(SceneKind::Alvis))
             },
-            Command::MoveArrow { tail, dx, dy } => {
+            Command::MoveArrow { end, dx, dy } => {
                 let step = (f64::from(*dx) * ARROW_STEP, f64::from(*dy) * ARROW_STEP);
-                self.shift_arrow(*tail, |p| (p.0 + step.0, p.1 + step.1))
+                self.shift_arrow(*end, |p| (p.0 + step.0, p.1 + step.1))
             }
             Command::PlaceArrow { tail, at } if at.0.is_finite() && at.1.is_finite() => {
                 let at = *at;
-                self.shift_arrow(*tail, |_| at)
+                let end = if *tail { ArrowEnd::Tail } else { ArrowEnd::Head };
+                self.shift_arrow(end, |_| at)
             }
             Command::PlaceArrow { .. } => Effect::quiet(),
             Command::ToggleErrors => Effect::notice(self.toggle_errors()),

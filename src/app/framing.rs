@@ -45,9 +45,9 @@ const ZOOM_STEP: f64 = 1.25;
 const ZOOM_LIMITS: (f64, f64) = (0.25, 16.0);
 
 /// The longest arrow drawn, as a share of the box's larger side.
-const ARROW_SHARE: f64 = 0.25;
+const ARROW_SHARE: f64 = 0.15;
 /// The scale is kept while the longest arrow stays within these shares.
-const ARROW_BAND: (f64, f64) = (0.05, 0.6);
+const ARROW_BAND: (f64, f64) = (0.04, 0.4);
 
 /// One pane's framing.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -19,7 +19,7 @@ use super::plane;
 use super::shapes::{self, Head};
 use super::theme::Theme;
 use crate::app::focus;
-use crate::app::{AlvisView, Framing, Pane, View, Viewport};
+use crate::app::{AlvisView, Framing, Pane, SceneView, View, Viewport};
 use crate::sim::forces::Forces;
 use crate::sim::robot::{Config, POINTS, Robot};
 
@@ -43,11 +43,10 @@ pub fn render(
     let keys = key_labels(&vp, view);
     let name = who.unwrap_or("Arm");
     let title = Line::from(format!(" {name} · goal \"touch {}\" ", goal_words(view, alvis.goal)));
-    let count = Line::from(format!(" {} it ", alvis.iterations_this_goal)).right_aligned();
-    let block = Block::bordered()
-        .title(title)
-        .title_bottom(legend(scale, keys.is_some(), theme))
-        .title_bottom(count);
+    let mut block = Block::bordered().title(title);
+    for line in bottom(area.width, (scale, keys.is_some()), alvis.iterations_this_goal, theme) {
+        block = block.title_bottom(line);
+    }
     frame.render_widget(block, area);
     let canvas = plane::canvas(&vp, |ctx| {
         let outlines = view.goals.key_size >= 3.0 * 2.0 * vp.dot();
@@ -73,24 +72,61 @@ pub fn goal_words(view: &View, goal: usize) -> String {
     keys.join(" and ")
 }
 
-/// Where the key labels go in the arm pane's viewport, off the anchor; none
-/// when the keys are too small to label.
+/// Where the key labels go in the arm pane's viewport, off the anchor and
+/// the arm's free ends; none when the keys are too small to label.
 pub fn key_labels(vp: &Viewport, view: &View) -> Option<Vec<KeyLabel>> {
-    let anchor: Vec<(u16, u16)> = vp.cell_of(view.trunk.anchor).into_iter().collect();
-    labels::keys(vp, &view.goals, &anchor)
+    let arm = match &view.scene {
+        SceneView::Alvis(alvis) => Some(&alvis.arm),
+        SceneView::Reach(reach) => Some(&reach.arm),
+    };
+    let ends = arm.into_iter().flat_map(|x| {
+        focus::free_points(x, view.trunk.anchor)
+            .filter(|&i| i == 0 || i == POINTS - 1)
+            .map(|i| Robot::point(x, i))
+    });
+    let avoid: Vec<(u16, u16)> = std::iter::once(view.trunk.anchor)
+        .chain(ends)
+        .filter_map(|p| vp.cell_of(p))
+        .collect();
+    labels::keys(vp, &view.goals, &avoid)
 }
 
-fn legend(scale: Option<f64>, labelled: bool, theme: Theme) -> Line<'static> {
-    let mut spans = vec![Span::raw(format!(" {ANCHOR} anchor {TIP} tip"))];
+/// The pane's bottom line: what the marks are, and the iterations on this
+/// goal where there is room, in long words or in short.
+fn bottom(width: u16, (scale, labelled): (Option<f64>, bool), count: u64, theme: Theme) -> Vec<Line<'static>> {
+    let count = format!(" {count} it ");
+    let room = usize::from(width.saturating_sub(2));
+    let long = legend(scale, labelled, false, theme);
+    if long.width() + count.len() <= room {
+        return vec![long, Line::from(count).right_aligned()];
+    }
+    let short = legend(scale, labelled, true, theme);
+    if short.width() + count.len() <= room {
+        return vec![short, Line::from(count).right_aligned()];
+    }
+    vec![short]
+}
+
+fn legend(scale: Option<f64>, labelled: bool, short: bool, theme: Theme) -> Line<'static> {
+    let gap = if short { "" } else { " " };
+    let mut spans = vec![Span::raw(format!(" {ANCHOR}{gap}anchor {TIP}{gap}tip"))];
     if !labelled {
-        spans.push(Span::raw(" · keys too small to label"));
+        spans.push(Span::raw(if short {
+            " ·keys unlabelled"
+        } else {
+            " · keys too small to label"
+        }));
     }
     if let Some(s) = scale {
-        spans.push(Span::styled(" · ━▶ pull", Style::new().fg(theme.do_be())));
-        spans.push(Span::styled(" ┄≫ push", Style::new().fg(theme.winner())));
-        spans.push(Span::raw(format!(" ×{}", short(s))));
+        let sep = if short { " " } else { " · " };
+        spans.push(Span::styled(
+            format!("{sep}━▶{gap}pull"),
+            Style::new().fg(theme.do_be()),
+        ));
+        spans.push(Span::styled(format!(" ┄»{gap}push"), Style::new().fg(theme.winner())));
+        spans.push(Span::raw(format!("{gap}×{}", short_number(s))));
     }
-    spans.push(Span::raw(" "));
+    spans.push(Span::raw(gap));
     Line::from(spans)
 }
 
@@ -161,7 +197,7 @@ fn arrows(
 }
 
 /// A round factor in few characters: 0.05, 20, 2e3.
-fn short(v: f64) -> String {
+fn short_number(v: f64) -> String {
     let k = v.log10().floor();
     match k as i32 {
         0..=2 => format!("{v:.0}"),

@@ -17,9 +17,9 @@ use crate::app::{AlvisView, Framing, Pane, View, Viewport};
 use crate::sim::robot::Robot;
 
 /// The table's rows in `area`: a header and one per unit, keeping at least
-/// two canvas rows per text row.
+/// as many canvas rows as text rows (every ghost's row in view at 80x24).
 pub fn text_rows(area: Rect, alvis: &AlvisView) -> u16 {
-    (alvis.dont_bes.len() as u16 + 1).min(area.height.saturating_sub(5) / 2)
+    (alvis.dont_bes.len() as u16 + 1).min(area.height.saturating_sub(2) / 2)
 }
 
 /// Draw the don't-be pane through `framing`.

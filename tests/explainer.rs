@@ -50,7 +50,7 @@ fn a_single_step_shows_the_pull_the_push_and_the_joints() {
     let run = pulled_and_pushed();
     for (w, h) in SIZES {
         let screen = render_to_string(&app(AlvisView::still(&run, Vec::new())), w, h);
-        assert!(screen.contains("─ pull") && screen.contains("┄ push"), "{screen}");
+        assert!(screen.contains("━▶") && screen.contains("┄»"), "{screen}");
         insta::assert_snapshot!(format!("forces_{w}x{h}"), screen);
     }
 }
@@ -117,7 +117,8 @@ fn without_colour_the_goal_key_and_the_forces_still_stand_out() {
         cell.symbol() == label && cell.modifier.contains(Modifier::REVERSED)
     });
     assert!(reversed, "the current goal's label is in reverse video");
-    // The push is dotted: its arrows leave gaps a solid line would not.
+    // The push is dotted with a double head, the pull solid with a filled
+    // one: the legend shows both shapes.
     let screen = render_to_string(&a, 120, 40);
-    assert!(screen.contains("┄ push"));
+    assert!(screen.contains("━▶ pull") && screen.contains("┄» push"), "{screen}");
 }

@@ -26,7 +26,7 @@ pub fn render(
     // In the goals-as-inputs variant the pane shows the goal network's
     // desired configuration for this goal instead, from the goal's start.
     let unit_name = if alvis.goal_network { "Goal network" } else { "Do-be" };
-    let title = format!(" {unit_name} · \"touch {}\" ", view.label(alvis.goal));
+    let title = format!(" {unit_name} · \"touch {}\" ", super::arm::goal_words(view, alvis.goal));
     // Negative reinforcement wears s⁺ down during a search, so zero strength
     // does not mean nothing was recorded: the ghost arm shows what was.
     let pull = if unit.strength > 0.0 { " pulls " } else { " no pull " };

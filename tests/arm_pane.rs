@@ -6,8 +6,8 @@
 mod common;
 
 use alvis_tui::app::{AlvisView, App, Command, Pane, Pointer, TRAIL, Trail};
-use alvis_tui::sim::forces::Forces;
-use alvis_tui::sim::run::{Run, body};
+use alvis_tui::sim::model::agent::forces::Forces;
+use alvis_tui::sim::model::run::{Run, body};
 use alvis_tui::ui::{canvases, render, render_to_string, spot_at};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
@@ -28,7 +28,7 @@ fn grown() -> (Run, Vec<(f64, f64)>) {
         trail.push(run.tip());
         let t = run.goal as usize;
         let f = Forces::of(&run.alvis, &run.preset.alvis, &body(&run.preset, &run.net), &run.arm, t);
-        let strong = |v: &alvis_tui::sim::robot::Config| v.norm() > 0.05;
+        let strong = |v: &alvis_tui::sim::model::body::robot::Config| v.norm() > 0.05;
         if run.iterations_this_goal > TRAIL as u64 && strong(&f.pull) && strong(&f.push) {
             return (run, trail.points());
         }
@@ -120,7 +120,10 @@ fn the_fitted_arm_and_its_arrows() {
     let app = app_of(&run, false);
     for (w, h) in SIZES {
         let screen = render_to_string(&app, w, h);
-        assert!(screen.contains("anchor") && screen.contains("━▶") && screen.contains("┄»"), "{screen}");
+        assert!(
+            screen.contains("anchor") && screen.contains("━▶") && screen.contains("┄»"),
+            "{screen}"
+        );
         insta::assert_snapshot!(format!("grown_{w}x{h}"), screen);
     }
 }

@@ -8,9 +8,9 @@
 use super::framing::Pane;
 use super::view::{AlvisView, ReachView, SceneView, View};
 use super::viewport::Bounds;
-use crate::sim::forces::Forces;
-use crate::sim::goals::Keypad;
-use crate::sim::robot::{Config, Kind, POINTS, Robot};
+use crate::sim::model::agent::forces::Forces;
+use crate::sim::model::body::robot::{Config, Kind, POINTS, Robot};
+use crate::sim::model::goals::keypad::Keypad;
 
 /// The smallest box side, as a share of the arm's length.
 const LEAST: f64 = 0.3;
@@ -114,12 +114,12 @@ pub fn reachable(trunk: &Robot) -> Bounds {
 mod tests {
     use super::*;
     use crate::app::framing::Framing;
-    use crate::sim::preset::Preset;
-    use crate::sim::run::Run;
+    use crate::sim::model::preset::Preset;
+    use crate::sim::model::run::Run;
 
     fn view() -> View {
-        let (preset, origin) = Preset::load("paper").unwrap();
-        let net = preset.load_network(&origin).unwrap();
+        let preset = Preset::builtin("paper").unwrap();
+        let net = preset.builtin_network().unwrap();
         AlvisView::still(&Run::new(preset, net), vec![(0.05, 0.4)])
     }
 
@@ -137,11 +137,11 @@ mod tests {
 
     #[test]
     fn the_whole_reach_is_reachable() {
-        let (preset, _) = Preset::load("paper").unwrap();
+        let preset = Preset::builtin("paper").unwrap();
         let limit = reachable(&preset.robot);
-        let mut rng = crate::sim::rng::SimRng::seed_from(5);
+        let mut rng = crate::sim::model::rng::SimRng::seed_from(5);
         for _ in 0..5000 {
-            let theta = crate::sim::fk_train::random_angles(&preset.robot, &mut rng);
+            let theta = crate::sim::model::net::fk_train::random_angles(&preset.robot, &mut rng);
             let arm = preset.robot.forward(&theta);
             assert!(limit.contains(&around_arm(&arm).unwrap()), "{arm:?} off the limit");
         }
@@ -149,12 +149,12 @@ mod tests {
 
     #[test]
     fn a_framed_pane_keeps_the_arm_in_view_as_it_moves() {
-        let (preset, _) = Preset::load("paper").unwrap();
-        let mut rng = crate::sim::rng::SimRng::seed_from(9);
+        let preset = Preset::builtin("paper").unwrap();
+        let mut rng = crate::sim::model::rng::SimRng::seed_from(9);
         let mut framing = Framing::default();
         let view = view();
         for _ in 0..500 {
-            let theta = crate::sim::fk_train::random_angles(&preset.robot, &mut rng);
+            let theta = crate::sim::model::net::fk_train::random_angles(&preset.robot, &mut rng);
             let arm = around_arm(&preset.robot.forward(&theta)).unwrap();
             let wanted = arm.union(&keypad(&view.goals));
             framing.follow(&wanted);

@@ -20,8 +20,8 @@ use super::shapes::{self, Head};
 use super::theme::Theme;
 use crate::app::focus;
 use crate::app::{AlvisView, Framing, Pane, SceneView, View, Viewport};
-use crate::sim::forces::Forces;
-use crate::sim::robot::{Config, POINTS, Robot};
+use crate::sim::model::agent::forces::Forces;
+use crate::sim::model::body::robot::{Config, POINTS, Robot};
 
 /// The anchor's mark.
 pub const ANCHOR: &str = "◆";

@@ -14,7 +14,7 @@ use super::labels::{self, Taken};
 use super::theme::Theme;
 use super::{plane, shapes, unit_pane};
 use crate::app::{AlvisView, Framing, Pane, View, Viewport};
-use crate::sim::robot::Robot;
+use crate::sim::model::body::robot::Robot;
 
 /// The table's rows in `area`: a header and one per unit, keeping at least
 /// as many canvas rows as text rows (every ghost's row in view at 80x24).

@@ -4,7 +4,7 @@
 //! on the anchor. Drawing and the mouse both ask here where a label is.
 
 use crate::app::Viewport;
-use crate::sim::goals::Keypad;
+use crate::sim::model::goals::keypad::Keypad;
 
 /// The cells taken by labels so far: (column, row, width).
 #[derive(Clone, Debug, Default)]
@@ -122,7 +122,7 @@ mod tests {
 
     #[test]
     fn tiny_keys_go_unlabelled_rather_than_overlap() {
-        let goals = crate::sim::preset::Preset::load("paper").unwrap().0.goals;
+        let goals = crate::sim::model::preset::Preset::builtin("paper").unwrap().goals;
         let big = Bounds {
             x: [-0.4, 0.2],
             y: [-0.3, 0.5],

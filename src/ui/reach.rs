@@ -14,7 +14,7 @@ use super::plane;
 use super::shapes::{self, Head};
 use super::theme::Theme;
 use crate::app::{Framing, Pane, ReachView, View};
-use crate::sim::reaching::Errors;
+use crate::sim::model::reaching::Errors;
 
 /// Draw the three reaching panes into their areas, the arm through
 /// `framing`.

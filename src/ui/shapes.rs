@@ -6,8 +6,8 @@
 use ratatui::style::Color;
 use ratatui::widgets::canvas::{Context, Line, Points, Rectangle};
 
-use crate::sim::goals::{Keypad, Region};
-use crate::sim::robot::{Config, POINTS, Robot};
+use crate::sim::model::body::robot::{Config, POINTS, Robot};
+use crate::sim::model::goals::keypad::{Keypad, Region};
 
 fn finite(p: (f64, f64)) -> bool {
     p.0.is_finite() && p.1.is_finite()

@@ -251,7 +251,7 @@ mod tests {
         f.follow_arrows(0.01, &unit());
         let s = f.scale.unwrap();
         assert!([1.0, 2.0, 5.0].contains(&(s / 10f64.powf(s.log10().floor())).round()));
-        for longest in [0.004, 0.02, 0.03, 0.006] {
+        for longest in [0.005, 0.02, 0.04, 0.008] {
             f.follow_arrows(longest, &unit());
             assert_eq!(f.scale, Some(s), "{longest} keeps the scale");
         }

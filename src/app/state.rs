@@ -142,7 +142,7 @@ impl App {
             let goal = spot.filter(|s| pointer == Pointer::Press && s.pane == Pane::Arm)?.key?;
             return Some(Command::PoseGoal(goal as u32));
         }
-        let reach = view.reach()?;
+        let reach = view.reach().filter(|_| self.screen() == Screen::Reach)?;
         match (pointer, spot.map(|s| s.at)) {
             (Pointer::Press, Some(p)) => {
                 let dist = |q: (f64, f64)| (q.0 - p.0).hypot(q.1 - p.1);

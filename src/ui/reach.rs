@@ -31,7 +31,16 @@ pub fn render(
 
 fn arm(frame: &mut Frame<'_>, area: Rect, (view, reach): (&View, &ReachView), (framing, theme): (&Framing, Theme)) {
     let vp = plane::viewport(framing, view, Pane::Arm, area.inner(Margin::new(1, 1)));
-    let block = Block::bordered().title(" Reaching ").title_bottom(legend(reach, theme));
+    let title = if reach.strobe.is_empty() {
+        Line::from(" Reaching ")
+    } else {
+        Line::from(vec![
+            Span::raw(" Reaching · "),
+            Span::styled("⠁⠁⠁ strobe", Style::new().fg(theme.trail(0))),
+            Span::raw(" after 1, 2, 4 … 256 it "),
+        ])
+    };
+    let block = Block::bordered().title(title).title_bottom(legend(reach, theme));
     frame.render_widget(block, area);
     let canvas = plane::canvas(&vp, |ctx| {
         if let Some(pose) = &reach.pose {
@@ -44,7 +53,7 @@ fn arm(frame: &mut Frame<'_>, area: Rect, (view, reach): (&View, &ReachView), (f
         }
         ctx.layer();
         for ghost in &reach.strobe {
-            shapes::arm(ctx, ghost, (theme.trail(0), theme.trail(0)));
+            shapes::dotted_arm(ctx, ghost, vp.dot(), theme.trail(0));
         }
         ctx.layer();
         super::arm::limbs(ctx, &reach.arm, vp.dot(), theme);
@@ -63,13 +72,7 @@ fn legend(reach: &ReachView, theme: Theme) -> Line<'static> {
         Span::raw(format!(" · {} anchor {} tip", super::arm::ANCHOR, super::arm::TIP)),
     ];
     if reach.pose.is_some() {
-        spans.push(Span::raw(" · pose"));
-    }
-    if !reach.strobe.is_empty() {
-        spans.push(Span::styled(
-            " · ⠉⠉ strobe: the arm after 1, 2, 4, …, 256 iterations",
-            Style::new().fg(theme.trail(0)),
-        ));
+        spans.push(Span::raw(" · ─ target pose"));
     }
     spans.push(Span::raw(" "));
     Line::from(spans)

@@ -25,6 +25,24 @@ pub fn arm(ctx: &mut Context<'_>, x: &Config, colors: (Color, Color)) {
     }
 }
 
+/// The limbs of `x` as dots two dots apart (`dot` long each), for ghosts
+/// that must not be taken for the arm without colour.
+pub fn dotted_arm(ctx: &mut Context<'_>, x: &Config, dot: f64, color: Color) {
+    let mut coords = Vec::new();
+    for i in 0..POINTS - 1 {
+        let (a, b) = (Robot::point(x, i), Robot::point(x, i + 1));
+        if !(finite(a) && finite(b)) {
+            continue;
+        }
+        let steps = ((a.0 - b.0).hypot(a.1 - b.1) / (2.0 * dot)).ceil().min(400.0) as u32;
+        coords.extend((0..steps.max(1)).map(|k| {
+            let t = f64::from(k) / f64::from(steps.max(1));
+            (a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1))
+        }));
+    }
+    ctx.draw(&Points::new(&coords, color));
+}
+
 /// The four joints between the limbs of `x` as solid blocks of dots, three
 /// dots across (`dot` long each), so that the limbs can be counted.
 pub fn joints(ctx: &mut Context<'_>, x: &Config, dot: f64, color: Color) {

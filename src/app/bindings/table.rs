@@ -250,7 +250,7 @@ pub static BINDINGS: &[Binding] = &[
     Binding {
         screens: ALL,
         keys: "i o f",
-        help: "zoom the arm panes in, out, fit again (or the wheel over a pane)",
+        help: "zoom in, out, fit again (the wheel zooms the pane under it)",
         footer: None,
         short: None,
         acts: &[

@@ -1,8 +1,8 @@
 //! How each arm pane frames the plane from frame to frame: the box of what
-//! matters in it (see [`super::focus`]) with a margin, grown at once when the
-//! arm would leave it (a little beyond, so that growing is rare) and eased
-//! back slowly when it has become much larger than needed, so the picture
-//! never jumps back and forth; the user's zoom on top; and the arrows'
+//! matters in it (see [`super::focus`]) with a margin, each side moved out
+//! at once when the arm would cross it (a little beyond, so that it moves
+//! rarely) and eased back slowly when it has room to spare, so the picture
+//! neither cuts the arm off nor jumps back and forth; the user's zoom on top; and the arrows'
 //! scale, which changes only in round steps and only when the arrows have
 //! become far too long or too short.
 
@@ -36,8 +36,6 @@ pub enum Lens {
 const MARGIN: f64 = 0.08;
 /// How far beyond what is needed the box grows, as a share of the larger side.
 const SLACK: f64 = 0.12;
-/// The box eases back once its area is this many times what is needed.
-const ROOMY: f64 = 2.0;
 /// The share of the way back it eases in one view.
 const EASE: f64 = 0.08;
 /// One zoom step, and the zoom's limits.
@@ -71,15 +69,36 @@ impl Default for Framing {
 }
 
 impl Framing {
-    /// Take in the box of what matters in the newest view.
+    /// Take in the box of what matters in the newest view, side by side:
+    /// a side the target crosses moves out at once to the margin and the
+    /// slack beyond it; a side more than twice the slack beyond the margin
+    /// eases in; any other stays where it is.
     pub fn follow(&mut self, target: &Bounds) {
         let want = with_margin(target, MARGIN);
-        let side = larger_side(&want);
-        self.shown = Some(match self.shown {
-            None => want,
-            Some(shown) if !shown.contains(target) => shown.union(&want.grown(SLACK * side)),
-            Some(shown) if shown.area() > ROOMY * want.area() => shown.toward(&want.grown(SLACK * side / 2.0), EASE),
-            Some(shown) => shown,
+        let slack = SLACK * larger_side(&want);
+        let Some(shown) = self.shown else {
+            self.shown = Some(want);
+            return;
+        };
+        let side = |at: f64, crossed: bool, wanted: f64, out: f64| {
+            let loose = wanted + out * slack;
+            if crossed {
+                loose
+            } else if (at - wanted) * out > 2.0 * slack {
+                at + EASE * (loose - at)
+            } else {
+                at
+            }
+        };
+        self.shown = Some(Bounds {
+            x: [
+                side(shown.x[0], target.x[0] < shown.x[0], want.x[0], -1.0),
+                side(shown.x[1], target.x[1] > shown.x[1], want.x[1], 1.0),
+            ],
+            y: [
+                side(shown.y[0], target.y[0] < shown.y[0], want.y[0], -1.0),
+                side(shown.y[1], target.y[1] > shown.y[1], want.y[1], 1.0),
+            ],
         });
     }
 
@@ -226,7 +245,12 @@ mod tests {
         let grown = f.bounds(&far);
         assert!(grown.contains(&far) && grown.contains(&unit()));
         f.follow(&shifted(&far, 0.05));
-        assert_eq!(f.bounds(&far), grown, "the slack absorbs the next step");
+        let next = f.bounds(&far);
+        assert_eq!(next.x[1], grown.x[1], "the slack absorbs the next step");
+        assert!(
+            next.x[0] > grown.x[0] && next.contains(&shifted(&far, 0.05)),
+            "the far side eases in"
+        );
     }
 
     #[test]

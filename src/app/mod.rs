@@ -2,7 +2,9 @@
 //! the UI holds (`state`) and is sent (`view`), the words between the two
 //! threads (`protocol`), the thread that owns the simulation (`worker`,
 //! `link`, `pace`) and the scenes it runs (`scene`), with the whole-run
-//! timeline (`timeline`).
+//! timeline (`timeline`); and how the panes that show the plane frame it:
+//! what matters in each (`focus`), the box kept from frame to frame and the
+//! zoom (`framing`), the one mapping from the plane to cells (`viewport`).
 //!
 //! The crate exports what drives the explorer without a terminal (tests,
 //! benches): the app state, the protocol, the views and the worker.

@@ -1,16 +1,19 @@
 //! Pure render functions: the app state into a ratatui frame. Nothing here
 //! reads a clock, a terminal or the simulation; the same code draws the live
 //! explorer and the headless `--render` screen. `areas` names the screen's
-//! areas once, for drawing and for the mouse alike.
+//! areas once, and `plane` each pane's viewport, for drawing and for the
+//! mouse alike.
 pub(crate) mod areas;
 mod arm;
 mod do_be;
 mod dont_be;
 mod help;
 mod hit;
+mod labels;
 mod narration;
 mod notice;
 mod params;
+mod plane;
 mod prompt;
 mod reach;
 mod screen;
@@ -30,7 +33,7 @@ use ratatui::backend::TestBackend;
 use ratatui::buffer::Buffer;
 
 pub use help::clamp as clamp_help;
-pub use hit::world_at;
+pub use hit::{canvases, spot_at};
 pub use screen::render;
 
 use crate::app::App;

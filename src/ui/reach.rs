@@ -3,63 +3,89 @@
 //! approach, the errors, and their fall over the iterations.
 
 use ratatui::Frame;
-use ratatui::layout::Rect;
+use ratatui::layout::{Margin, Rect};
 use ratatui::style::Style;
 use ratatui::symbols::Marker;
-use ratatui::text::Line;
-use ratatui::widgets::canvas::Canvas;
+use ratatui::text::{Line, Span};
 use ratatui::widgets::{Axis, Block, Chart, Dataset, GraphType, Paragraph, Wrap};
 
 use super::areas::ReachAreas;
-use super::shapes;
+use super::plane;
+use super::shapes::{self, Head};
 use super::theme::Theme;
-use crate::app::{ReachView, View};
+use crate::app::{Framing, Pane, ReachView, View};
 use crate::sim::model::reaching::Errors;
 
-/// Draw the three reaching panes into their areas.
-pub fn render(frame: &mut Frame<'_>, areas: ReachAreas, view: &View, reach: &ReachView, theme: Theme) {
-    arm(frame, areas.arm, view, reach, theme);
+/// Draw the three reaching panes into their areas, the arm through
+/// `framing`.
+pub fn render(
+    frame: &mut Frame<'_>,
+    areas: ReachAreas,
+    (view, reach): (&View, &ReachView),
+    (framing, theme): (&Framing, Theme),
+) {
+    arm(frame, areas.arm, (view, reach), (framing, theme));
     info(frame, areas.info, reach, theme);
     errors(frame, areas.chart, reach, theme);
 }
 
-fn arm(frame: &mut Frame<'_>, area: Rect, view: &View, reach: &ReachView, theme: Theme) {
-    let (x, y) = shapes::workspace(&view.trunk, &view.goals, area);
-    let title = format!(" Reaching{} ", strobe_title(reach.strobe.len()));
-    let canvas = Canvas::default()
-        .block(Block::bordered().title(title))
-        .marker(Marker::Braille)
-        .x_bounds(x)
-        .y_bounds(y)
-        .paint(|ctx| {
-            if let Some(pose) = &reach.pose {
-                let color = if reach.errors == Errors::AllJoints {
-                    theme.do_be()
-                } else {
-                    theme.key()
-                };
-                shapes::arm(ctx, pose, color);
-            }
-            ctx.layer();
-            for ghost in &reach.strobe {
-                shapes::arm(ctx, ghost, theme.trail(1));
-            }
-            ctx.layer();
-            shapes::arrow(ctx, (reach.tail, reach.head), 0.03, theme.goal(), false);
-            ctx.layer();
-            shapes::arm(ctx, &reach.arm, theme.arm());
-            shapes::joints(ctx, &reach.arm, theme.arm());
-        });
-    frame.render_widget(canvas, area);
+fn arm(frame: &mut Frame<'_>, area: Rect, (view, reach): (&View, &ReachView), (framing, theme): (&Framing, Theme)) {
+    let vp = plane::viewport(framing, view, Pane::Arm, area.inner(Margin::new(1, 1)));
+    let title = if reach.strobe.is_empty() {
+        Line::from(" Reaching ")
+    } else {
+        Line::from(vec![
+            Span::raw(" Reaching · "),
+            Span::styled("⠁⠁⠁ strobe", Style::new().fg(theme.trail(0))),
+            Span::raw(format!(" after iterations {} ", strobe_after(reach.strobe.len()))),
+        ])
+    };
+    let block = Block::bordered().title(title).title_bottom(legend(reach, theme));
+    frame.render_widget(block, area);
+    let canvas = plane::canvas(&vp, |ctx| {
+        if let Some(pose) = &reach.pose {
+            let color = if reach.errors == Errors::AllJoints {
+                theme.do_be()
+            } else {
+                theme.key()
+            };
+            shapes::arm(ctx, pose, (color, color));
+        }
+        ctx.layer();
+        for ghost in &reach.strobe {
+            shapes::dotted_arm(ctx, ghost, vp.dot(), theme.trail(0));
+        }
+        ctx.layer();
+        super::arm::limbs(ctx, &reach.arm, vp.dot(), theme);
+        // The target over the arm, so that it stays in sight once reached.
+        ctx.layer();
+        shapes::arrow(ctx, (reach.tail, reach.head), vp.dot(), (Head::Filled, theme.goal()));
+    });
+    frame.render_widget(canvas, plane::rect(&vp));
+    super::arm::ends(frame.buffer_mut(), &vp, (&reach.arm, view.trunk.anchor), theme);
+}
+
+/// What the pane's shapes are, in their own colours.
+fn legend(reach: &ReachView, theme: Theme) -> Line<'static> {
+    let mut spans = vec![
+        Span::styled(" ━▶ target", Style::new().fg(theme.goal())),
+        Span::raw(format!(" · {} anchor {} tip", super::arm::ANCHOR, super::arm::TIP)),
+    ];
+    if reach.pose.is_some() {
+        spans.push(Span::raw(" · ─ target pose"));
+    }
+    spans.push(Span::raw(" "));
+    Line::from(spans)
 }
 
 /// The strobe's iterations as drawn: the powers of two the reach ran to.
-fn strobe_title(ghosts: usize) -> String {
+/// The iterations the strobe's ghosts were taken after: 1, 2, 4, … up to
+/// the last power of two the reach ran to.
+fn strobe_after(ghosts: usize) -> String {
     let powers: Vec<String> = (0..ghosts).map(|k| (1u64 << k).to_string()).collect();
     match powers.as_slice() {
-        [] => String::new(),
-        [_, _, _, _, ..] => format!(" · strobe after iterations 1, 2, 4, …, {}", powers[ghosts - 1]),
-        few => format!(" · strobe after iterations {}", few.join(", ")),
+        [_, _, _, _, ..] => format!("1, 2, 4, …, {}", powers[ghosts - 1]),
+        few => few.join(", "),
     }
 }
 
@@ -130,13 +156,12 @@ fn errors(frame: &mut Frame<'_>, area: Rect, reach: &ReachView, theme: Theme) {
 
 #[cfg(test)]
 mod tests {
-    use super::strobe_title;
+    use super::strobe_after;
 
     #[test]
     fn the_strobe_title_ends_at_the_last_ghost_drawn() {
-        assert_eq!(strobe_title(0), "");
-        assert_eq!(strobe_title(2), " · strobe after iterations 1, 2");
-        assert_eq!(strobe_title(8), " · strobe after iterations 1, 2, 4, …, 128");
-        assert_eq!(strobe_title(9), " · strobe after iterations 1, 2, 4, …, 256");
+        assert_eq!(strobe_after(2), "1, 2");
+        assert_eq!(strobe_after(8), "1, 2, 4, …, 128");
+        assert_eq!(strobe_after(9), "1, 2, 4, …, 256");
     }
 }

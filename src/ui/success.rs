@@ -3,27 +3,27 @@
 //! touched it drawn in the do-be's colour (step 5.1 recorded it there), and
 //! a tick at the tip. Drawn by shape as well as colour.
 
+use ratatui::buffer::Buffer;
 use ratatui::style::{Modifier, Style};
-use ratatui::text::{Line, Span};
+use ratatui::text::Line;
 use ratatui::widgets::canvas::{Context, Points};
 
-use super::shapes;
 use super::theme::Theme;
-use crate::app::{AlvisView, View};
+use super::{plane, shapes};
+use crate::app::{AlvisView, View, Viewport};
 use crate::sim::model::body::robot::Robot;
 
 /// The arm pane's title: the goal sought, or the goal just touched.
-pub fn title(name: &str, view: &View, alvis: &AlvisView) -> Line<'static> {
-    let label = view.label(alvis.goal);
-    if alvis.success {
-        Line::from(format!(" {name} · touched \"{label}\" ✓ "))
+pub fn title(name: &str, words: &str, success: bool) -> Line<'static> {
+    if success {
+        Line::from(format!(" {name} · touched \"{words}\" ✓ "))
     } else {
-        Line::from(format!(" {name} · goal \"touch {label}\" "))
+        Line::from(format!(" {name} · goal \"touch {words}\" "))
     }
 }
 
 /// On the success frame, mark the touched key and the pose that touched it.
-pub fn mark(ctx: &mut Context<'_>, view: &View, alvis: &AlvisView, theme: Theme) {
+pub fn mark(ctx: &mut Context<'_>, view: &View, alvis: &AlvisView, (dot, theme): (f64, Theme)) {
     if !alvis.success {
         return;
     }
@@ -40,11 +40,15 @@ pub fn mark(ctx: &mut Context<'_>, view: &View, alvis: &AlvisView, theme: Theme)
         ctx.draw(&Points::new(&pts, theme.goal()));
     }
     ctx.layer();
-    shapes::arm(ctx, &alvis.arm, theme.do_be());
-    shapes::joints(ctx, &alvis.arm, theme.do_be());
-    let tip = Robot::tip(&alvis.arm);
-    if tip.0.is_finite() && tip.1.is_finite() {
+    shapes::arm(ctx, &alvis.arm, (theme.do_be(), theme.do_be()));
+    shapes::joints(ctx, &alvis.arm, dot, theme.do_be());
+}
+
+/// On the success frame, a tick at the tip that touched (drawn over the
+/// tip's own mark).
+pub fn tick(buf: &mut Buffer, vp: &Viewport, alvis: &AlvisView, theme: Theme) {
+    if alvis.success {
         let style = Style::new().fg(theme.do_be()).add_modifier(Modifier::BOLD);
-        ctx.print(tip.0, tip.1, Span::styled("✓", style));
+        plane::mark(buf, vp, Robot::tip(&alvis.arm), "✓", style);
     }
 }

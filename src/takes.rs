@@ -66,7 +66,7 @@ const TABLE: &[(Context, &str, bool, &[&str])] = &[
     ),
     (
         Context::Shard,
-        "a shard of the experiment (its JSON lines go to `alvis-tui merge`)",
+        "a shard of the experiment (--shard prints JSON lines for `alvis-tui merge`)",
         true,
         &["headless", "reps", "goals", "threads", "shard"],
     ),

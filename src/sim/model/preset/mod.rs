@@ -6,8 +6,8 @@
 //! preset names its network file; for a preset loaded from a file the network
 //! is looked up beside it first, then among the shipped networks.
 
-pub mod overrides;
-pub mod schema;
+pub(crate) mod overrides;
+pub(crate) mod schema;
 
 use std::path::{Path, PathBuf};
 

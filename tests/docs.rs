@@ -75,10 +75,9 @@ fn links(text: &str) -> Vec<String> {
     out
 }
 
-/// Pages linked before they land (the architecture page is being written on
-/// another branch); one that exists must leave this list, so it is checked
-/// like any other.
-const PENDING: &[&str] = &["docs/architecture.md"];
+/// Pages linked before they land on this branch (none now); one that
+/// exists must leave this list, so it is checked like any other.
+const PENDING: &[&str] = &[];
 
 /// What is wrong with `target` written in `page`, if anything.
 fn broken(page: &Path, target: &str) -> Option<String> {

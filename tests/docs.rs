@@ -161,7 +161,7 @@ fn block_after<'a>(text: &'a str, marker: &str) -> &'a str {
 #[test]
 fn the_readme_screen_is_the_programs() {
     let readme = fs::read_to_string(root().join("README.md")).unwrap();
-    let command = "alvis-tui --headless --steps 50111 --render --size 120x40";
+    let command = "alvis-tui --headless --steps 49928 --render --size 120x40";
     assert!(readme.contains(&format!("`{command}`")), "the README names its command");
     let dir = common::temp_dir("readme-screen");
     let args: Vec<&str> = command.split(' ').skip(1).collect();

@@ -122,7 +122,7 @@ fn broken_shard_sets_are_refused_in_one_line() {
     std::fs::write(dir.join("cut.jsonl"), cut[..cut.len() - 1].join("\n")).unwrap();
     std::fs::write(dir.join("junk.jsonl"), "{\"header\": 3}\n").unwrap();
     let cases: [(&[&str], &str); 6] = [
-        (&["merge", "s0.jsonl"], "shards 1 of 2"),
+        (&["merge", "s0.jsonl"], "missing shard 1 (of 2)"),
         (&["merge", "s0.jsonl", "cut.jsonl"], "cut.jsonl: cut short"),
         (&["merge", "s0.jsonl", "s0.jsonl", "s1.jsonl"], "again"),
         (&["merge", "s0.jsonl", "junk.jsonl"], "junk.jsonl: not a shard file"),

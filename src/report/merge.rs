@@ -5,13 +5,15 @@
 //! baseline on the same seeds), or a sweep's table. Only the wall time and
 //! the thread count differ: they are the shards' sums.
 
-use std::path::{Path, PathBuf};
+use std::collections::BTreeMap;
+use std::path::PathBuf;
 use std::time::Duration;
 
-use super::shard::{End, Header, Kind, Line, Rep, SHARD_FORMAT, ShardError};
+use super::outputs::Outputs;
+use super::shard::{Header, Kind, ShardError};
+use super::shard_read::{self, ShardFile, problem, units};
 use super::{csv, figure7, summary::Summary, sweep};
 use crate::error::Result;
-use crate::sim::atomic;
 use crate::sim::experiment::{Outcome, Plan, Ran, RepResult};
 use crate::sim::policy::Policy;
 
@@ -33,14 +35,6 @@ pub struct MergeArgs {
     pub plot: Option<PathBuf>,
 }
 
-/// One shard file, read and checked on its own.
-struct ShardFile {
-    path: PathBuf,
-    header: Header,
-    reps: Vec<Rep>,
-    end: End,
-}
-
 /// Every shard of one run, its repetitions in unit order.
 struct Series {
     header: Header,
@@ -49,94 +43,8 @@ struct Series {
     threads: u32,
 }
 
-fn problem(path: &Path, text: impl Into<String>) -> ShardError {
-    ShardError::File {
-        path: path.to_path_buf(),
-        problem: text.into(),
-    }
-}
-
-/// Grid points of a header's run.
-fn points(header: &Header) -> u64 {
-    header.grid.iter().map(|a| a.values.len() as u64).product()
-}
-
-/// Read one file: a header, repetitions, an end line, each consistent.
-fn read(path: &Path) -> std::result::Result<ShardFile, ShardError> {
-    // The hardened reader: a FIFO or a huge file is refused before a byte is read.
-    let text = crate::sim::input::read_text(path)?;
-    let mut lines = text.lines().enumerate().map(|(n, line)| {
-        serde_json::from_str::<Line>(line).map_err(|e| problem(path, format!("line {}: not a shard line: {e}", n + 1)))
-    });
-    let Some(Ok(Line::Header(header))) = lines.next() else {
-        return Err(problem(path, "not a shard file: the first line is not a shard header"));
-    };
-    if header.format_version != SHARD_FORMAT {
-        return Err(problem(
-            path,
-            format!(
-                "shard format {}; this build reads {SHARD_FORMAT}",
-                header.format_version
-            ),
-        ));
-    }
-    header
-        .preset
-        .validate()
-        .map_err(|e| problem(path, format!("header: {e}")))?;
-    let (mut reps, mut end) = (Vec::new(), None);
-    for line in lines {
-        match (line?, &end) {
-            (Line::Rep(rep), None) => reps.push(rep),
-            (Line::End(e), None) => end = Some(e),
-            _ => return Err(problem(path, "a line after the end line, or a second header")),
-        }
-    }
-    let end = end.ok_or_else(|| problem(path, format!("cut short: no end line after {} repetitions", reps.len())))?;
-    let file = ShardFile {
-        path: path.to_path_buf(),
-        header: *header,
-        reps,
-        end,
-    };
-    check(&file)?;
-    Ok(file)
-}
-
-/// Every repetition of a file belongs to its shard, once, with its goals.
-fn check(file: &ShardFile) -> std::result::Result<(), ShardError> {
-    let h = &file.header;
-    let units = points(h) * u64::from(h.reps);
-    let expected = (0..units).filter(|&u| h.shard.takes(u)).count();
-    if file.reps.len() != expected || file.end.reps != expected as u64 {
-        return Err(problem(
-            &file.path,
-            format!(
-                "shard {} holds {} repetitions (its end line says {}); it should hold {expected}",
-                h.shard,
-                file.reps.len(),
-                file.end.reps
-            ),
-        ));
-    }
-    let mut seen = vec![false; units as usize];
-    for r in &file.reps {
-        let unit = u64::from(r.point) * u64::from(h.reps) + u64::from(r.rep);
-        let fits = r.rep < h.reps && unit < units && h.shard.takes(unit) && !seen[unit as usize];
-        let goals = r.goals.len() == h.goals as usize && r.iterations.len() == h.goals as usize;
-        if !fits || !goals || r.capped.iter().any(|&c| c >= h.goals) {
-            return Err(problem(
-                &file.path,
-                format!(
-                    "repetition {} of point {} does not belong here or lacks goals",
-                    r.rep, r.point
-                ),
-            ));
-        }
-        seen[unit as usize] = true;
-    }
-    Ok(())
-}
+/// At most this many missing shards are named; the rest are counted.
+const NAMED: usize = 8;
 
 /// The header every shard of the same run shares.
 fn run_key(header: &Header) -> Header {
@@ -149,29 +57,19 @@ fn run_key(header: &Header) -> Header {
 fn complete(files: &[&ShardFile]) -> std::result::Result<Series, ShardError> {
     let header = run_key(&files[0].header);
     let count = header.shard.count;
-    let mut by_index: Vec<Option<&ShardFile>> = vec![None; count as usize];
+    let mut by_index: BTreeMap<u32, &ShardFile> = BTreeMap::new();
     for file in files {
-        let slot = &mut by_index[file.header.shard.index as usize];
-        if let Some(other) = slot {
+        if let Some(other) = by_index.insert(file.header.shard.index, file) {
             return Err(problem(
                 &file.path,
                 format!("shard {} again (also {})", file.header.shard, other.path.display()),
             ));
         }
-        *slot = Some(file);
     }
-    let missing: Vec<String> = (0..count)
-        .filter(|&i| by_index[i as usize].is_none())
-        .map(|i| i.to_string())
-        .collect();
-    if !missing.is_empty() {
-        return Err(ShardError::Set(format!(
-            "shards {} of {count} of the {} run are missing",
-            missing.join(", "),
-            header.preset.policy
-        )));
+    if by_index.len() as u64 != u64::from(count) {
+        return Err(ShardError::Set(missing(&by_index, count, &header)));
     }
-    let units = points(&header) * u64::from(header.reps);
+    let units = units(&header);
     let mut results: Vec<Option<RepResult>> = vec![None; units as usize];
     for file in files {
         for r in &file.reps {
@@ -181,9 +79,27 @@ fn complete(files: &[&ShardFile]) -> std::result::Result<Series, ShardError> {
     Ok(Series {
         results: results.into_iter().flatten().collect(),
         wall: files.iter().map(|f| f.end.wall_seconds).sum(),
-        threads: files.iter().map(|f| f.end.threads).sum(),
+        threads: files.iter().fold(0u32, |n, f| n.saturating_add(f.end.threads)),
         header,
     })
+}
+
+/// "missing shard 7 (of 8)", naming at most [`NAMED`] and counting the rest.
+fn missing(present: &BTreeMap<u32, &ShardFile>, count: u32, header: &Header) -> String {
+    let absent = (0..count).filter(|i| !present.contains_key(i));
+    let named: Vec<String> = absent.take(NAMED).map(|i| i.to_string()).collect();
+    let gone = u64::from(count) - present.len() as u64;
+    let more = gone - named.len() as u64;
+    let (noun, tail) = match (gone, more) {
+        (1, _) => ("shard", String::new()),
+        (_, 0) => ("shards", String::new()),
+        _ => ("shards", format!(" and {more} more")),
+    };
+    format!(
+        "missing {noun} {}{tail} (of {count}) of the {} run",
+        named.join(", "),
+        header.preset.policy
+    )
 }
 
 /// Group the files into runs: one, or for an experiment its random baseline
@@ -241,67 +157,70 @@ fn outcomes(series: Series) -> Vec<Outcome> {
         threads: series.threads,
     };
     let mut results = series.results.into_iter();
-    (0..points(h))
+    (0..units(h) / u64::from(h.reps))
         .map(|_| {
             let ran = Ran {
                 results: results.by_ref().take(h.reps as usize).collect(),
                 threads: series.threads,
-                wall: Duration::from_secs_f64(series.wall),
+                wall: Duration::try_from_secs_f64(series.wall).unwrap_or(Duration::MAX),
             };
             Outcome::new(plan, ran)
         })
         .collect()
 }
 
-/// `alvis-tui merge`.
+/// `alvis-tui merge`: every destination and every shard checked before
+/// anything is written or printed.
 pub fn run(args: &MergeArgs) -> Result<()> {
+    let inputs: Vec<&std::path::Path> = args.files.iter().map(PathBuf::as_path).collect();
+    let outputs = Outputs::check_apart(&[args.out.as_deref(), args.plot.as_deref()], &inputs)?;
     let files = args
         .files
         .iter()
-        .map(|p| read(p))
+        .map(|p| shard_read::read(p))
         .collect::<std::result::Result<Vec<_>, _>>()?;
     let (main, baseline) = runs(&files)?;
     match main.header.kind {
-        Kind::Experiment => experiment(main, baseline, args),
-        Kind::Sweep if args.out.is_some() || args.plot.is_some() || args.json => Err(ShardError::Set(
+        Kind::Experiment => experiment(main, baseline, args.json, &outputs),
+        Kind::Sweep if outputs.wanted(0) || outputs.wanted(1) || args.json => Err(ShardError::Set(
             "--out, --plot and --json apply to an experiment's shards; a sweep prints its table".into(),
         )
         .into()),
         Kind::Sweep => {
             let header = main.header.clone();
             let points = sweep::presets(&header.preset, &header.grid).map_err(crate::error::Error::Set)?;
-            print!("{}", sweep::table(&points, &outcomes(main), &header.grid));
-            Ok(())
+            Ok(outputs.print(&sweep::table(&points, &outcomes(main), &header.grid))?)
         }
     }
 }
 
 /// An experiment's summary, curve and plot, as `--headless` gives them.
-fn experiment(main: Series, baseline: Option<Series>, args: &MergeArgs) -> Result<()> {
+fn experiment(main: Series, baseline: Option<Series>, json: bool, outputs: &Outputs) -> Result<()> {
     let preset = main.header.preset.clone();
+    if outputs.wanted(1) && baseline.is_none() && preset.policy != Policy::Random {
+        return Err(ShardError::Set(
+            "--plot needs the random baseline's shards too: run the same shards with --policy random".into(),
+        )
+        .into());
+    }
     let outcome = outcomes(main).remove(0);
     let baseline = baseline.map(|b| outcomes(b).remove(0));
     let summary = Summary::new(&preset, &outcome);
-    if let Some(path) = &args.out {
-        atomic::write(path, csv::curve(&outcome).as_bytes())?;
-    }
-    if let Some(path) = &args.plot {
-        let level = match (&baseline, preset.policy) {
-            (_, Policy::Random) => &outcome,
-            (Some(random), _) => random,
-            (None, _) => {
-                return Err(ShardError::Set(
-                    "--plot needs the random baseline's shards too: run the same shards with --policy random".into(),
-                )
-                .into());
-            }
-        };
-        atomic::write(path, figure7::plot(&preset, &outcome, level).as_bytes())?;
-    }
-    if args.json {
-        println!("{}", summary.to_json());
+    let curve = outputs.wanted(0).then(|| csv::curve(&outcome));
+    let plot = outputs
+        .wanted(1)
+        .then(|| figure7::plot(&preset, &outcome, baseline.as_ref().unwrap_or(&outcome)));
+    let text = if json {
+        format!("{}\n", summary.to_json())
     } else {
-        print!("{}", summary.to_text());
-    }
-    Ok(())
+        summary.to_text()
+    };
+    Ok(outputs.finish(
+        &text,
+        &[curve.as_deref().map(str::as_bytes), plot.as_deref().map(str::as_bytes)],
+    )?)
 }
+
+#[cfg(test)]
+#[path = "merge_fuzz.rs"]
+mod fuzz;

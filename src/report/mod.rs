@@ -16,6 +16,7 @@ pub mod printable;
 pub mod progress;
 pub mod sensitivity;
 pub mod shard;
+mod shard_read;
 pub mod steps;
 pub mod summary;
 pub mod svg;

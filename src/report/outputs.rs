@@ -12,6 +12,7 @@ use std::path::Path;
 use crate::report::printable;
 use crate::sim::destination::Destination;
 use crate::sim::error::{FileProblem, LoadError};
+use crate::sim::file_identity;
 
 /// Checked destinations, in the order the command names them.
 #[derive(Debug, Default)]
@@ -31,6 +32,29 @@ impl Outputs {
             return Err(LoadError::file("-", FileProblem::TwoStdouts));
         }
         Ok(Self { destinations })
+    }
+
+    /// [`Outputs::check`], and no output names the same file as another
+    /// output or as one of `inputs` (a command never writes over what it
+    /// reads, and never loses one output to another).
+    pub fn check_apart(paths: &[Option<&Path>], inputs: &[&Path]) -> Result<Self, LoadError> {
+        let outputs = Self::check(paths)?;
+        let inputs: Vec<_> = inputs.iter().filter_map(|p| file_identity::of(p)).collect();
+        let mut earlier: Vec<(file_identity::Identity, &Path)> = Vec::new();
+        for d in outputs.destinations.iter().flatten() {
+            let Destination::File { path, target } = d else {
+                continue;
+            };
+            let Some(id) = file_identity::of(target) else { continue };
+            if inputs.contains(&id) {
+                return Err(LoadError::file(path, FileProblem::SameAsInput));
+            }
+            if let Some((_, other)) = earlier.iter().find(|(e, _)| *e == id) {
+                return Err(LoadError::file(path, FileProblem::SameAsOutput(other.to_path_buf())));
+            }
+            earlier.push((id, path));
+        }
+        Ok(outputs)
     }
 
     /// Whether output `i` was asked for (so the command need not make it).

@@ -12,11 +12,12 @@
 //! it.
 //!
 //! # The file
-//! One JSON object per line: `{"header": …}` first (the preset, the plan,
-//! the grid, the shard, a digest of the network), then `{"rep": …}` per
-//! repetition, then `{"end": …}` with the count, the wall time and the
-//! threads. A file that lacks its end line was cut short, and merge refuses
-//! it.
+//! One JSON object per line: `{"header": …}` first (the program and its
+//! version, the preset, the plan, the grid, the shard, a digest of the
+//! network), then `{"rep": …}` per repetition, then `{"end": …}` with the
+//! count, the wall time, the threads and an FNV-1a checksum of every byte
+//! before the end line. A file that lacks its end line was cut short, and
+//! one whose checksum disagrees was edited: merge refuses both.
 
 use std::io::Write;
 use std::path::PathBuf;
@@ -36,7 +37,11 @@ use crate::sim::run::GoalRecord;
 use crate::sim::snapshot::fnv1a;
 
 /// The shard file format this build writes and reads.
-pub const SHARD_FORMAT: u32 = 1;
+pub const SHARD_FORMAT: u32 = 2;
+
+/// The program that wrote a shard: shards of two versions are not merged,
+/// since a repetition's records depend on the build's arithmetic.
+pub const PROGRAM: &str = concat!("alvis-tui ", env!("CARGO_PKG_VERSION"));
 
 /// Share `index` of `count` (counting from zero, as Slurm's array index and
 /// a Kubernetes Indexed Job's completion index do).
@@ -101,6 +106,8 @@ pub enum Kind {
 pub struct Header {
     /// Always [`SHARD_FORMAT`].
     pub format_version: u32,
+    /// Always [`PROGRAM`].
+    pub program: String,
     /// Experiment or sweep.
     pub kind: Kind,
     /// Which share this file is.
@@ -145,6 +152,8 @@ pub struct End {
     pub wall_seconds: f64,
     /// The shard's worker threads.
     pub threads: u32,
+    /// FNV-1a (hex) of the file's bytes before this line.
+    pub checksum: String,
 }
 
 /// One line of a shard file.
@@ -220,7 +229,7 @@ impl Rep {
             .map(|(i, (&goal, &iterations))| GoalRecord {
                 goal,
                 iterations,
-                capped: self.capped.contains(&(i as u32)),
+                capped: self.capped.binary_search(&(i as u32)).is_ok(),
                 interrupted: false,
             })
             .collect();
@@ -274,6 +283,7 @@ fn write(
     progress.finish_and_clear();
     let header = Header {
         format_version: SHARD_FORMAT,
+        program: PROGRAM.into(),
         kind,
         shard,
         reps: plan.reps,
@@ -284,22 +294,24 @@ fn write(
         preset: base.clone(),
     };
     let reps = plan.reps as usize;
-    let mut lines = vec![Line::Header(Box::new(header))];
-    lines.extend(
-        mine.iter()
-            .zip(&ran.results)
-            .map(|(&u, (history, _))| Line::Rep(Rep::new((u / reps) as u32, (u % reps) as u32, history))),
-    );
-    lines.push(Line::End(End {
+    let mut text = String::new();
+    let mut push = |line: &Line| {
+        text.push_str(&serde_json::to_string(line).expect("a shard line always serialises"));
+        text.push('\n');
+    };
+    push(&Line::Header(Box::new(header)));
+    for (&u, (history, _)) in mine.iter().zip(&ran.results) {
+        push(&Line::Rep(Rep::new((u / reps) as u32, (u % reps) as u32, history)));
+    }
+    let checksum = format!("{:016x}", fnv1a(text.as_bytes()));
+    let end = Line::End(End {
         reps: mine.len() as u64,
         wall_seconds: ran.wall.as_secs_f64(),
         threads: ran.threads,
-    }));
-    let mut text = String::new();
-    for line in &lines {
-        text.push_str(&serde_json::to_string(line).expect("a shard line always serialises"));
-        text.push('\n');
-    }
+        checksum,
+    });
+    text.push_str(&serde_json::to_string(&end).expect("a shard line always serialises"));
+    text.push('\n');
     std::io::stdout()
         .lock()
         .write_all(text.as_bytes())

@@ -139,6 +139,12 @@ pub enum FileProblem {
     /// The text is not UTF-8.
     #[error("cannot read: it is not UTF-8 text")]
     NotText,
+    /// An output that would replace one of the command's inputs.
+    #[error("cannot write: it is also an input of this command")]
+    SameAsInput,
+    /// Two outputs naming one file: one would be lost.
+    #[error("cannot write: it is the same file as the output '{}'", .0.display())]
+    SameAsOutput(PathBuf),
     /// Two outputs cannot share standard output.
     #[error("only one output can be standard output ('-')")]
     TwoStdouts,

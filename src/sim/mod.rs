@@ -7,6 +7,7 @@ pub mod depth;
 pub mod destination;
 pub mod error;
 pub mod experiment;
+pub mod file_identity;
 pub mod file_kind;
 pub mod finite;
 pub mod fk_net;

@@ -7,13 +7,13 @@ use std::fmt::Write;
 
 use super::per_key::PerKey;
 use super::summary::Summary;
-use crate::sim::arm::PositionSource;
-use crate::sim::experiment::{self, Outcome, Plan};
-use crate::sim::fk_net::FkNet;
-use crate::sim::policy::Policy;
-use crate::sim::preset::Preset;
-use crate::sim::recorded;
-use crate::sim::recording::Recording;
+use crate::sim::lab::experiment::{self, Outcome, Plan};
+use crate::sim::lab::recorded;
+use crate::sim::model::agent::arm::PositionSource;
+use crate::sim::model::agent::policy::Policy;
+use crate::sim::model::agent::recording::Recording;
+use crate::sim::model::net::fk_net::FkNet;
+use crate::sim::model::preset::Preset;
 
 type Change = fn(&mut Preset);
 
@@ -217,7 +217,7 @@ mod tests {
 
     #[test]
     fn every_contender_changes_the_preset_differently() {
-        let (base, _) = Preset::load("paper").unwrap();
+        let base = Preset::builtin("paper").unwrap();
         let variants: Vec<Preset> = CONTENDERS
             .iter()
             .map(|(_, change)| {
@@ -236,7 +236,7 @@ mod tests {
 
     #[test]
     fn every_set_has_alvis_as_printed_for_reference_and_distinct_contenders() {
-        let (base, _) = Preset::load("paper").unwrap();
+        let base = Preset::builtin("paper").unwrap();
         for set in SETS {
             let presets: Vec<Preset> = set
                 .runs

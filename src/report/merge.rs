@@ -9,35 +9,14 @@ use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::time::Duration;
 
-use super::outputs::Outputs;
 use super::shard::{Header, Kind, ShardError};
 use super::shard_read::{self, ShardFile, problem, units};
-use super::{csv, figure7, summary::Summary, sweep};
-use crate::error::Result;
-use crate::sim::experiment::{Outcome, Plan, Ran, RepResult};
-use crate::sim::policy::Policy;
-
-/// The `merge` command's options.
-#[derive(Debug, clap::Args)]
-pub struct MergeArgs {
-    /// Shard files written by `--shard`: every shard of one experiment (and,
-    /// for --plot, of its random baseline) or of one sweep.
-    #[arg(required = true, value_name = "FILE")]
-    pub files: Vec<PathBuf>,
-    /// Print the experiment's summary as one JSON object.
-    #[arg(long)]
-    pub json: bool,
-    /// Write the experiment's time-per-goal curve as CSV.
-    #[arg(long, value_name = "FILE.csv")]
-    pub out: Option<PathBuf>,
-    /// Draw the experiment's Figure 7 as SVG (needs the random baseline's shards).
-    #[arg(long, value_name = "FILE.svg")]
-    pub plot: Option<PathBuf>,
-}
+use crate::sim::lab::experiment::{Outcome, Plan, Ran, RepResult};
+use crate::sim::model::agent::policy::Policy;
 
 /// Every shard of one run, its repetitions in unit order.
-struct Series {
-    header: Header,
+pub(crate) struct Series {
+    pub(crate) header: Header,
     results: Vec<RepResult>,
     wall: f64,
     threads: u32,
@@ -54,7 +33,7 @@ fn run_key(header: &Header) -> Header {
 }
 
 /// The shards of one run, complete: every index 0..N exactly once.
-fn complete(files: &[&ShardFile]) -> std::result::Result<Series, ShardError> {
+fn complete(files: &[&ShardFile]) -> Result<Series, ShardError> {
     let header = run_key(&files[0].header);
     let count = header.shard.count;
     let mut by_index: BTreeMap<u32, &ShardFile> = BTreeMap::new();
@@ -104,7 +83,7 @@ fn missing(present: &BTreeMap<u32, &ShardFile>, count: u32, header: &Header) -> 
 
 /// Group the files into runs: one, or for an experiment its random baseline
 /// as a second (sharded in its own way). Returns (the run, the baseline).
-fn runs(files: &[ShardFile]) -> std::result::Result<(Series, Option<Series>), ShardError> {
+fn runs(files: &[ShardFile]) -> Result<(Series, Option<Series>), ShardError> {
     let mut groups: Vec<(Header, Vec<&ShardFile>)> = Vec::new();
     for file in files {
         let key = run_key(&file.header);
@@ -138,7 +117,7 @@ fn runs(files: &[ShardFile]) -> std::result::Result<(Series, Option<Series>), Sh
     let mut series = groups
         .iter()
         .map(|(_, members)| complete(members))
-        .collect::<std::result::Result<Vec<_>, _>>()?;
+        .collect::<Result<Vec<_>, _>>()?;
     let second = (series.len() == 2).then(|| series.remove(1));
     let first = series.remove(0);
     Ok(match second {
@@ -148,7 +127,7 @@ fn runs(files: &[ShardFile]) -> std::result::Result<(Series, Option<Series>), Sh
 }
 
 /// The plan and outcomes (one per grid point) of a run.
-fn outcomes(series: Series) -> Vec<Outcome> {
+pub(crate) fn outcomes(series: Series) -> Vec<Outcome> {
     let h = &series.header;
     let plan = Plan {
         reps: h.reps,
@@ -169,56 +148,14 @@ fn outcomes(series: Series) -> Vec<Outcome> {
         .collect()
 }
 
-/// `alvis-tui merge`: every destination and every shard checked before
-/// anything is written or printed.
-pub fn run(args: &MergeArgs) -> Result<()> {
-    let inputs: Vec<&std::path::Path> = args.files.iter().map(PathBuf::as_path).collect();
-    let outputs = Outputs::check_apart(&[args.out.as_deref(), args.plot.as_deref()], &inputs)?;
-    let files = args
-        .files
+/// Read and check every shard file, and sort them into one run and, where
+/// given, its random baseline.
+pub(crate) fn read_runs(paths: &[PathBuf]) -> Result<(Series, Option<Series>), ShardError> {
+    let files = paths
         .iter()
         .map(|p| shard_read::read(p))
-        .collect::<std::result::Result<Vec<_>, _>>()?;
-    let (main, baseline) = runs(&files)?;
-    match main.header.kind {
-        Kind::Experiment => experiment(main, baseline, args.json, &outputs),
-        Kind::Sweep if outputs.wanted(0) || outputs.wanted(1) || args.json => Err(ShardError::Set(
-            "--out, --plot and --json apply to an experiment's shards; a sweep prints its table".into(),
-        )
-        .into()),
-        Kind::Sweep => {
-            let header = main.header.clone();
-            let points = sweep::presets(&header.preset, &header.grid).map_err(crate::error::Error::Set)?;
-            Ok(outputs.print(&sweep::table(&points, &outcomes(main), &header.grid))?)
-        }
-    }
-}
-
-/// An experiment's summary, curve and plot, as `--headless` gives them.
-fn experiment(main: Series, baseline: Option<Series>, json: bool, outputs: &Outputs) -> Result<()> {
-    let preset = main.header.preset.clone();
-    if outputs.wanted(1) && baseline.is_none() && preset.policy != Policy::Random {
-        return Err(ShardError::Set(
-            "--plot needs the random baseline's shards too: run the same shards with --policy random".into(),
-        )
-        .into());
-    }
-    let outcome = outcomes(main).remove(0);
-    let baseline = baseline.map(|b| outcomes(b).remove(0));
-    let summary = Summary::new(&preset, &outcome);
-    let curve = outputs.wanted(0).then(|| csv::curve(&outcome));
-    let plot = outputs
-        .wanted(1)
-        .then(|| figure7::plot(&preset, &outcome, baseline.as_ref().unwrap_or(&outcome)));
-    let text = if json {
-        format!("{}\n", summary.to_json())
-    } else {
-        summary.to_text()
-    };
-    Ok(outputs.finish(
-        &text,
-        &[curve.as_deref().map(str::as_bytes), plot.as_deref().map(str::as_bytes)],
-    )?)
+        .collect::<Result<Vec<_>, _>>()?;
+    runs(&files)
 }
 
 #[cfg(test)]

@@ -10,8 +10,9 @@ use proptest::prelude::*;
 
 use super::*;
 use crate::report::shard::{End, Line, PROGRAM, Rep, SHARD_FORMAT, Shard};
-use crate::sim::preset::Preset;
-use crate::sim::snapshot::fnv1a;
+use crate::report::{csv, summary::Summary};
+use crate::sim::model::preset::Preset;
+use crate::sim::store::snapshot::fnv1a;
 
 /// A valid shard `index` of 2 of a 4-repetition, 3-goal experiment.
 fn valid(index: u32) -> String {
@@ -25,7 +26,7 @@ fn valid(index: u32) -> String {
         seed: 1,
         network: "0123456789abcdef".into(),
         grid: Vec::new(),
-        preset: Preset::load("paper").unwrap().0,
+        preset: Preset::builtin("paper").unwrap(),
     };
     let mut text = serde_json::to_string(&Line::Header(Box::new(header))).unwrap() + "\n";
     for rep in [index, index + 2] {

@@ -10,9 +10,9 @@ use std::io::Write;
 use std::path::Path;
 
 use crate::report::printable;
-use crate::sim::destination::Destination;
-use crate::sim::error::{FileProblem, LoadError};
-use crate::sim::file_identity;
+use crate::sim::model::error::{FileProblem, LoadError};
+use crate::sim::store::destination::Destination;
+use crate::sim::store::file_identity;
 
 /// Checked destinations, in the order the command names them.
 #[derive(Debug, Default)]

@@ -6,8 +6,8 @@
 use std::path::{Path, PathBuf};
 
 use super::shard::{End, Header, Line, PROGRAM, Rep, SHARD_FORMAT, ShardError};
-use crate::sim::run::GoalRecord;
-use crate::sim::snapshot::fnv1a;
+use crate::sim::model::run::GoalRecord;
+use crate::sim::store::snapshot::fnv1a;
 
 /// The longest wall time a shard may report: a thousand years.
 const WALL_SECONDS: f64 = 3.2e10;
@@ -56,7 +56,7 @@ fn share(units: u64, index: u32, count: u32) -> u64 {
 /// Read one file: a header, repetitions, an end line, each consistent.
 pub(super) fn read(path: &Path) -> Result<ShardFile, ShardError> {
     // The hardened reader: a FIFO or a huge file is refused before a byte is read.
-    let text = crate::sim::input::read_text(path)?;
+    let text = crate::sim::store::input::read_text(path)?;
     parse(path, &text)
 }
 
@@ -149,7 +149,7 @@ fn header_problem(h: &Header) -> Result<(), String> {
         return Err("network digest is not 16 hex digits".into());
     }
     let units = points(h).and_then(|p| p.checked_mul(u64::from(h.reps)));
-    if !units.is_some_and(|u| u > 0 && u <= crate::sim::limits::ITERATIONS) {
+    if !units.is_some_and(|u| u > 0 && u <= crate::sim::model::limits::ITERATIONS) {
         return Err("the grid times the repetitions is empty or above 2^53 units".into());
     }
     h.preset.validate().map_err(|e| e.to_string())

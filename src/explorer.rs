@@ -21,7 +21,7 @@ use crate::sim::model::error::{FieldError, LoadError};
 use crate::sim::model::preset::RunMode;
 use crate::sim::model::run::Run;
 use crate::sim::model::run::journal::Journal;
-use crate::sim::store::journal_file::{self, Recorder};
+use crate::sim::store::journal_file::{self, Record, Recorder};
 use crate::sim::store::snapshot;
 use crate::ui;
 
@@ -69,6 +69,7 @@ pub(crate) fn run(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) ->
     }
     // Load before touching the terminal, so a bad file is an ordinary error line.
     let (runs, journal) = runs(setup, snapshots, side_by_side)?;
+    let mut record = None;
     if let Some(path) = &snapshots.record {
         // Fail here, as an ordinary error line, rather than in the worker.
         if journal.as_ref().map_or(runs[0].total_iterations, |j| j.begins) > 0 {
@@ -76,7 +77,12 @@ pub(crate) fn run(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) ->
                 "a snapshot saved without a journal cannot be replayed from its preset, so it cannot be recorded";
             return Err(LoadError::invalid(path, FieldError::new("--record", problem)).into());
         }
-        Recorder::create(path)?;
+        // The session's first records are written before the terminal is
+        // taken, so a journal that cannot be written is an ordinary error.
+        let fresh = || Journal::of(&runs[0]);
+        let start = journal.clone().unwrap_or_else(fresh);
+        let recorder = Recorder::create(path)?.begin(&Record::session(&start, &runs[0].net))?;
+        record = Some(std::sync::Arc::new(std::sync::Mutex::new(Some(recorder))));
     }
     let options = Options {
         snapshot_dir: snapshots.snapshot_dir.clone(),
@@ -84,7 +90,7 @@ pub(crate) fn run(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) ->
         speed: Speed::PerSecond(100),
         allow_edited: snapshots.allow_edited,
         journal,
-        record: snapshots.record.clone(),
+        record,
     };
     let links = runs
         .into_iter()

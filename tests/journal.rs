@@ -46,14 +46,18 @@ fn command(act: &Act, view: &AlvisView) -> Command {
     }
 }
 
-fn options(dir: &Path, record: PathBuf) -> Options {
+/// The worker's options, recording into `record` as the explorer does: the
+/// file made and the session of `run` begun before the worker starts.
+fn options(dir: &Path, record: &Path, run: &alvis_tui::sim::model::run::Run) -> Options {
+    let session = journal_file::Record::session(&alvis_tui::sim::model::run::journal::Journal::of(run), &run.net);
+    let recorder = journal_file::Recorder::create(record).unwrap().begin(&session).unwrap();
     Options {
         snapshot_dir: dir.to_path_buf(),
         paused: true,
         speed: Speed::PerSecond(1),
         allow_edited: false,
         journal: None,
-        record: Some(record),
+        record: Some(std::sync::Arc::new(std::sync::Mutex::new(Some(recorder)))),
     }
 }
 
@@ -78,7 +82,8 @@ proptest! {
     fn a_recorded_session_replays_byte_for_byte(acts in prop::collection::vec(act(), 1..12), tail in 0u32..200) {
         let dir = common::temp_dir("journal-session");
         let record = dir.join("session.journal");
-        let mut w = Worker::new(common::run("paper"), options(&dir, record.clone()));
+        let run = common::run("paper");
+        let mut w = Worker::new(run.clone(), options(&dir, &record, &run));
         for (wait, act) in &acts {
             w.advance(*wait);
             let command = command(act, w.view().alvis().unwrap());
@@ -95,7 +100,8 @@ proptest! {
 fn a_session_through_a_worker_thread_replays_byte_for_byte() {
     let dir = common::temp_dir("journal-thread");
     let record = dir.join("thread.journal");
-    let link = Link::spawn(common::run("paper"), options(&dir, record.clone())).unwrap();
+    let run = common::run("paper");
+    let link = Link::spawn(run.clone(), options(&dir, &record, &run)).unwrap();
     let steps = |n: u32| (0..n).map(|_| Command::Step).collect::<Vec<_>>();
     let mut commands = steps(150);
     commands.push(Command::SetParam("alvis.k_r=1.5".into()));

@@ -31,9 +31,14 @@ pub struct Options {
     pub allow_edited: bool,
     /// The run's journal (a loaded snapshot's, or `--replay`'s).
     pub journal: Option<Journal>,
-    /// Where `--record` writes the journal as it grows.
-    pub record: Option<PathBuf>,
+    /// Where `--record` writes the journal as it grows: opened and begun
+    /// by the explorer, taken by the first worker (a side-by-side baseline
+    /// is not recorded).
+    pub record: Option<SharedRecorder>,
 }
+
+/// A recorder handed to whichever worker takes it first.
+pub type SharedRecorder = std::sync::Arc<std::sync::Mutex<Option<crate::sim::store::journal_file::Recorder>>>;
 
 const FRAME: Duration = Duration::from_millis(33);
 
@@ -61,7 +66,9 @@ impl Worker {
             scenes: vec![Box::new(AlvisScene::open(
                 run,
                 options.journal,
-                options.record.as_deref(),
+                options
+                    .record
+                    .and_then(|r| r.lock().unwrap_or_else(std::sync::PoisonError::into_inner).take()),
                 files,
             ))],
             mode: if options.paused { Mode::Paused } else { Mode::Running },

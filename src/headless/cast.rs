@@ -5,11 +5,7 @@
 //! chosen so that the recording has at most [`FRAMES`] frames a tenth of a
 //! second apart: about a minute, whatever the run's length.
 
-use std::fs::File;
-use std::io::{BufWriter, Write};
-use std::path::{Path, PathBuf};
-
-use crate::sim::model::error::LoadError;
+use std::fmt::Write;
 
 /// Frames in a recording, at most.
 pub(crate) const FRAMES: u64 = 600;
@@ -18,15 +14,16 @@ const FRAME_SECONDS: f64 = 0.1;
 /// Home the cursor and clear the screen before each frame.
 const CLEAR: &str = "\u{1b}[H\u{1b}[2J";
 
-/// A recording being written.
+/// A recording being made. It is held in memory (at most [`FRAMES`]
+/// screens) and written as every output is, once the run is over, so a
+/// recording is complete or absent and an old file survives an interrupted
+/// run.
 pub(crate) struct Cast {
-    out: BufWriter<File>,
-    path: PathBuf,
+    text: String,
     from: u64,
     until: u64,
     every: u64,
     frames: u64,
-    failed: Option<std::io::Error>,
 }
 
 /// One frame every this many iterations, for a run of `iterations`.
@@ -37,13 +34,7 @@ pub(crate) fn every(iterations: u64) -> u64 {
 impl Cast {
     /// Start a recording of a `size` screen showing iterations `from` to
     /// `until`.
-    pub(crate) fn create(
-        path: &Path,
-        size: (u16, u16),
-        (from, until): (u64, u64),
-        title: &str,
-    ) -> Result<Self, LoadError> {
-        let file = File::create(path).map_err(|e| io(path, "cannot create", e))?;
+    pub(crate) fn new(size: (u16, u16), (from, until): (u64, u64), title: &str) -> Self {
         let header = serde_json::json!({
             "version": 2,
             "width": size.0,
@@ -52,16 +43,14 @@ impl Cast {
             "env": { "TERM": "xterm-256color" },
         });
         let mut cast = Self {
-            out: BufWriter::new(file),
-            path: path.to_path_buf(),
+            text: String::new(),
             from,
             until,
             every: every(until - from),
             frames: 0,
-            failed: None,
         };
         cast.line(&header.to_string());
-        Ok(cast)
+        cast
     }
 
     /// Whether iteration `at` gets a frame: every N-th from the start, and
@@ -79,28 +68,12 @@ impl Cast {
     }
 
     fn line(&mut self, line: &str) {
-        if self.failed.is_none()
-            && let Err(e) = writeln!(self.out, "{line}")
-        {
-            self.failed = Some(e);
-        }
+        let _ = writeln!(self.text, "{line}");
     }
 
-    /// Flush the file; the first write that failed, if one did.
-    pub(crate) fn finish(mut self) -> Result<(), LoadError> {
-        let flushed = self.out.flush();
-        match self.failed.take().map_or(flushed, Err) {
-            Ok(()) => Ok(()),
-            Err(e) => Err(io(&self.path, "cannot write", e)),
-        }
-    }
-}
-
-fn io(path: &Path, action: &'static str, source: std::io::Error) -> LoadError {
-    LoadError::Io {
-        path: path.to_path_buf(),
-        action,
-        source,
+    /// The recording's text.
+    pub(crate) fn finish(self) -> String {
+        self.text
     }
 }
 

@@ -18,7 +18,12 @@ use crate::ui;
 /// or replayed), then `--save`, and the screen (`--render`) or a one-line
 /// summary; `--cast` records the screens on the way.
 pub(crate) fn steps(setup: &Setup, args: &HeadlessArgs, snapshots: &SnapshotArgs) -> Result<()> {
-    let outputs = Outputs::check(&[snapshots.save.as_deref()])?;
+    let inputs: Vec<&std::path::Path> = [&snapshots.load, &snapshots.replay]
+        .into_iter()
+        .flatten()
+        .map(std::path::PathBuf::as_path)
+        .collect();
+    let outputs = Outputs::check_apart(&[snapshots.save.as_deref(), args.cast.as_deref()], &inputs)?;
     let Start {
         mut run,
         journal,
@@ -28,10 +33,9 @@ pub(crate) fn steps(setup: &Setup, args: &HeadlessArgs, snapshots: &SnapshotArgs
     let n = until - run.total_iterations;
     let mut trail = Trail::default();
     let title = format!("alvis-tui: preset '{}', seed {}", run.preset.name, run.preset.seed);
-    let mut cast = match &args.cast {
-        Some(path) => Some(Cast::create(path, args.size, (run.total_iterations, until), &title)?),
-        None => None,
-    };
+    let mut cast = outputs
+        .wanted(1)
+        .then(|| Cast::new(args.size, (run.total_iterations, until), &title));
     let mut film = |run: &crate::sim::model::run::Run, trail: &Trail| {
         if let Some(cast) = cast.as_mut().filter(|c| c.wants(run.total_iterations)) {
             cast.frame(&screen(AlvisView::still(run, trail.points()), args));
@@ -44,9 +48,7 @@ pub(crate) fn steps(setup: &Setup, args: &HeadlessArgs, snapshots: &SnapshotArgs
         film(run, &trail);
     });
     let wall = start.elapsed().as_secs_f64();
-    if let Some(cast) = cast {
-        cast.finish()?;
-    }
+    let cast = cast.map(Cast::finish);
     // Nothing bad is printed as if it were fine, nor saved.
     run.check_all()?;
     let saved = outputs.wanted(0).then(|| snapshot::to_ron_with(&run, Some(&journal)));
@@ -57,7 +59,8 @@ pub(crate) fn steps(setup: &Setup, args: &HeadlessArgs, snapshots: &SnapshotArgs
     } else {
         StepsSummary::new(&run, n, wall).to_text()
     };
-    Ok(outputs.finish(&text, &[saved.as_deref().map(str::as_bytes)])?)
+    let contents = [saved.as_deref().map(str::as_bytes), cast.as_deref().map(str::as_bytes)];
+    Ok(outputs.finish(&text, &contents)?)
 }
 
 /// What `--headless` prints for a reach.

@@ -3,11 +3,8 @@
 //! again. A write that fails stops the recording and says why; the run goes
 //! on.
 
-use std::path::Path;
-
 use crate::app::protocol::Notice;
 use crate::app::timeline::Timeline;
-use crate::sim::model::error::LoadError;
 use crate::sim::store::journal_file::{Record, Recorder};
 
 /// The recording, while there is one.
@@ -15,17 +12,10 @@ use crate::sim::store::journal_file::{Record, Recorder};
 pub struct JournalRecording(Option<Recorder>);
 
 impl JournalRecording {
-    /// Record into `path` (created empty), starting with `timeline`'s session.
-    pub fn to(path: &Path, timeline: &Timeline) -> Result<Self, LoadError> {
-        let mut recording = Self(Some(Recorder::create(path)?));
-        match recording.start(timeline) {
-            Some(Notice::RecordFailed(reason)) => Err(LoadError::Io {
-                path: path.to_path_buf(),
-                action: "cannot write",
-                source: std::io::Error::other(reason),
-            }),
-            _ => Ok(recording),
-        }
+    /// Go on recording into `recorder`, which holds the session's first
+    /// records already (the explorer wrote them before it took the terminal).
+    pub fn resume(recorder: Recorder) -> Self {
+        Self(Some(recorder))
     }
 
     /// A session begins (launch, reset, load): its start and the changes
@@ -39,10 +29,7 @@ impl JournalRecording {
                 "the loaded snapshot has no journal to replay it from".into(),
             ));
         }
-        let records = std::iter::once(Record::start(journal, &timeline.run().net))
-            .chain(journal.entries.iter().map(Record::change))
-            .collect::<Vec<_>>();
-        self.write(&records)
+        self.write(&Record::session(journal, &timeline.run().net))
     }
 
     /// The timeline's newest change, after a branch when it made one.

@@ -157,6 +157,15 @@ pub enum FileProblem {
     /// Two outputs naming one file: one would be lost.
     #[error("cannot write: it is the same file as the output '{}'", .0.display())]
     SameAsOutput(PathBuf),
+    /// `--record` into a regular file that is already there.
+    #[error("cannot record: it already exists (a journal is never overwritten; choose a new name)")]
+    JournalExists,
+    /// A file another process holds locked while it writes it.
+    #[error("cannot write: another process is writing it")]
+    Busy,
+    /// `--record -`: standard output is the explorer's screen.
+    #[error("cannot record to standard output: the explorer draws on it")]
+    RecordToScreen,
     /// Two outputs cannot share standard output.
     #[error("only one output can be standard output ('-')")]
     TwoStdouts,

@@ -14,15 +14,17 @@
 
 use std::fs::{File, OpenOptions};
 use std::io::Write;
+use std::os::unix::fs::OpenOptionsExt;
 use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use crate::sim::model::error::{FieldError, LoadError};
+use crate::sim::model::error::{FieldError, FileProblem, LoadError};
 use crate::sim::model::net::fk_net::FkNet;
 use crate::sim::model::preset::Preset;
 use crate::sim::model::run::journal::{Change, Entry, Journal};
 use crate::sim::model::validate::format_version;
+use crate::sim::store::destination::Destination;
 use crate::sim::store::preset_file::{self, Origin};
 use crate::sim::store::snapshot::fnv1a;
 
@@ -74,6 +76,13 @@ impl Record {
         }
     }
 
+    /// A session's first records: its start and the changes it already has.
+    pub fn session(journal: &Journal, net: &FkNet) -> Vec<Self> {
+        std::iter::once(Self::start(journal, net))
+            .chain(journal.entries.iter().map(Self::change))
+            .collect()
+    }
+
     /// The record of an entry.
     pub fn change(entry: &Entry) -> Self {
         Record::Change {
@@ -88,21 +97,55 @@ impl Record {
 pub struct Recorder {
     file: File,
     path: PathBuf,
+    /// Made by this recorder (not a device or FIFO written in place).
+    new_file: bool,
 }
 
 impl Recorder {
-    /// Create (or empty) `path` for a new recording.
+    /// Open `path` for a new recording, checked as every output is: never an
+    /// existing regular file (a journal is never overwritten, and two
+    /// sessions never mix in one: the file is made with `O_EXCL` and locked
+    /// while recording), a character device or FIFO written in place, never
+    /// standard output (the explorer draws on it).
     pub fn create(path: &Path) -> Result<Self, LoadError> {
+        let new_file = match Destination::check(path)? {
+            Destination::Stdout => return Err(LoadError::file(path, FileProblem::RecordToScreen)),
+            Destination::Stream(_) => false,
+            Destination::File { .. } => true,
+        };
         let file = OpenOptions::new()
-            .create(true)
-            .write(true)
-            .truncate(true)
+            .append(true)
+            .create_new(new_file)
+            .custom_flags(rustix::fs::OFlags::NOCTTY.bits() as i32)
             .open(path)
-            .map_err(|e| io(path, "cannot create", e))?;
+            .map_err(|e| match e.kind() {
+                std::io::ErrorKind::AlreadyExists => LoadError::file(path, FileProblem::JournalExists),
+                _ => io(path, "cannot create", e),
+            })?;
+        if new_file && rustix::fs::flock(&file, rustix::fs::FlockOperation::NonBlockingLockExclusive).is_err() {
+            return Err(LoadError::file(path, FileProblem::Busy));
+        }
         Ok(Self {
             file,
             path: path.to_path_buf(),
+            new_file,
         })
+    }
+
+    /// Write a session's first records; should that fail, remove the file
+    /// this recorder made, so a failed start leaves nothing behind.
+    pub fn begin(mut self, records: &[Record]) -> Result<Self, LoadError> {
+        let written = records.iter().try_for_each(|r| self.write(r));
+        let synced = written.and_then(|()| self.file.sync_data().map_err(|e| io(&self.path, "cannot write", e)));
+        match synced {
+            Ok(()) => Ok(self),
+            Err(e) => {
+                if self.new_file {
+                    let _ = std::fs::remove_file(&self.path);
+                }
+                Err(e)
+            }
+        }
     }
 
     /// Append one record and flush it to the operating system.
@@ -209,6 +252,7 @@ mod tests {
         let net = preset.builtin_network().unwrap();
         let journal = Journal::of(&Run::new(preset, net.clone()));
         let path = temp("ok");
+        let _ = std::fs::remove_file(&path);
         let mut recorder = Recorder::create(&path).unwrap();
         let entry = |at, change| Record::Change { at, change };
         for record in [
@@ -242,5 +286,35 @@ mod tests {
         let err = read(&path).unwrap_err().to_string();
         assert!(err.starts_with(&format!("{}:1:", path.display())), "{err}");
         std::fs::remove_file(&path).unwrap();
+    }
+
+    #[test]
+    fn a_recording_never_overwrites_never_mixes_and_fails_at_its_start() {
+        let dir = tempfile::tempdir().unwrap();
+        let notes = dir.path().join("notes.txt");
+        std::fs::write(&notes, "keep me").unwrap();
+        let refusal = |p: &Path| Recorder::create(p).unwrap_err().to_string();
+        assert!(refusal(&notes).ends_with(
+            "notes.txt: cannot record: it already exists (a journal is never overwritten; choose a new name)"
+        ));
+        assert_eq!(std::fs::read_to_string(&notes).unwrap(), "keep me");
+        // A second session into the same new file is refused, not mixed in.
+        let journal = dir.path().join("j.journal");
+        let first = Recorder::create(&journal).unwrap();
+        assert!(refusal(&journal).contains("already exists"));
+        drop(first);
+        assert_eq!(
+            refusal(Path::new("-")),
+            "-: cannot record to standard output: the explorer draws on it"
+        );
+        assert!(refusal(dir.path()).contains("it is a directory"));
+        let preset = Preset::builtin(DEFAULT_PRESET).unwrap();
+        let net = preset.builtin_network().unwrap();
+        let session = Record::session(&Journal::of(&Run::new(preset, net.clone())), &net);
+        let full = Recorder::create(Path::new("/dev/full")).unwrap().begin(&session);
+        assert!(full.unwrap_err().to_string().starts_with("/dev/full: cannot write"));
+        let fresh = dir.path().join("k.journal");
+        Recorder::create(&fresh).unwrap().begin(&session).unwrap();
+        assert_eq!(read(&fresh).unwrap().net, net);
     }
 }

@@ -16,6 +16,7 @@ use std::io;
 use std::os::unix::fs::{MetadataExt, OpenOptionsExt, PermissionsExt};
 use std::path::{Path, PathBuf};
 use std::sync::{Mutex, MutexGuard, PoisonError};
+use std::time::Duration;
 
 use rustix::fs::{FlockOperation, OFlags, flock};
 use tempfile::NamedTempFile;
@@ -106,14 +107,25 @@ impl Drop for Temporary {
     }
 }
 
+/// A temporary younger than this may be a live writer's between its
+/// creation and its lock, so it is never taken for a leftover.
+const STALE_AFTER: Duration = Duration::from_secs(10);
+
 /// A leftover temporary: named as ours for this destination, a regular file
-/// with this owner, and not locked by any writer.
+/// with this owner, old enough to have been locked, and not locked by any
+/// writer.
 fn is_stale(path: &Path, owner: u32) -> bool {
     let flags = (OFlags::NOFOLLOW | OFlags::NONBLOCK).bits() as i32;
     let Ok(file) = OpenOptions::new().read(true).custom_flags(flags).open(path) else {
         return false;
     };
-    let ours = file.metadata().is_ok_and(|m| m.is_file() && m.uid() == owner);
+    let old = |m: &fs::Metadata| {
+        m.modified()
+            .is_ok_and(|t| t.elapsed().is_ok_and(|age| age >= STALE_AFTER))
+    };
+    let ours = file
+        .metadata()
+        .is_ok_and(|m| m.is_file() && m.uid() == owner && old(&m));
     ours && flock(&file, FlockOperation::NonBlockingLockExclusive).is_ok()
 }
 
@@ -190,6 +202,16 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let leftover = dir.path().join(".a.txt.Zz9Yy8.alvis-tmp");
         fs::write(&leftover, "half").unwrap();
+        // A fresh one may be a writer's that has not locked it yet.
+        let fresh = dir.path().join(".a.txt.Xx7Ww6.alvis-tmp");
+        fs::write(&fresh, "just made").unwrap();
+        let past = std::time::SystemTime::now() - 2 * STALE_AFTER;
+        File::options()
+            .write(true)
+            .open(&leftover)
+            .unwrap()
+            .set_modified(past)
+            .unwrap();
         let other = dir.path().join(".b.txt.Zz9Yy8.alvis-tmp");
         fs::write(&other, "someone else's").unwrap();
         let held = Temporary::create(dir.path(), OsStr::new("a.txt")).unwrap();
@@ -198,7 +220,8 @@ mod tests {
         let left = names(dir.path());
         assert!(!left.contains(&".a.txt.Zz9Yy8.alvis-tmp".to_string()), "{left:?}");
         assert!(left.contains(&".b.txt.Zz9Yy8.alvis-tmp".to_string()), "{left:?}");
-        assert_eq!(left.len(), 2, "the live temporary stays: {left:?}");
+        assert!(left.contains(&".a.txt.Xx7Ww6.alvis-tmp".to_string()), "{left:?}");
+        assert_eq!(left.len(), 3, "the live temporary stays: {left:?}");
         assert!(held.file.as_ref().unwrap().path().exists());
     }
 

@@ -19,6 +19,7 @@ use crate::sim::model::preset::Preset;
 use crate::sim::model::run::Run;
 use crate::sim::model::run::journal::{Change, Journal};
 use crate::sim::model::run::live;
+use crate::sim::store::journal_file::Recorder;
 
 /// The ALVIS run on screen.
 pub struct AlvisScene {
@@ -45,12 +46,11 @@ impl AlvisScene {
     }
 
     /// The worker's scene: with the journal it was given, recording into
-    /// `record` (which the explorer has checked it can create; should that
-    /// fail now after all, the run goes on unrecorded).
-    pub fn open(run: Run, journal: Option<Journal>, record: Option<&std::path::Path>, files: SnapshotPlace) -> Self {
+    /// `record` (which the explorer opened and began with this session).
+    pub fn open(run: Run, journal: Option<Journal>, record: Option<Recorder>, files: SnapshotPlace) -> Self {
         let mut scene = Self::new(run, journal, files);
-        if let Some(path) = record {
-            scene.recording = JournalRecording::to(path, &scene.timeline).unwrap_or_default();
+        if let Some(recorder) = record {
+            scene.recording = JournalRecording::resume(recorder);
         }
         scene
     }

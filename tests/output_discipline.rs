@@ -71,3 +71,14 @@ fn a_cast_to_dash_is_standard_output_and_a_file_is_replaced_whole() {
             .all(|e| !e.file_name().to_string_lossy().ends_with(".alvis-tmp"))
     );
 }
+
+#[test]
+fn two_outputs_naming_one_file_are_refused_in_every_command() {
+    let dir = temp_dir("discipline-two");
+    refused(
+        &["--headless", "--reps", "1", "--goals", "2", "--out", "f", "--plot", "f"],
+        &dir,
+        "f: cannot write: it is the same file as the output 'f'",
+    );
+    assert!(!dir.join("f").exists());
+}

@@ -21,8 +21,14 @@ pub struct Outputs {
 }
 
 impl Outputs {
-    /// Check each given path; `None` is an output not asked for.
+    /// Check each given path; `None` is an output not asked for. No two
+    /// may name one file.
     pub fn check(paths: &[Option<&Path>]) -> Result<Self, LoadError> {
+        Self::check_apart(paths, &[])
+    }
+
+    /// Each path checked on its own.
+    fn check_each(paths: &[Option<&Path>]) -> Result<Self, LoadError> {
         let destinations = paths
             .iter()
             .map(|p| Destination::check_optional(*p))
@@ -38,7 +44,7 @@ impl Outputs {
     /// output or as one of `inputs` (a command never writes over what it
     /// reads, and never loses one output to another).
     pub fn check_apart(paths: &[Option<&Path>], inputs: &[&Path]) -> Result<Self, LoadError> {
-        let outputs = Self::check(paths)?;
+        let outputs = Self::check_each(paths)?;
         let inputs: Vec<_> = inputs.iter().filter_map(|p| file_identity::of(p)).collect();
         let mut earlier: Vec<(file_identity::Identity, &Path)> = Vec::new();
         for d in outputs.destinations.iter().flatten() {

@@ -126,7 +126,8 @@ pub struct HeadlessArgs {
     #[arg(long, value_name = "FILE.svg", requires = "headless", conflicts_with_all = ["steps", "load", "render"])]
     pub plot: Option<PathBuf>,
     /// One run of N iterations instead of the experiment (reaching: the bound).
-    #[arg(long, value_name = "N", requires = "headless")]
+    #[arg(long, value_name = "N", requires = "headless",
+          value_parser = clap::value_parser!(u64).range(..=crate::sim::model::limits::ITERATIONS))]
     pub steps: Option<u64>,
     /// Print the explorer's screen as text (after --steps, or the reach).
     #[arg(long, requires = "headless")]

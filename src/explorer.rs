@@ -50,6 +50,9 @@ fn runs(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) -> Result<(V
     }
     if let Some(path) = &snapshots.replay {
         let replay = journal_file::read(path)?;
+        if let Some(dropped) = &replay.dropped {
+            eprintln!("alvis-tui: {}", crate::report::printable::line(dropped));
+        }
         return Ok((vec![replay.journal.origin(replay.net)], Some(replay.journal)));
     }
     Ok(match &snapshots.load {

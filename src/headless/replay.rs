@@ -29,6 +29,9 @@ impl Start {
         let steps = args.steps.unwrap_or(0);
         if let Some(path) = &snapshots.replay {
             let replay = journal_file::read(path)?;
+            if let Some(dropped) = &replay.dropped {
+                eprintln!("alvis-tui: {}", crate::report::printable::line(dropped));
+            }
             let until = args.steps.unwrap_or_else(|| replay.journal.last_iteration());
             return Ok(Self {
                 run: replay.journal.origin(replay.net),

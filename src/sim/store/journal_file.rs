@@ -33,6 +33,7 @@ pub const JOURNAL_FORMAT: u32 = 1;
 
 /// One line of a journal file.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub enum Record {
     /// A session begins: the run's preset and the network it ran with.
     Start {
@@ -174,22 +175,39 @@ pub struct Replay {
     pub journal: Journal,
     /// Its network.
     pub net: FkNet,
+    /// What was left out, if anything: a last line cut short.
+    pub dropped: Option<String>,
 }
 
 /// Read a journal file: the last session in it, with its network (found
 /// beside the file or among the shipped ones) checked against the recorded
 /// one.
 pub fn read(path: &Path) -> Result<Replay, LoadError> {
-    let text = crate::sim::store::input::read_text(path)?;
+    let text = super::input::read_text(path)?;
     let mut session: Option<(String, Journal)> = None;
-    for (i, line) in text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty()) {
-        let record: Record = ron::from_str(line).map_err(|e| {
-            let mut error = LoadError::parse(path, &e);
-            if let LoadError::Parse { line, .. } = &mut error {
-                *line = i + 1;
+    let mut dropped = None;
+    let lines: Vec<(usize, &str)> = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty()).collect();
+    for (k, &(i, line)) in lines.iter().enumerate() {
+        let record: Record = match ron::from_str(line) {
+            Ok(record) => record,
+            // The crash case: the session ended while its last record was
+            // being written. Everything before it is replayed.
+            Err(_) if k + 1 == lines.len() && k > 0 && !text.ends_with('\n') => {
+                dropped = Some(format!(
+                    "{}: line {} is cut short (the recording stopped while writing it): replaying the {k} complete records before it",
+                    path.display(),
+                    i + 1
+                ));
+                break;
             }
-            error
-        })?;
+            Err(e) => {
+                let mut error = LoadError::parse(path, &e);
+                if let LoadError::Parse { line, .. } = &mut error {
+                    *line = i + 1;
+                }
+                return Err(error);
+            }
+        };
         let at_line = |e: FieldError| LoadError::invalid(path, e.under(&format!("line {}", i + 1)));
         take(&mut session, record).map_err(at_line)?;
     }
@@ -204,7 +222,7 @@ pub fn read(path: &Path) -> Result<Replay, LoadError> {
         );
         return Err(LoadError::invalid(path, FieldError::new("net", problem)));
     }
-    Ok(Replay { journal, net })
+    Ok(Replay { journal, net, dropped })
 }
 
 /// Fold one record into the session read so far.

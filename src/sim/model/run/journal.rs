@@ -13,6 +13,7 @@ use serde::{Deserialize, Serialize};
 use crate::sim::model::agent::arm::Arm;
 use crate::sim::model::agent::policy::Policy;
 use crate::sim::model::error::FieldError;
+use crate::sim::model::limits::ITERATIONS;
 use crate::sim::model::net::fk_net::FkNet;
 use crate::sim::model::preset::Preset;
 use crate::sim::model::run::live;
@@ -147,16 +148,27 @@ impl Journal {
     /// run can take.
     pub fn validate(&self) -> Result<(), FieldError> {
         self.start.validate().map_err(|e| e.under("start"))?;
+        // Each `Set` is checked by `--set`'s own code on the preset as it
+        // stands at that change, so a value is refused as `--set` refuses it.
+        let mut preset = self.start.clone();
         let mut last = self.begins;
         for (i, entry) in self.entries.iter().enumerate() {
             let field = |what: &str| format!("entries[{i}].{what}");
             if entry.at < last {
                 return Err(FieldError::new(field("at"), "is before the entry above it"));
             }
+            if entry.at > ITERATIONS {
+                return Err(FieldError::new(
+                    field("at"),
+                    format!("{} is above 2^53, the most iterations a run makes", entry.at),
+                ));
+            }
             last = entry.at;
             match &entry.change {
                 Change::Set(assignment) => {
-                    live::check(assignment).map_err(|e| FieldError::new(field("change"), e.to_string()))?;
+                    live::check(assignment)
+                        .and_then(|()| preset.set(assignment))
+                        .map_err(|e| FieldError::new(field("change"), e.to_string()))?;
                 }
                 Change::Pose(goal) if *goal as usize >= self.start.goals.len() => {
                     return Err(FieldError::new(field("change"), format!("goal {goal} is not a goal")));

@@ -8,7 +8,7 @@ use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
 mod table;
 
-pub use table::BINDINGS;
+pub use table::{BINDINGS, OVERLAYS};
 
 use super::protocol::{Command, Screen};
 
@@ -116,6 +116,57 @@ pub fn lookup(key: &KeyEvent, screen: Screen) -> Lookup {
         Lookup::Unbound
     }
 }
+
+/// What takes the keys before the screen's table: an overlay or a prompt.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Overlay {
+    /// The help.
+    Help,
+    /// The live parameter panel.
+    Panel,
+    /// A value being typed in the panel.
+    Typing,
+    /// The go-to prompt.
+    GoTo,
+    /// The load prompt.
+    Load,
+}
+
+/// The footer in `width` columns where `overlay` (if any) takes the keys
+/// on `screen`: the overlay's own keys, then the screen's that still act.
+pub fn footer_in(screen: Screen, overlay: Option<Overlay>, width: u16) -> String {
+    let Some(overlay) = overlay else {
+        return footer(screen, width);
+    };
+    let own = OVERLAYS
+        .iter()
+        .find(|(o, _)| *o == overlay)
+        .map_or("", |(_, keys)| *keys);
+    let mut text = format!(" {own}");
+    // The panel passes on the run's keys it does not take: pause and step
+    // still act, + and - change the value instead of the speed.
+    if overlay == Overlay::Panel {
+        let passed: Vec<&str> = rows(screen)
+            .filter(|b| !b.acts.iter().any(|(k, _)| PANEL_KEYS.contains(k)))
+            .filter_map(|b| b.short)
+            .collect();
+        text.push_str(" │ ");
+        text.push_str(&passed.join(" "));
+    }
+    text.chars().take(width as usize).collect()
+}
+
+/// The keys the live parameter panel takes before the table.
+const PANEL_KEYS: &[Key] = &[
+    Key::Char('+'),
+    Key::Char('='),
+    Key::Char('-'),
+    Key::Char('d'),
+    Key::Char('j'),
+    Key::Char('k'),
+    Key::Code(KeyCode::Tab),
+    Key::Code(KeyCode::Esc),
+];
 
 /// The footer of `screen` in `width` columns: the long form when it fits,
 /// else the short one, dropping entries before the last two (help, quit)
@@ -226,8 +277,21 @@ mod tests {
         );
         assert_eq!(
             footer(Screen::Compare, 120),
-            " space pause · → step · ← back · g to goal · +/- speed · s save both · r reset · c chart · ? help · q quit"
+            " space pause · → step · ← back · g to goal · +/- speed · s save both · r reset · 0-9*# pose · c chart · ? help · q quit"
         );
+        assert!(
+            footer(Screen::Alvis, 200).contains("0-9*# pose · c chart · p policy · Tab params · t go to · m reaching")
+        );
+        let panel = footer_in(Screen::Alvis, Some(Overlay::Panel), 120);
+        assert!(
+            panel.starts_with(" ↑↓ pick · +/- change") && panel.contains("␣:pause"),
+            "{panel}"
+        );
+        assert!(
+            !panel.contains("speed"),
+            "in the panel + and - change the value: {panel}"
+        );
+        assert!(footer_in(Screen::Alvis, Some(Overlay::Help), 120).contains("wheel scroll"));
     }
 
     #[test]

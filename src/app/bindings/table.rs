@@ -4,7 +4,7 @@
 
 use crossterm::event::KeyCode;
 
-use super::{Action, Binding, Key};
+use super::{Action, Binding, Key, Overlay};
 use crate::app::protocol::{Command, Screen};
 use crate::app::timeline::Seek;
 
@@ -192,7 +192,7 @@ pub static BINDINGS: &[Binding] = &[
         screens: RUNS,
         keys: "0-9 * #",
         help: "pose that key's goal now (step 1, chosen by you)",
-        footer: None,
+        footer: Some("0-9*# pose"),
         short: None,
         acts: &[
             (Key::Char('1'), Action::Pose('1')),
@@ -212,7 +212,7 @@ pub static BINDINGS: &[Binding] = &[
     Binding {
         screens: RUNS,
         keys: "c",
-        help: "time per goal: recent goals / whole run / by key",
+        help: "time per goal: recent goals / first goals / whole run / by key",
         footer: Some("c chart"),
         short: Some("c:chart"),
         acts: &[(Key::Char('c'), Action::Chart)],
@@ -245,8 +245,8 @@ pub static BINDINGS: &[Binding] = &[
         screens: ALVIS,
         keys: "Tab",
         help: "live parameters: change them while it runs",
-        footer: None,
-        short: None,
+        footer: Some("Tab params"),
+        short: Some("Tab:params"),
         acts: &[(Key::Code(KeyCode::Tab), Action::Panel)],
     },
     Binding {
@@ -266,7 +266,7 @@ pub static BINDINGS: &[Binding] = &[
         screens: ALVIS,
         keys: "t",
         help: "go to an iteration (1234) or a goal's end (g12)",
-        footer: None,
+        footer: Some("t go to"),
         short: None,
         acts: &[(Key::Char('t'), Action::GoTo)],
     },
@@ -274,7 +274,7 @@ pub static BINDINGS: &[Binding] = &[
         screens: ALVIS,
         keys: "m",
         help: "reaching through the network (Figures 2, 3)",
-        footer: None,
+        footer: Some("m reaching"),
         short: None,
         acts: &[(Key::Char('m'), worker(Command::ToggleMode))],
     },
@@ -323,6 +323,30 @@ pub static BINDINGS: &[Binding] = &[
         short: None,
         acts: QUIT,
     },
+];
+
+/// The keys the overlays and prompts take before the table, as their
+/// footers list them (each takes them in its own module: the panel and the
+/// go-to prompt in `app/panel.rs`, the load prompt in `app/prompt.rs`, the
+/// help in `app/state.rs`).
+pub static OVERLAYS: &[(Overlay, &str)] = &[
+    (
+        Overlay::Help,
+        "Tab other page · ↑↓ PgUp PgDn or wheel scroll · Esc close · q quit",
+    ),
+    (
+        Overlay::Panel,
+        "↑↓ pick · +/- change · Enter type · d preset's · Esc close",
+    ),
+    (Overlay::Typing, "type a value · Enter set · Esc drop"),
+    (
+        Overlay::GoTo,
+        "type an iteration (1234) or a goal (g12) · Enter go · Esc drop",
+    ),
+    (
+        Overlay::Load,
+        "type a path · Enter load (the newest without one) · Esc cancel",
+    ),
 ];
 
 const QUIT: &[(Key, Action)] = &[(Key::Char('q'), Action::Quit), (Key::Ctrl('c'), Action::Quit)];

@@ -57,8 +57,32 @@ pub fn combinations(axes: &[Axis]) -> Vec<Vec<String>> {
     })
 }
 
-/// Check that every combination makes a valid preset before anything runs.
+/// Fields a grid point cannot vary, and why: the experiment takes them
+/// from the base preset once, so a row labelled with another value would
+/// have run the base one.
+const NOT_AXES: [(&str, &str); 2] = [
+    (
+        "seed",
+        "cannot be a grid axis: every point runs the same repetitions from the base seed (--seed); run one sweep per seed",
+    ),
+    (
+        "network",
+        "cannot be a grid axis: the network is loaded once for the whole sweep; run one sweep per network",
+    ),
+];
+
+/// Refuse an axis that would not vary the run as its rows say.
+fn check_axis(axis: &Axis) -> Result<(), FieldError> {
+    match NOT_AXES.iter().find(|(name, _)| *name == axis.name) {
+        Some((name, why)) => Err(FieldError::new(*name, *why)),
+        None => Ok(()),
+    }
+}
+
+/// Check that every combination makes a valid preset before anything runs,
+/// and that every axis varies what its rows say.
 pub fn presets(base: &Preset, axes: &[Axis]) -> Result<Vec<(Vec<String>, Preset)>, FieldError> {
+    axes.iter().try_for_each(check_axis)?;
     combinations(axes)
         .into_iter()
         .map(|assignments| {

@@ -7,7 +7,8 @@ use std::sync::mpsc::TryRecvError;
 use std::time::{Duration, Instant};
 
 use crossterm::event::{
-    self, DisableMouseCapture, EnableMouseCapture, Event, KeyEventKind, MouseButton, MouseEventKind,
+    self, DisableBracketedPaste, DisableMouseCapture, EnableBracketedPaste, EnableMouseCapture, Event, KeyEventKind,
+    MouseButton, MouseEventKind,
 };
 use ratatui::DefaultTerminal;
 use ratatui::layout::Rect;
@@ -108,9 +109,13 @@ pub(crate) fn run(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) ->
     if mouse {
         let _ = crossterm::execute!(std::io::stdout(), EnableMouseCapture);
     }
+    // A paste arrives as one event, so keys never queue behind a large one
+    // in crossterm's reader (crossterm-rs/crossterm#1057).
+    let _ = crossterm::execute!(std::io::stdout(), EnableBracketedPaste);
     let mut app = App::new(colors_wanted());
     app.side_by_side = side_by_side;
     let result = event_loop(&mut terminal, &mut app, &links);
+    let _ = crossterm::execute!(std::io::stdout(), DisableBracketedPaste);
     if mouse {
         let _ = crossterm::execute!(std::io::stdout(), DisableMouseCapture);
     }
@@ -129,7 +134,7 @@ pub(crate) fn run(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) ->
 fn exit_on_panic() {
     let previous = std::panic::take_hook();
     std::panic::set_hook(Box::new(move |info| {
-        let _ = crossterm::execute!(std::io::stdout(), DisableMouseCapture);
+        let _ = crossterm::execute!(std::io::stdout(), DisableMouseCapture, DisableBracketedPaste);
         previous(info);
         std::process::exit(101);
     }));
@@ -204,6 +209,10 @@ fn event_loop(terminal: &mut DefaultTerminal, app: &mut App, links: &[Link]) -> 
                     command
                 }
                 Event::Mouse(mouse) => pointer(terminal, app, mouse)?,
+                Event::Paste(text) => {
+                    app.on_paste(&text);
+                    None
+                }
                 _ => None,
             };
             if let Some(command) = command {

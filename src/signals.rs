@@ -68,7 +68,13 @@ fn restore_terminal() {
     let (done, finished) = mpsc::channel();
     let spawned = std::thread::Builder::new().spawn(move || {
         let mut out = std::io::stdout().lock();
-        let _ = crossterm::execute!(out, DisableMouseCapture, LeaveAlternateScreen, crossterm::cursor::Show);
+        let _ = crossterm::execute!(
+            out,
+            DisableMouseCapture,
+            crossterm::event::DisableBracketedPaste,
+            LeaveAlternateScreen,
+            crossterm::cursor::Show
+        );
         let _ = out.flush();
         let _ = done.send(());
         loop {

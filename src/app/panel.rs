@@ -11,6 +11,14 @@ use super::state::App;
 use super::timeline::Seek;
 use crate::sim::model::run::live;
 
+/// The most characters a paste types into a line.
+pub const PASTE_LIMIT: usize = 4096;
+
+/// Ctrl or Alt with a letter: a command chord, never text to insert.
+pub(crate) fn is_chord(key: KeyEvent) -> bool {
+    key.modifiers.intersects(KeyModifiers::CONTROL | KeyModifiers::ALT)
+}
+
 /// The panel's state while it is open.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Panel {
@@ -31,6 +39,20 @@ pub(crate) enum Taken {
 impl App {
     /// A key for the go-to prompt or the panel, when one is open (they
     /// belong to the ALVIS screen and close when it is not on show).
+    /// A paste (with bracketed paste, one event however large): its
+    /// printable characters, up to [`PASTE_LIMIT`], typed into the line
+    /// being edited, if one is; otherwise nothing, so pasted text never acts
+    /// as keys.
+    pub fn on_paste(&mut self, text: &str) {
+        let typing =
+            self.prompt.is_some() || self.goto.is_some() || self.panel.as_ref().is_some_and(|p| p.typing.is_some());
+        if typing {
+            for c in text.chars().filter(|c| !c.is_control()).take(PASTE_LIMIT) {
+                let _ = self.on_key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE));
+            }
+        }
+    }
+
     pub(crate) fn on_live_key(&mut self, key: KeyEvent) -> Taken {
         if self.screen() != Screen::Alvis {
             self.panel = None;
@@ -136,7 +158,7 @@ fn edit(text: &mut String, key: KeyEvent) -> Edited {
             text.pop();
             Edited::Typing
         }
-        KeyCode::Char(c) => {
+        KeyCode::Char(c) if !is_chord(key) => {
             text.push(c);
             Edited::Typing
         }
@@ -170,5 +192,24 @@ mod tests {
         assert_eq!(target("1,234"), Some(Seek::Iteration(1234)));
         assert_eq!(target(" g12 "), Some(Seek::Goal(12)));
         assert_eq!(target("twelve"), None);
+    }
+
+    #[test]
+    fn a_paste_types_into_a_prompt_and_never_acts_as_keys() {
+        let mut app = App::new(false);
+        app.on_paste("q\u{1b}[2J");
+        assert!(
+            !app.quit && app.prompt.is_none(),
+            "a paste outside a prompt does nothing"
+        );
+        app.prompt = Some(super::super::Prompt::default());
+        app.on_paste(&"a/b.ron\n".repeat(1000));
+        let typed = &app.prompt.as_ref().unwrap().text;
+        assert_eq!(typed.len(), PASTE_LIMIT);
+        assert!(typed.starts_with("a/b.rona/b.ron") && !typed.contains('\n'));
+        let mut text = String::new();
+        let chord = KeyEvent::new(KeyCode::Char('u'), KeyModifiers::CONTROL);
+        assert!(matches!(edit(&mut text, chord), Edited::Typing));
+        assert_eq!(text, "", "Ctrl+U is not text");
     }
 }

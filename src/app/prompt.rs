@@ -48,7 +48,7 @@ impl Prompt {
             KeyCode::Backspace => {
                 self.text.pop();
             }
-            KeyCode::Char(c) => self.text.push(c),
+            KeyCode::Char(c) if !super::panel::is_chord(key) => self.text.push(c),
             _ => {}
         }
         Outcome::Open
@@ -91,5 +91,9 @@ mod tests {
         assert_eq!(p.key(key(KeyCode::Enter)), Outcome::Load(Some("x.ron".into())));
         assert_eq!(Prompt::default().key(key(KeyCode::Enter)), Outcome::Load(None));
         assert_eq!(Prompt::default().key(key(KeyCode::Esc)), Outcome::Cancelled);
+        let mut p = Prompt::default();
+        p.key(KeyEvent::new(KeyCode::Char('w'), KeyModifiers::CONTROL));
+        p.key(KeyEvent::new(KeyCode::Char('x'), KeyModifiers::ALT));
+        assert_eq!(p.text, "", "a chord is not text");
     }
 }

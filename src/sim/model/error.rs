@@ -166,6 +166,9 @@ pub enum FileProblem {
     /// `--record -`: standard output is the explorer's screen.
     #[error("cannot record to standard output: the explorer draws on it")]
     RecordToScreen,
+    /// A file that only an explicit `--force` may replace (a trained network).
+    #[error("exists; pass --force to replace it")]
+    Exists,
     /// Two outputs cannot share standard output.
     #[error("only one output can be standard output ('-')")]
     TwoStdouts,

@@ -131,6 +131,14 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let leftover = dir.path().join(".s.ron.Ab12Cd.alvis-tmp");
         fs::write(&leftover, "half a snapshot").unwrap();
+        // Killed a minute ago: old enough not to be a live writer's.
+        let past = std::time::SystemTime::now() - std::time::Duration::from_secs(60);
+        File::options()
+            .write(true)
+            .open(&leftover)
+            .unwrap()
+            .set_modified(past)
+            .unwrap();
         write(&dir.path().join("s.ron"), b"whole").unwrap();
         assert!(!leftover.exists());
         assert_eq!(entries(dir.path()), 1);

@@ -129,7 +129,7 @@ fn broken_shard_sets_are_refused_in_one_line() {
         (&["merge", "s0.jsonl", "s1.jsonl", "--plot", "p.svg"], "random baseline"),
         (
             &["--headless", "--shard", "0/2", "--out", "x.csv"],
-            "--shard prints JSON lines",
+            "--out does nothing to a shard",
         ),
     ];
     for (args, expected) in cases {

@@ -6,6 +6,7 @@
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
 use super::live_view::ParamView;
+use super::prompt::is_chord;
 use super::protocol::{Command, Screen};
 use super::state::App;
 use super::timeline::Seek;
@@ -13,11 +14,6 @@ use crate::sim::model::run::live;
 
 /// The most characters a paste types into a line.
 pub const PASTE_LIMIT: usize = 4096;
-
-/// Ctrl or Alt with a letter: a command chord, never text to insert.
-pub(crate) fn is_chord(key: KeyEvent) -> bool {
-    key.modifiers.intersects(KeyModifiers::CONTROL | KeyModifiers::ALT)
-}
 
 /// The panel's state while it is open.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]

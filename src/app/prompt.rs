@@ -5,6 +5,11 @@ use std::path::PathBuf;
 
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
+/// Ctrl or Alt with a letter: a command chord, never text to insert.
+pub(crate) fn is_chord(key: KeyEvent) -> bool {
+    key.modifiers.intersects(KeyModifiers::CONTROL | KeyModifiers::ALT)
+}
+
 /// The prompt's state while it is open.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Prompt {
@@ -48,7 +53,7 @@ impl Prompt {
             KeyCode::Backspace => {
                 self.text.pop();
             }
-            KeyCode::Char(c) if !super::panel::is_chord(key) => self.text.push(c),
+            KeyCode::Char(c) if !is_chord(key) => self.text.push(c),
             _ => {}
         }
         Outcome::Open

@@ -102,12 +102,8 @@ pub(super) fn parse(path: &Path, text: &str) -> Result<ShardFile, ShardError> {
             _ => return Err(problem(path, "a line after the end line, or a second header")),
         }
     }
-    let Some((end, start)) = end else {
-        return Err(problem(
-            path,
-            format!("cut short: no end line after {} repetitions", reps.len()),
-        ));
-    };
+    let cut = || problem(path, format!("cut short: no end line after {} repetitions", reps.len()));
+    let (end, start) = end.ok_or_else(cut)?;
     if end.checksum != format!("{:016x}", fnv1a(&text.as_bytes()[..start])) {
         return Err(problem(
             path,

@@ -7,7 +7,8 @@ use std::sync::mpsc::TryRecvError;
 use std::time::{Duration, Instant};
 
 use crossterm::event::{
-    self, DisableMouseCapture, EnableMouseCapture, Event, KeyEventKind, MouseButton, MouseEventKind,
+    self, DisableBracketedPaste, DisableMouseCapture, EnableBracketedPaste, EnableMouseCapture, Event, KeyEventKind,
+    MouseButton, MouseEventKind,
 };
 use ratatui::DefaultTerminal;
 use ratatui::layout::Rect;
@@ -21,7 +22,7 @@ use crate::sim::model::error::{FieldError, LoadError};
 use crate::sim::model::preset::RunMode;
 use crate::sim::model::run::Run;
 use crate::sim::model::run::journal::Journal;
-use crate::sim::store::journal_file::{self, Recorder};
+use crate::sim::store::journal_file::{self, Record, Recorder};
 use crate::sim::store::snapshot;
 use crate::ui;
 
@@ -50,6 +51,9 @@ fn runs(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) -> Result<(V
     }
     if let Some(path) = &snapshots.replay {
         let replay = journal_file::read(path)?;
+        if let Some(dropped) = &replay.dropped {
+            eprintln!("alvis-tui: {}", crate::report::printable::line(dropped));
+        }
         return Ok((vec![replay.journal.origin(replay.net)], Some(replay.journal)));
     }
     Ok(match &snapshots.load {
@@ -69,6 +73,7 @@ pub(crate) fn run(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) ->
     }
     // Load before touching the terminal, so a bad file is an ordinary error line.
     let (runs, journal) = runs(setup, snapshots, side_by_side)?;
+    let mut record = None;
     if let Some(path) = &snapshots.record {
         // Fail here, as an ordinary error line, rather than in the worker.
         if journal.as_ref().map_or(runs[0].total_iterations, |j| j.begins) > 0 {
@@ -76,7 +81,12 @@ pub(crate) fn run(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) ->
                 "a snapshot saved without a journal cannot be replayed from its preset, so it cannot be recorded";
             return Err(LoadError::invalid(path, FieldError::new("--record", problem)).into());
         }
-        Recorder::create(path)?;
+        // The session's first records are written before the terminal is
+        // taken, so a journal that cannot be written is an ordinary error.
+        let fresh = || Journal::of(&runs[0]);
+        let start = journal.clone().unwrap_or_else(fresh);
+        let recorder = Recorder::create(path)?.begin(&Record::session(&start, &runs[0].net))?;
+        record = Some(std::sync::Arc::new(std::sync::Mutex::new(Some(recorder))));
     }
     let options = Options {
         snapshot_dir: snapshots.snapshot_dir.clone(),
@@ -84,7 +94,7 @@ pub(crate) fn run(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) ->
         speed: DEFAULT_SPEED,
         allow_edited: snapshots.allow_edited,
         journal,
-        record: snapshots.record.clone(),
+        record,
     };
     let links = runs
         .into_iter()
@@ -99,9 +109,13 @@ pub(crate) fn run(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) ->
     if mouse {
         let _ = crossterm::execute!(std::io::stdout(), EnableMouseCapture);
     }
+    // A paste arrives as one event, so keys never queue behind a large one
+    // in crossterm's reader (crossterm-rs/crossterm#1057).
+    let _ = crossterm::execute!(std::io::stdout(), EnableBracketedPaste);
     let mut app = App::new(colors_wanted());
     app.side_by_side = side_by_side;
     let result = event_loop(&mut terminal, &mut app, &links);
+    let _ = crossterm::execute!(std::io::stdout(), DisableBracketedPaste);
     if mouse {
         let _ = crossterm::execute!(std::io::stdout(), DisableMouseCapture);
     }
@@ -120,7 +134,7 @@ pub(crate) fn run(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) ->
 fn exit_on_panic() {
     let previous = std::panic::take_hook();
     std::panic::set_hook(Box::new(move |info| {
-        let _ = crossterm::execute!(std::io::stdout(), DisableMouseCapture);
+        let _ = crossterm::execute!(std::io::stdout(), DisableMouseCapture, DisableBracketedPaste);
         previous(info);
         std::process::exit(101);
     }));
@@ -194,6 +208,10 @@ fn event_loop(terminal: &mut DefaultTerminal, app: &mut App, links: &[Link]) -> 
                     command
                 }
                 Event::Mouse(mouse) => pointer(terminal, app, mouse)?,
+                Event::Paste(text) => {
+                    app.on_paste(&text);
+                    None
+                }
                 _ => None,
             };
             if let Some(command) = command {

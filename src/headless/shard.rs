@@ -7,12 +7,13 @@ use std::io::Write;
 use crate::cli::HeadlessArgs;
 use crate::error::Result;
 use crate::report::progress::bar;
-use crate::report::shard::{End, Header, Kind, Line, Rep, SHARD_FORMAT, Shard, ShardError, network_digest};
+use crate::report::shard::{End, Header, Kind, Line, PROGRAM, Rep, SHARD_FORMAT, Shard, ShardError, network_digest};
 use crate::report::sweep::{self, Axis};
 use crate::setup::Setup;
 use crate::sim::lab::experiment::{self, Plan, threads};
 use crate::sim::model::net::fk_net::FkNet;
 use crate::sim::model::preset::Preset;
+use crate::sim::store::snapshot::fnv1a;
 
 /// `--headless --shard I/N`: this shard's repetitions of the experiment.
 pub(crate) fn experiment(setup: &Setup, args: &HeadlessArgs, shard: Shard) -> Result<()> {
@@ -59,6 +60,7 @@ fn write(
     progress.finish_and_clear();
     let header = Header {
         format_version: SHARD_FORMAT,
+        program: PROGRAM.into(),
         kind,
         shard,
         reps: plan.reps,
@@ -69,22 +71,25 @@ fn write(
         preset: base.clone(),
     };
     let reps = plan.reps as usize;
-    let mut lines = vec![Line::Header(Box::new(header))];
-    lines.extend(
-        mine.iter()
-            .zip(&ran.results)
-            .map(|(&u, (history, _))| Line::Rep(Rep::new((u / reps) as u32, (u % reps) as u32, history))),
-    );
-    lines.push(Line::End(End {
+    let mut text = String::new();
+    let mut push = |line: &Line| {
+        text.push_str(&serde_json::to_string(line).expect("a shard line always serialises"));
+        text.push('\n');
+    };
+    push(&Line::Header(Box::new(header)));
+    for (&u, (history, _)) in mine.iter().zip(&ran.results) {
+        push(&Line::Rep(Rep::new((u / reps) as u32, (u % reps) as u32, history)));
+    }
+    // The checksum covers every byte before the end line.
+    let checksum = format!("{:016x}", fnv1a(text.as_bytes()));
+    let end = Line::End(End {
         reps: mine.len() as u64,
         wall_seconds: ran.wall.as_secs_f64(),
         threads: ran.threads,
-    }));
-    let mut text = String::new();
-    for line in &lines {
-        text.push_str(&serde_json::to_string(line).expect("a shard line always serialises"));
-        text.push('\n');
-    }
+        checksum,
+    });
+    text.push_str(&serde_json::to_string(&end).expect("a shard line always serialises"));
+    text.push('\n');
     std::io::stdout()
         .lock()
         .write_all(text.as_bytes())

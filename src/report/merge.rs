@@ -5,20 +5,14 @@
 //! baseline on the same seeds), or a sweep's table. Only the wall time and
 //! the thread count differ: they are the shards' sums.
 
-use std::path::{Path, PathBuf};
+use std::collections::BTreeMap;
+use std::path::PathBuf;
 use std::time::Duration;
 
-use super::shard::{End, Header, Kind, Line, Rep, SHARD_FORMAT, ShardError};
+use super::shard::{Header, Kind, ShardError};
+use super::shard_read::{self, ShardFile, problem, units};
 use crate::sim::lab::experiment::{Outcome, Plan, Ran, RepResult};
 use crate::sim::model::agent::policy::Policy;
-
-/// One shard file, read and checked on its own.
-struct ShardFile {
-    path: PathBuf,
-    header: Header,
-    reps: Vec<Rep>,
-    end: End,
-}
 
 /// Every shard of one run, its repetitions in unit order.
 pub(crate) struct Series {
@@ -28,94 +22,8 @@ pub(crate) struct Series {
     threads: u32,
 }
 
-fn problem(path: &Path, text: impl Into<String>) -> ShardError {
-    ShardError::File {
-        path: path.to_path_buf(),
-        problem: text.into(),
-    }
-}
-
-/// Grid points of a header's run.
-fn points(header: &Header) -> u64 {
-    header.grid.iter().map(|a| a.values.len() as u64).product()
-}
-
-/// Read one file: a header, repetitions, an end line, each consistent.
-fn read(path: &Path) -> Result<ShardFile, ShardError> {
-    // The hardened reader: a FIFO or a huge file is refused before a byte is read.
-    let text = crate::sim::store::input::read_text(path)?;
-    let mut lines = text.lines().enumerate().map(|(n, line)| {
-        serde_json::from_str::<Line>(line).map_err(|e| problem(path, format!("line {}: not a shard line: {e}", n + 1)))
-    });
-    let Some(Ok(Line::Header(header))) = lines.next() else {
-        return Err(problem(path, "not a shard file: the first line is not a shard header"));
-    };
-    if header.format_version != SHARD_FORMAT {
-        return Err(problem(
-            path,
-            format!(
-                "shard format {}; this build reads {SHARD_FORMAT}",
-                header.format_version
-            ),
-        ));
-    }
-    header
-        .preset
-        .validate()
-        .map_err(|e| problem(path, format!("header: {e}")))?;
-    let (mut reps, mut end) = (Vec::new(), None);
-    for line in lines {
-        match (line?, &end) {
-            (Line::Rep(rep), None) => reps.push(rep),
-            (Line::End(e), None) => end = Some(e),
-            _ => return Err(problem(path, "a line after the end line, or a second header")),
-        }
-    }
-    let end = end.ok_or_else(|| problem(path, format!("cut short: no end line after {} repetitions", reps.len())))?;
-    let file = ShardFile {
-        path: path.to_path_buf(),
-        header: *header,
-        reps,
-        end,
-    };
-    check(&file)?;
-    Ok(file)
-}
-
-/// Every repetition of a file belongs to its shard, once, with its goals.
-fn check(file: &ShardFile) -> Result<(), ShardError> {
-    let h = &file.header;
-    let units = points(h) * u64::from(h.reps);
-    let expected = (0..units).filter(|&u| h.shard.takes(u)).count();
-    if file.reps.len() != expected || file.end.reps != expected as u64 {
-        return Err(problem(
-            &file.path,
-            format!(
-                "shard {} holds {} repetitions (its end line says {}); it should hold {expected}",
-                h.shard,
-                file.reps.len(),
-                file.end.reps
-            ),
-        ));
-    }
-    let mut seen = vec![false; units as usize];
-    for r in &file.reps {
-        let unit = u64::from(r.point) * u64::from(h.reps) + u64::from(r.rep);
-        let fits = r.rep < h.reps && unit < units && h.shard.takes(unit) && !seen[unit as usize];
-        let goals = r.goals.len() == h.goals as usize && r.iterations.len() == h.goals as usize;
-        if !fits || !goals || r.capped.iter().any(|&c| c >= h.goals) {
-            return Err(problem(
-                &file.path,
-                format!(
-                    "repetition {} of point {} does not belong here or lacks goals",
-                    r.rep, r.point
-                ),
-            ));
-        }
-        seen[unit as usize] = true;
-    }
-    Ok(())
-}
+/// At most this many missing shards are named; the rest are counted.
+const NAMED: usize = 8;
 
 /// The header every shard of the same run shares.
 fn run_key(header: &Header) -> Header {
@@ -128,29 +36,19 @@ fn run_key(header: &Header) -> Header {
 fn complete(files: &[&ShardFile]) -> Result<Series, ShardError> {
     let header = run_key(&files[0].header);
     let count = header.shard.count;
-    let mut by_index: Vec<Option<&ShardFile>> = vec![None; count as usize];
+    let mut by_index: BTreeMap<u32, &ShardFile> = BTreeMap::new();
     for file in files {
-        let slot = &mut by_index[file.header.shard.index as usize];
-        if let Some(other) = slot {
+        if let Some(other) = by_index.insert(file.header.shard.index, file) {
             return Err(problem(
                 &file.path,
                 format!("shard {} again (also {})", file.header.shard, other.path.display()),
             ));
         }
-        *slot = Some(file);
     }
-    let missing: Vec<String> = (0..count)
-        .filter(|&i| by_index[i as usize].is_none())
-        .map(|i| i.to_string())
-        .collect();
-    if !missing.is_empty() {
-        return Err(ShardError::Set(format!(
-            "shards {} of {count} of the {} run are missing",
-            missing.join(", "),
-            header.preset.policy
-        )));
+    if by_index.len() as u64 != u64::from(count) {
+        return Err(ShardError::Set(missing(&by_index, count, &header)));
     }
-    let units = points(&header) * u64::from(header.reps);
+    let units = units(&header);
     let mut results: Vec<Option<RepResult>> = vec![None; units as usize];
     for file in files {
         for r in &file.reps {
@@ -160,9 +58,27 @@ fn complete(files: &[&ShardFile]) -> Result<Series, ShardError> {
     Ok(Series {
         results: results.into_iter().flatten().collect(),
         wall: files.iter().map(|f| f.end.wall_seconds).sum(),
-        threads: files.iter().map(|f| f.end.threads).sum(),
+        threads: files.iter().fold(0u32, |n, f| n.saturating_add(f.end.threads)),
         header,
     })
+}
+
+/// "missing shard 7 (of 8)", naming at most [`NAMED`] and counting the rest.
+fn missing(present: &BTreeMap<u32, &ShardFile>, count: u32, header: &Header) -> String {
+    let absent = (0..count).filter(|i| !present.contains_key(i));
+    let named: Vec<String> = absent.take(NAMED).map(|i| i.to_string()).collect();
+    let gone = u64::from(count) - present.len() as u64;
+    let more = gone - named.len() as u64;
+    let (noun, tail) = match (gone, more) {
+        (1, _) => ("shard", String::new()),
+        (_, 0) => ("shards", String::new()),
+        _ => ("shards", format!(" and {more} more")),
+    };
+    format!(
+        "missing {noun} {}{tail} (of {count}) of the {} run",
+        named.join(", "),
+        header.preset.policy
+    )
 }
 
 /// Group the files into runs: one, or for an experiment its random baseline
@@ -220,12 +136,12 @@ pub(crate) fn outcomes(series: Series) -> Vec<Outcome> {
         threads: series.threads,
     };
     let mut results = series.results.into_iter();
-    (0..points(h))
+    (0..units(h) / u64::from(h.reps))
         .map(|_| {
             let ran = Ran {
                 results: results.by_ref().take(h.reps as usize).collect(),
                 threads: series.threads,
-                wall: Duration::from_secs_f64(series.wall),
+                wall: Duration::try_from_secs_f64(series.wall).unwrap_or(Duration::MAX),
             };
             Outcome::new(plan, ran)
         })
@@ -235,6 +151,13 @@ pub(crate) fn outcomes(series: Series) -> Vec<Outcome> {
 /// Read and check every shard file, and sort them into one run and, where
 /// given, its random baseline.
 pub(crate) fn read_runs(paths: &[PathBuf]) -> Result<(Series, Option<Series>), ShardError> {
-    let files = paths.iter().map(|p| read(p)).collect::<Result<Vec<_>, _>>()?;
+    let files = paths
+        .iter()
+        .map(|p| shard_read::read(p))
+        .collect::<Result<Vec<_>, _>>()?;
     runs(&files)
 }
+
+#[cfg(test)]
+#[path = "merge_fuzz.rs"]
+mod fuzz;

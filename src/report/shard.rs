@@ -12,11 +12,12 @@
 //! it.
 //!
 //! # The file
-//! One JSON object per line: `{"header": …}` first (the preset, the plan,
-//! the grid, the shard, a digest of the network), then `{"rep": …}` per
-//! repetition, then `{"end": …}` with the count, the wall time and the
-//! threads. A file that lacks its end line was cut short, and merge refuses
-//! it.
+//! One JSON object per line: `{"header": …}` first (the program and its
+//! version, the preset, the plan, the grid, the shard, a digest of the
+//! network), then `{"rep": …}` per repetition, then `{"end": …}` with the
+//! count, the wall time, the threads and an FNV-1a checksum of every byte
+//! before the end line. A file that lacks its end line was cut short, and
+//! one whose checksum disagrees was edited: merge refuses both.
 
 use std::path::PathBuf;
 use std::str::FromStr;
@@ -31,7 +32,11 @@ use crate::sim::model::run::GoalRecord;
 use crate::sim::store::snapshot::fnv1a;
 
 /// The shard file format this build writes and reads.
-pub const SHARD_FORMAT: u32 = 1;
+pub const SHARD_FORMAT: u32 = 2;
+
+/// The program that wrote a shard: shards of two versions are not merged,
+/// since a repetition's records depend on the build's arithmetic.
+pub const PROGRAM: &str = concat!("alvis-tui ", env!("CARGO_PKG_VERSION"));
 
 /// Share `index` of `count` (counting from zero, as Slurm's array index and
 /// a Kubernetes Indexed Job's completion index do).
@@ -86,6 +91,8 @@ pub enum Kind {
 pub struct Header {
     /// Always [`SHARD_FORMAT`].
     pub format_version: u32,
+    /// Always [`PROGRAM`].
+    pub program: String,
     /// Experiment or sweep.
     pub kind: Kind,
     /// Which share this file is.
@@ -132,6 +139,8 @@ pub struct End {
     pub wall_seconds: f64,
     /// The shard's worker threads.
     pub threads: u32,
+    /// FNV-1a (hex) of the file's bytes before this line.
+    pub checksum: String,
 }
 
 /// One line of a shard file.
@@ -207,7 +216,7 @@ impl Rep {
             .map(|(i, (&goal, &iterations))| GoalRecord {
                 goal,
                 iterations,
-                capped: self.capped.contains(&(i as u32)),
+                capped: self.capped.binary_search(&(i as u32)).is_ok(),
                 interrupted: false,
             })
             .collect();

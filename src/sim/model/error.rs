@@ -151,6 +151,21 @@ pub enum FileProblem {
     /// The text is not UTF-8.
     #[error("cannot read: it is not UTF-8 text")]
     NotText,
+    /// An output that would replace one of the command's inputs.
+    #[error("cannot write: it is also an input of this command")]
+    SameAsInput,
+    /// Two outputs naming one file: one would be lost.
+    #[error("cannot write: it is the same file as the output '{}'", .0.display())]
+    SameAsOutput(PathBuf),
+    /// `--record` into a regular file that is already there.
+    #[error("cannot record: it already exists (a journal is never overwritten; choose a new name)")]
+    JournalExists,
+    /// A file another process holds locked while it writes it.
+    #[error("cannot write: another process is writing it")]
+    Busy,
+    /// `--record -`: standard output is the explorer's screen.
+    #[error("cannot record to standard output: the explorer draws on it")]
+    RecordToScreen,
     /// A file that only an explicit `--force` may replace (a trained network).
     #[error("exists; pass --force to replace it")]
     Exists,

@@ -7,6 +7,7 @@
 
 pub(crate) mod atomic;
 pub(crate) mod destination;
+pub(crate) mod file_identity;
 pub(crate) mod file_kind;
 pub(crate) mod input;
 pub mod journal_file;

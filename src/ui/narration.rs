@@ -120,7 +120,16 @@ pub fn ended(ending: &Ending) -> String {
         Learner::GoalNetwork => format!("the goal network learns this pose, strength {from} → {to}"),
         Learner::Nothing => "the random baseline learns nothing from it".into(),
     };
-    format!("touched {label} in {} iterations; {learnt}", grouped(record.iterations))
+    format!("touched {label} in {}; {learnt}", iterations(record.iterations))
+}
+
+/// `n` iterations in words: "1 iteration", "1,139 iterations".
+fn iterations(n: u64) -> String {
+    if n == 1 {
+        "1 iteration".into()
+    } else {
+        format!("{} iterations", grouped(n))
+    }
 }
 
 /// A number in few characters: 0, 4.2e-3, 0.155, 0.62, 1.0, 4.25, 1,139.
@@ -218,6 +227,11 @@ mod tests {
             ..record
         };
         assert!(ended(&ending).starts_with("gave up on 5 after 10,000 iterations"));
+        ending.record = GoalRecord {
+            iterations: 1,
+            ..record
+        };
+        assert!(ended(&ending).starts_with("touched 5 in 1 iteration; "));
         let stalled = Iteration {
             largest: 0.0,
             ..story()

@@ -8,7 +8,7 @@
 use crate::sim::model::agent::forces::Forces;
 use crate::sim::model::agent::policy::Policy;
 use crate::sim::model::body::robot::{Angles, Config, JOINTS};
-use crate::sim::model::run::{Event, GoalRecord, Run, body};
+use crate::sim::model::run::{Event, GoalRecord, Run};
 
 /// How a goal ended, for the message line.
 #[derive(Clone, Debug, PartialEq)]
@@ -107,17 +107,7 @@ impl Before {
             .iter()
             .map(|u| (u.activation(&run.arm.x), u.strength, u.w_out))
             .collect();
-        let forces = alvis.then(|| {
-            let (desired, strength) = run.attractor();
-            let body = body(&run.preset, &run.net);
-            Forces::towards(
-                &run.alvis,
-                &run.preset.alvis,
-                (&body, &run.arm),
-                t,
-                (&desired, strength),
-            )
-        });
+        let forces = alvis.then(|| run.forces());
         Self {
             goal: t,
             theta: run.arm.theta,

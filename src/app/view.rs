@@ -263,7 +263,7 @@ impl AlvisView {
             bin_width: tally.bin_width(),
             keys: tally.keys(run.preset.goals.len()),
             recorded_depth: recorded_depth(run, t),
-            forces: (run.policy == Policy::Alvis).then(|| forces(run)),
+            forces: (run.policy == Policy::Alvis).then(|| run.forces()),
             last: None,
             ending: None,
             success: false,
@@ -296,19 +296,6 @@ impl AlvisView {
         let alvis = Self::of(run, trail, &Tally::of_run(run), 0);
         View::still(&run.preset, SceneView::Alvis(Box::new(alvis)))
     }
-}
-
-/// What moves the arm next, towards the run's own attractor.
-fn forces(run: &Run) -> Forces {
-    let (desired, strength) = run.attractor();
-    let body = body(&run.preset, &run.net);
-    Forces::towards(
-        &run.alvis,
-        &run.preset.alvis,
-        (&body, &run.arm),
-        run.goal as usize,
-        (&desired, strength),
-    )
 }
 
 /// The last [`RECENT_GOALS`] times per goal, oldest first; interrupted goals

@@ -3,9 +3,10 @@
 //! X₀'s bookkeeping, and steps 5 and 6 with the network in place of the
 //! do-be.
 
+use crate::sim::model::agent::forces::Forces;
 use crate::sim::model::agent::goal_inputs::Judged;
 use crate::sim::model::body::robot::Config;
-use crate::sim::model::run::Run;
+use crate::sim::model::run::{Run, body};
 
 impl Run {
     /// The current goal's key centre: the goal network's target input.
@@ -39,6 +40,20 @@ impl Run {
         }
         let do_be = &self.alvis.do_be[self.goal as usize];
         (do_be.w_out, do_be.strength)
+    }
+
+    /// Why the arm moves next (step 3's error split into the pull towards
+    /// [`Run::attractor`] and the winning don't-be's push).
+    pub fn forces(&self) -> Forces {
+        let (desired, strength) = self.attractor();
+        let body = body(&self.preset, &self.net);
+        Forces::towards(
+            &self.alvis,
+            &self.preset.alvis,
+            (&body, &self.arm),
+            self.goal as usize,
+            (&desired, strength),
+        )
     }
 
     /// Before the arm first moves on a goal, X₀ is the configuration it

@@ -38,6 +38,7 @@ fn worker_rate() -> f64 {
             allow_edited: false,
             journal: None,
             record: None,
+            named: None,
         },
     );
     let (commands, command_rx) = mpsc::channel();

@@ -71,6 +71,10 @@ pub(crate) fn run(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) ->
     if !std::io::stdout().is_terminal() {
         return Err(Error::NotATerminal);
     }
+    // A fresh run is told against the preset as named; a loaded or replayed
+    // one against the preset it started from.
+    let fresh = snapshots.load.is_none() && snapshots.replay.is_none();
+    let named = fresh.then(|| setup.named.clone());
     // Load before touching the terminal, so a bad file is an ordinary error line.
     let (runs, journal) = runs(setup, snapshots, side_by_side)?;
     let mut record = None;
@@ -95,6 +99,7 @@ pub(crate) fn run(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) ->
         allow_edited: snapshots.allow_edited,
         journal,
         record,
+        named,
     };
     let links = runs
         .into_iter()
@@ -103,22 +108,17 @@ pub(crate) fn run(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) ->
     let mut terminal = ratatui::try_init()?;
     let _signals = crate::signals::guard_terminal();
     exit_on_panic();
-    // Clicks pose goals and drag the target arrow; side by side they do
-    // nothing, so the mouse is left to the terminal there (to select text).
-    let mouse = !side_by_side;
-    if mouse {
-        let _ = crossterm::execute!(std::io::stdout(), EnableMouseCapture);
-    }
+    // Clicks pose goals and drag the target arrow; the wheel zooms a pane
+    // and scrolls the help, side by side too (where clicks do nothing, and
+    // Shift with the mouse still selects text in most terminals).
+    let _ = crossterm::execute!(std::io::stdout(), EnableMouseCapture);
     // A paste arrives as one event, so keys never queue behind a large one
     // in crossterm's reader (crossterm-rs/crossterm#1057).
     let _ = crossterm::execute!(std::io::stdout(), EnableBracketedPaste);
     let mut app = App::new(colors_wanted());
     app.side_by_side = side_by_side;
     let result = event_loop(&mut terminal, &mut app, &links);
-    let _ = crossterm::execute!(std::io::stdout(), DisableBracketedPaste);
-    if mouse {
-        let _ = crossterm::execute!(std::io::stdout(), DisableMouseCapture);
-    }
+    let _ = crossterm::execute!(std::io::stdout(), DisableBracketedPaste, DisableMouseCapture);
     ratatui::restore();
     for link in links {
         if !link.stop() {
@@ -193,6 +193,9 @@ fn event_loop(terminal: &mut DefaultTerminal, app: &mut App, links: &[Link]) -> 
     let mut dirty = true;
     while !app.quit {
         dirty |= drain(app, links)?;
+        if let Some(command) = app.chart.align(app.view.as_ref(), app.partner.as_ref()) {
+            broadcast(links, &command);
+        }
         dirty |= app.expire(Instant::now());
         if dirty && last_draw.elapsed() >= FRAME {
             terminal.draw(|frame| ui::render(frame, app))?;

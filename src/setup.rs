@@ -11,6 +11,8 @@ use crate::sim::store::preset_file::{self, Origin};
 pub struct Setup {
     /// The preset after --seed, --policy and --set.
     pub preset: Preset,
+    /// The preset as named, before them.
+    pub named: Preset,
     /// Its trained network.
     pub net: FkNet,
 }
@@ -18,15 +20,21 @@ pub struct Setup {
 impl Setup {
     /// Load `--preset`, apply the overrides in order, load the network.
     pub fn from_args(args: &SetupArgs) -> Result<Self> {
-        let (preset, origin) = Self::preset_from_args(args)?;
+        let (named, origin) = preset_file::load(&args.preset)?;
+        let preset = Self::overridden(named.clone(), args)?;
         let net = preset_file::load_network(&preset, &origin)?;
-        Ok(Self { preset, net })
+        Ok(Self { preset, named, net })
     }
 
     /// Load `--preset` and apply the overrides, without the network (which
     /// `train` is about to make).
     pub fn preset_from_args(args: &SetupArgs) -> Result<(Preset, Origin)> {
-        let (mut preset, origin) = preset_file::load(&args.preset)?;
+        let (named, origin) = preset_file::load(&args.preset)?;
+        Ok((Self::overridden(named, args)?, origin))
+    }
+
+    /// `preset` after --seed, --policy, --mode and --set, in that order.
+    fn overridden(mut preset: Preset, args: &SetupArgs) -> Result<Preset> {
         if let Some(seed) = args.seed {
             preset.seed = seed;
         }
@@ -39,6 +47,6 @@ impl Setup {
         for assignment in &args.set {
             preset.set(assignment).map_err(Error::Set)?;
         }
-        Ok((preset, origin))
+        Ok(preset)
     }
 }

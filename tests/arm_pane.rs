@@ -187,3 +187,51 @@ fn without_colour_every_shape_differs_by_its_glyphs() {
         insta::assert_snapshot!(format!("no_colour_arm_{}x{}", size.0, size.1), pane_text(&buf, rect));
     }
 }
+
+/// The explorer's first 40 s at the default pace, as the worker sends it:
+/// a view every frame (1/30 s), the trail of the last iterations, the app
+/// following each view. What the arm pane shows over the last 10 s is
+/// measured, not one still.
+#[test]
+fn the_running_arm_pane_stays_fitted() {
+    use alvis_tui::app::{DEFAULT_SPEED, Speed, Update};
+    let Speed::PerSecond(speed) = DEFAULT_SPEED else {
+        panic!("the default pace is throttled")
+    };
+    let per_view = (speed / 30).max(1);
+    let mut run = common::run("paper");
+    let mut trail = Trail::default();
+    let mut app = App::new(true);
+    let mut shares: Vec<[f64; 2]> = Vec::new();
+    for frame in 0..40 * 30 {
+        for _ in 0..per_view {
+            run.step();
+            trail.push(run.tip());
+        }
+        let view = AlvisView::still(&run, trail.points());
+        app.apply(Update::View(Box::new(view)), false);
+        if frame >= 30 * 30 && frame % 5 == 0 {
+            shares.push([(80, 24), (120, 40)].map(|size| {
+                let buf = buffer(&app, size);
+                let rect = arm_canvas(&app, size);
+                let inked = cells(rect).filter(|&c| buf[c].symbol() != " ").count();
+                inked as f64 / f64::from(rect.area())
+            }));
+        }
+    }
+    // The tightest frame that never cuts the arm off (fitted afresh each
+    // view, jumping with the arm) gives medians of about 0.41 and 0.27; the
+    // frame that grew for every far swing and eased back slowly gave 0.11
+    // and 0.08.
+    for (i, (size, least)) in [("80x24", 0.14), ("120x40", 0.18)].into_iter().enumerate() {
+        let mut s: Vec<f64> = shares.iter().map(|v| v[i]).collect();
+        s.sort_by(f64::total_cmp);
+        let median = s[s.len() / 2];
+        assert!(
+            median >= least,
+            "{size}: the running arm pane's median ink share {median:.3} (worst {:.3}, best {:.3})",
+            s[0],
+            s[s.len() - 1]
+        );
+    }
+}

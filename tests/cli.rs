@@ -150,7 +150,8 @@ fn headless_render_prints_the_explorer_screen() {
         screen.contains("Arm")
             && screen.contains("Do-be")
             && screen.contains("Don't-be")
-            && screen.contains("Time per goal")
+            && screen.contains("Time/goal"),
+        "{screen}"
     );
 }
 

@@ -20,6 +20,7 @@ fn worker(run: Run) -> Worker {
         allow_edited: false,
         journal: None,
         record: None,
+        named: None,
     };
     Worker::new(run, options)
 }

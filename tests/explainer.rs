@@ -108,12 +108,59 @@ fn side_by_side_the_runs_are_aligned_by_goal() {
         );
         if w == 200 {
             assert!(
-                screen.contains("ALVIS ⠤ avg of 20 · RANDOM • avg of 20 · ▀ random baseline"),
+                screen.contains("ALVIS ⠤ avg of 20 · RANDOM • avg of 20 · ⠒ random baseline"),
                 "each line named once: {screen}"
             );
         }
         insta::assert_snapshot!(format!("compare_{w}x{h}"), screen);
     }
+}
+
+/// However far ahead ALVIS gets, side by side its recent goals are the
+/// ones the random run has also ended: the app tells both workers where the
+/// window ends and each draws goals up to it.
+#[test]
+fn far_ahead_the_faster_run_is_drawn_on_the_slower_run_s_goals() {
+    use alvis_tui::app::{Options, Speed, Update, Worker};
+    let worker = |policy, goals| {
+        let (mut preset, net) = common::preset("paper");
+        preset.policy = policy;
+        let mut run = Run::paired(preset, net);
+        run.run_goals(goals);
+        let options = Options {
+            snapshot_dir: common::temp_dir("far-ahead"),
+            paused: true,
+            speed: Speed::PerSecond(1),
+            allow_edited: false,
+            journal: None,
+            record: None,
+            named: None,
+        };
+        Worker::new(run, options)
+    };
+    let mut workers = [worker(Policy::Alvis, 700), worker(Policy::Random, 200)];
+    let mut a = App::new(false);
+    a.side_by_side = true;
+    for (i, w) in workers.iter().enumerate() {
+        a.apply(Update::View(Box::new(w.view())), i > 0);
+    }
+    let window_end = |v: Option<&View>| {
+        let alvis = v.and_then(View::alvis).unwrap();
+        alvis.recent_first + alvis.recent_times.len() as u64 - 1
+    };
+    assert_eq!(window_end(a.view.as_ref()), 700, "untold, ALVIS shows its own last goals");
+    let command = a.chart.align(a.view.as_ref(), a.partner.as_ref());
+    assert_eq!(command, Some(alvis_tui::app::Command::ChartUpTo(200)));
+    assert_eq!(a.chart.align(a.view.as_ref(), a.partner.as_ref()), None, "sent once");
+    for (i, w) in workers.iter_mut().enumerate() {
+        assert!(w.handle(command.clone().unwrap()).is_none());
+        a.apply(Update::View(Box::new(w.view())), i > 0);
+    }
+    for v in [a.view.as_ref(), a.partner.as_ref()] {
+        assert_eq!(window_end(v), 200, "each run's window ends at goal 200");
+    }
+    let screen = render_to_string(&a, 120, 40);
+    assert!(screen.contains("ALVIS ⠤") && screen.contains("last 200 of 200 goals"), "{screen}");
 }
 
 #[test]
@@ -143,6 +190,15 @@ fn row_of(screen: &str, symbol: char, from: usize) -> Option<usize> {
         .position(|l| l.starts_with('│') && l.chars().skip(from).any(|c| c == symbol))
 }
 
+/// The row of the first cell in the chart's plot (right of column `from`)
+/// that holds a braille pattern.
+fn braille_row(screen: &str, from: usize) -> Option<usize> {
+    let braille = |c: char| ('\u{2801}'..='\u{28FF}').contains(&c);
+    screen
+        .lines()
+        .position(|l| l.starts_with('│') && l.chars().skip(from).any(braille))
+}
+
 /// The row whose y-axis label (left of the axis line) is `label`.
 fn label_row(screen: &str, label: &str) -> Option<usize> {
     screen.lines().position(|l| {
@@ -166,7 +222,7 @@ fn the_log_axis_labels_sit_at_their_values() {
         a.chart.log = true;
         a.chart.zoom = true;
         let screen = render_to_string(&a, w, h);
-        let baseline = row_of(&screen, '▀', 8).or_else(|| row_of(&screen, '▄', 8));
+        let baseline = braille_row(&screen, 8);
         assert_eq!(
             baseline,
             label_row(&screen, "100"),
@@ -204,5 +260,45 @@ fn the_help_s_explanation_opens_in_plain_words_and_scrolls_to_the_formulas() {
             assert!(top.contains("↓ more"), "a page that does not fit says so:\n{top}");
         }
         insta::assert_snapshot!(format!("help_scrolled_{w}x{h}"), bottom);
+    }
+}
+
+/// The time-per-goal pane of `screen`: from its title's row to its bottom
+/// border, from its left border on.
+fn chart_pane(screen: &str) -> String {
+    let lines: Vec<&str> = screen.lines().collect();
+    let top = lines
+        .iter()
+        .position(|l| l.contains("Time per goal") || l.contains("Time/goal"))
+        .expect("a chart");
+    let title: Vec<char> = lines[top].chars().collect();
+    let time = (0..title.len()).find(|&i| title[i..].starts_with(&['T', 'i', 'm', 'e'])).unwrap();
+    let left = (0..time).rev().find(|&i| title[i] == '┌').expect("a border");
+    let bottom = (top + 1..lines.len())
+        .find(|&r| lines[r].chars().nth(left) == Some('└'))
+        .expect("a bottom border");
+    lines[top..=bottom]
+        .iter()
+        .map(|l| l.chars().skip(left).collect::<String>() + "\n")
+        .collect()
+}
+
+#[test]
+fn without_colour_the_chart_s_lines_differ_by_their_glyphs() {
+    let run = grown(300, 0);
+    for (w, h) in SIZES {
+        let a = app(AlvisView::still(&run, Vec::new()));
+        let pane = chart_pane(&render_to_string(&a, w, h));
+        // Each goal faint dots, the average a braille line, the mean bullets,
+        // the baseline a straight braille line of its own: the legend names
+        // each by its glyph, in full, in shorter words where the pane is
+        // narrow; the title keeps both numbers.
+        let legend = pane.lines().last().unwrap();
+        for named in ["⠂ each", "⠤ avg", "• mean", "⠒ random "] {
+            assert!(legend.contains(named), "{w}x{h}: {named}\n{pane}");
+        }
+        assert!(pane.lines().next().unwrap().contains("random 493") || pane.contains("random baseline 493"));
+        assert!(pane.contains('•'), "{w}x{h}: the mean is drawn\n{pane}");
+        insta::assert_snapshot!(format!("no_colour_chart_{w}x{h}"), pane);
     }
 }

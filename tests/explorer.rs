@@ -26,6 +26,7 @@ impl Session {
             allow_edited: false,
             journal: None,
             record: None,
+            named: None,
         };
         let mut session = Self {
             app: App::new(false),

@@ -58,6 +58,7 @@ fn options(dir: &Path, record: &Path, run: &alvis_tui::sim::model::run::Run) -> 
         allow_edited: false,
         journal: None,
         record: Some(std::sync::Arc::new(std::sync::Mutex::new(Some(recorder)))),
+        named: None,
     }
 }
 

@@ -22,6 +22,7 @@ impl Explorer {
             allow_edited: false,
             journal: None,
             record: None,
+            named: None,
         };
         let mut explorer = Self {
             app: App::new(false),
@@ -98,4 +99,33 @@ fn the_panel_the_timeline_bar_and_a_branch() {
     e.snapshot("branch");
     let view = e.app.view.as_ref().unwrap().alvis().unwrap();
     assert_eq!(view.timeline.now, view.total_iterations, "the branch starts here");
+}
+
+/// A run begun with `--set` says so in the status, as a live change does,
+/// and the panel still restores the values it began with.
+#[test]
+fn a_run_begun_with_set_is_starred_in_the_status() {
+    let (named, net) = common::preset("paper");
+    let mut preset = named.clone();
+    preset.set("alvis.k_r=4").expect("an accepted value");
+    let options = Options {
+        snapshot_dir: common::temp_dir("live-set"),
+        paused: true,
+        speed: Speed::PerSecond(1),
+        allow_edited: false,
+        journal: None,
+        record: None,
+        named: Some(named),
+    };
+    let mut explorer = Explorer {
+        app: App::new(false),
+        worker: Worker::new(alvis_tui::sim::model::run::Run::new(preset, net), options),
+    };
+    explorer.show();
+    let screen = render_to_string(&explorer.app, 120, 40);
+    assert!(screen.contains("paper*, k_r = 4"), "{screen}");
+    // Unstarred once the value is back at the named preset's.
+    explorer.send(Command::SetParam("alvis.k_r=1".into()));
+    let screen = render_to_string(&explorer.app, 120, 40);
+    assert!(!screen.contains("paper*"), "{screen}");
 }

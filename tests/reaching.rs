@@ -88,6 +88,7 @@ fn worker() -> Worker {
             allow_edited: false,
             journal: None,
             record: None,
+            named: None,
         },
     )
 }

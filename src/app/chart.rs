@@ -1,5 +1,9 @@
 //! How the time-per-goal pane shows the run: which view, which scale, how
-//! large. The UI's own choice; the worker knows nothing of it.
+//! large. The UI's own choice; the worker knows only, side by side, the
+//! goal both runs have reached, where the recent window ends.
+
+use super::protocol::Command;
+use super::view::View;
 
 /// Which view of the time per goal, on which scale, how large.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -10,6 +14,22 @@ pub struct ChartView {
     pub log: bool,
     /// The chart takes the panes' whole area.
     pub zoom: bool,
+    /// Side by side, the goal the workers were last told the recent
+    /// window ends at.
+    pub upto: Option<u64>,
+}
+
+impl ChartView {
+    /// Side by side, the command that ends both runs' recent windows at the
+    /// last goal both have ended, when that has moved since it was sent.
+    pub fn align(&mut self, view: Option<&View>, partner: Option<&View>) -> Option<Command> {
+        let ended = |v: Option<&View>| v.and_then(View::alvis).map(|a| a.achieved + a.capped);
+        let shared = ended(view)?.min(ended(partner)?);
+        (self.upto != Some(shared)).then(|| {
+            self.upto = Some(shared);
+            Command::ChartUpTo(shared)
+        })
+    }
 }
 
 /// The views of the time-per-goal pane, in the order `c` cycles them.

@@ -1,5 +1,5 @@
 //! What matters in each pane that shows the plane, as a box: the keypad,
-//! the arm and its recent trail in the arm pane; the keypad and the ghost
+//! the arm and the newest tips of its trail in the arm pane; the keypad and the ghost
 //! arms in the unit panes; the arm, the arrow, the strobe and the pose when
 //! reaching. Never more than all the arm can reach (a unit's weights can
 //! wander before they are learned), and never smaller than a fraction of
@@ -15,6 +15,12 @@ use crate::sim::model::goals::keypad::Keypad;
 /// The smallest box side, as a share of the arm's length.
 const LEAST: f64 = 0.3;
 
+/// The newest tips of the trail the arm pane keeps in view: the last few
+/// moves, which a person stepping follows. The older ones, far apart at
+/// the default pace (where one view spans 33 iterations), are drawn where
+/// they fall inside and would otherwise hold the box wide.
+const FRAMED_TRAIL: usize = 4;
+
 /// The box of what matters in `pane` of `view`.
 pub fn target(view: &View, pane: Pane) -> Bounds {
     let keypad = || keypad(&view.goals);
@@ -22,7 +28,7 @@ pub fn target(view: &View, pane: Pane) -> Bounds {
         (SceneView::Alvis(a), Pane::Arm | Pane::Partner) => union([
             Some(keypad()),
             around_arm(&a.arm),
-            Bounds::around(a.trail.iter().copied()),
+            Bounds::around(a.trail.iter().rev().take(FRAMED_TRAIL).copied()),
         ]),
         (SceneView::Alvis(a), Pane::DoBe) => union([Some(keypad()), around_arm(&a.do_be.ghost)]),
         (SceneView::Alvis(a), Pane::DontBe) => {

@@ -35,9 +35,18 @@ pub enum Lens {
 /// The margin round what matters, as a share of its larger side.
 const MARGIN: f64 = 0.08;
 /// How far beyond what is needed the box grows, as a share of the larger side.
-const SLACK: f64 = 0.12;
-/// The share of the way back it eases in one view.
-const EASE: f64 = 0.08;
+/// Small: at the default pace a view comes every 33 iterations and the arm
+/// is somewhere else in each, so room kept "for the next step" is room the
+/// arm has already left (tests/arm_pane.rs measures the running pane).
+const SLACK: f64 = 0.03;
+/// The share of the way back it eases in one view: a box grown for a far
+/// swing is back within a third of a second at 30 views a second, in steps
+/// no larger than this share of the excess, so it shrinks without jumping.
+const EASE: f64 = 0.3;
+/// The most a side moves in one view as it eases back, as a share of the
+/// box's larger side: a box left far too roomy (a wide swing, the zoom's
+/// fit) closes in over many views instead of in one lurch.
+const EASE_MOST: f64 = 0.05;
 /// One zoom step, and the zoom's limits.
 const ZOOM_STEP: f64 = 1.25;
 const ZOOM_LIMITS: (f64, f64) = (0.25, 16.0);
@@ -71,8 +80,8 @@ impl Default for Framing {
 impl Framing {
     /// Take in the box of what matters in the newest view, side by side:
     /// a side the target crosses moves out at once to the margin and the
-    /// slack beyond it; a side more than twice the slack beyond the margin
-    /// eases in; any other stays where it is.
+    /// slack beyond it; a side more than the slack beyond the margin eases
+    /// in; any other stays where it is.
     pub fn follow(&mut self, target: &Bounds) {
         let want = with_margin(target, MARGIN);
         let slack = SLACK * larger_side(&want);
@@ -80,12 +89,13 @@ impl Framing {
             self.shown = Some(want);
             return;
         };
+        let most = EASE_MOST * larger_side(&shown);
         let side = |at: f64, crossed: bool, wanted: f64, out: f64| {
             let loose = wanted + out * slack;
             if crossed {
                 loose
-            } else if (at - wanted) * out > 2.0 * slack {
-                at + EASE * (loose - at)
+            } else if (at - wanted) * out > slack {
+                at + (EASE * (loose - at)).clamp(-most, most)
             } else {
                 at
             }
@@ -237,18 +247,18 @@ mod tests {
         let first = f.bounds(&unit());
         assert!(first.contains(&unit()));
         // Small wanderings inside the margin change nothing.
-        f.follow(&shifted(&unit(), 0.05));
+        f.follow(&shifted(&unit(), 0.02));
         assert_eq!(f.bounds(&unit()), first);
         // Leaving the box grows it at once, with room to spare.
         let far = shifted(&unit(), 0.5);
         f.follow(&far);
         let grown = f.bounds(&far);
         assert!(grown.contains(&far) && grown.contains(&unit()));
-        f.follow(&shifted(&far, 0.05));
+        f.follow(&shifted(&far, 0.02));
         let next = f.bounds(&far);
         assert_eq!(next.x[1], grown.x[1], "the slack absorbs the next step");
         assert!(
-            next.x[0] > grown.x[0] && next.contains(&shifted(&far, 0.05)),
+            next.x[0] > grown.x[0] && next.contains(&shifted(&far, 0.02)),
             "the far side eases in"
         );
     }

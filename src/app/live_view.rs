@@ -71,6 +71,9 @@ pub struct ParamView {
     pub value: Value,
     /// Its value in the preset the run started from.
     pub preset: Value,
+    /// Its value in the preset as named on the command line, before
+    /// `--set`: the status stars what differs from it.
+    pub named: Value,
 }
 
 impl ParamView {
@@ -79,13 +82,20 @@ impl ParamView {
         self.value != self.preset
     }
 
-    /// The panel's rows for a run of `now`, started from `start`.
-    pub fn rows(now: &Preset, start: &Preset) -> Vec<Self> {
+    /// Whether it differs from the preset as named.
+    pub fn changed_from_named(&self) -> bool {
+        self.value != self.named
+    }
+
+    /// The panel's rows for a run of `now`, started from `start`, which
+    /// was `named` before `--set`.
+    pub fn rows(now: &Preset, start: &Preset, named: &Preset) -> Vec<Self> {
         live::shown(now)
             .map(|l| Self {
                 name: l.name,
                 value: l.value(now),
                 preset: l.value(start),
+                named: l.value(named),
             })
             .collect()
     }

@@ -69,6 +69,10 @@ pub enum Command {
     SetParam(String),
     /// Every live parameter back to the preset's value.
     RestoreParams,
+    /// Side by side: end the time per goal's recent window at this goal,
+    /// the last both runs have ended, so that the faster run's goal n is
+    /// drawn against the slower's goal n however far ahead it is.
+    ChartUpTo(u64),
     /// Stop the thread.
     Quit,
 }

@@ -194,6 +194,8 @@ pub struct AlvisView {
     pub mean_time: Option<f64>,
     /// The most recent goal times, oldest first.
     pub recent_times: Vec<u64>,
+    /// The goal number of the first of them (1 for the run's first goal).
+    pub recent_first: u64,
     /// The first goals' times (see [`super::tally::FIRST_GOALS`]).
     pub first_times: Vec<u64>,
     /// The preset's random-baseline level.
@@ -238,7 +240,7 @@ impl AlvisView {
     pub fn of(run: &Run, trail: Vec<(f64, f64)>, tally: &Tally, back_available: u64) -> Self {
         let t = run.goal as usize;
         let x = &run.arm.x;
-        Self {
+        let mut view = Self {
             policy: run.policy,
             variant: run.preset.alvis.variant,
             goal: t,
@@ -253,12 +255,13 @@ impl AlvisView {
             achieved: tally.achieved,
             capped: tally.capped,
             mean_time: tally.mean(),
-            recent_times: recent_times(&run.history),
+            recent_first: 1,
+            recent_times: Vec::new(),
             first_times: tally.first().to_vec(),
             random_baseline: run.preset.random_baseline,
             back_available,
             timeline: TimelineView::default(),
-            params: ParamView::rows(&run.preset, &run.preset),
+            params: ParamView::rows(&run.preset, &run.preset, &run.preset),
             curve: tally.curve(),
             bin_width: tally.bin_width(),
             keys: tally.keys(run.preset.goals.len()),
@@ -267,7 +270,9 @@ impl AlvisView {
             last: None,
             ending: None,
             success: false,
-        }
+        };
+        view.recent_upto(&run.history, None);
+        view
     }
 
     /// Show the goal `record` just achieved instead of the next one: the arm
@@ -298,18 +303,17 @@ impl AlvisView {
     }
 }
 
-/// The last [`RECENT_GOALS`] times per goal, oldest first; interrupted goals
-/// have none.
-fn recent_times(history: &[GoalRecord]) -> Vec<u64> {
-    let mut times: Vec<u64> = history
-        .iter()
-        .rev()
-        .filter(|g| !g.interrupted)
-        .take(RECENT_GOALS)
-        .map(|g| g.iterations)
-        .collect();
-    times.reverse();
-    times
+impl AlvisView {
+    /// The recent window: the last [`RECENT_GOALS`] times per goal, oldest
+    /// first, of the goals up to goal `upto` (all ended ones without it);
+    /// interrupted goals have none and no number.
+    pub fn recent_upto(&mut self, history: &[GoalRecord], upto: Option<u64>) {
+        let ended: Vec<u64> = history.iter().filter(|g| !g.interrupted).map(|g| g.iterations).collect();
+        let end = upto.map_or(ended.len(), |n| ended.len().min(n as usize));
+        let start = end.saturating_sub(RECENT_GOALS);
+        self.recent_times = ended[start..end].to_vec();
+        self.recent_first = start as u64 + 1;
+    }
 }
 
 /// The reaching screen (Figures 2 and 3).

@@ -35,6 +35,9 @@ pub struct Options {
     /// by the explorer, taken by the first worker (a side-by-side baseline
     /// is not recorded).
     pub record: Option<SharedRecorder>,
+    /// The preset as named on the command line, before `--set`, when the
+    /// run is fresh: the status stars what differs from it.
+    pub named: Option<crate::sim::model::preset::Preset>,
 }
 
 /// A recorder handed to whichever worker takes it first.
@@ -70,7 +73,8 @@ impl Worker {
                     .record
                     .and_then(|r| r.lock().unwrap_or_else(std::sync::PoisonError::into_inner).take()),
                 files,
-            ))],
+            )
+            .named(options.named))],
             mode: if options.paused { Mode::Paused } else { Mode::Running },
             speed: options.speed,
             pacer: Pacer::default(),
@@ -243,6 +247,7 @@ mod tests {
             allow_edited: false,
             journal: None,
             record: None,
+            named: None,
         };
         Worker::new(Run::new(preset, net), options)
     }

@@ -18,13 +18,13 @@ use crate::sim::model::reaching::Errors;
 /// grow.
 const LONG_STATUS: u16 = 150;
 
-/// The preset's name, starred with what changed since the run began, and
-/// whether goals are inputs: "paper*, k_r = 4".
+/// The preset's name, starred with what differs from it (by `--set` or
+/// since the run began), and whether goals are inputs: "paper*, k_r = 4".
 fn preset_name(view: &View, alvis: &AlvisView) -> String {
     let changed: Vec<String> = alvis
         .params
         .iter()
-        .filter(|p| p.changed())
+        .filter(|p| p.changed_from_named())
         .map(|p| format!("{} = {}", p.name.rsplit('.').next().unwrap_or(p.name), p.value.text()))
         .collect();
     let mut name = view.preset.clone();

@@ -72,10 +72,10 @@ pub fn render(
         datasets.push(dataset(&l.bold, bold_marker(i), bold, GraphType::Line));
     }
     // Last, so that no other line breaks it.
-    datasets.push(dataset(&baseline, Marker::HalfBlock, theme.baseline(), GraphType::Line));
+    datasets.push(dataset(&baseline, Marker::Braille, theme.baseline(), GraphType::Line));
     let block = Block::bordered()
-        .title(title(views, chart.mode, theme))
-        .title_bottom(legend(views, chart, theme));
+        .title(fitted(area, &|words| title(views, chart.mode, theme, words)))
+        .title_bottom(fitted(area, &|words| legend(views, chart, theme, words)));
     let chart = Chart::new(datasets)
         .block(block)
         .legend_position(None)
@@ -85,6 +85,25 @@ pub fn render(
         ]))
         .y_axis(Axis::default().bounds([0.0, scale.y_top()]).labels(scale.labels()));
     frame.render_widget(chart, area);
+}
+
+/// How much a title or legend says: all of it, without the window's
+/// range, or in short words; the most that fits a pane's border.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+enum Words {
+    Long,
+    Medium,
+    Short,
+}
+
+/// The longest of `line`'s forms that fits the border of `area`.
+fn fitted(area: Rect, line: &dyn Fn(Words) -> Line<'static>) -> Line<'static> {
+    let fits = |l: &Line| l.width() + 2 <= usize::from(area.width);
+    [Words::Long, Words::Medium]
+        .into_iter()
+        .map(line)
+        .find(fits)
+        .unwrap_or_else(|| line(Words::Short))
 }
 
 /// The bold line's marker of run `i`.
@@ -111,10 +130,7 @@ fn lines_of(view: &AlvisView, mode: ChartMode) -> Lines {
             bold: view.curve.iter().map(|(g, t)| (*g as f64, *t)).collect(),
         },
         ChartMode::First => each_and_average(&view.first_times, 1),
-        _ => {
-            let ended = view.achieved + view.capped;
-            each_and_average(&view.recent_times, ended + 1 - view.recent_times.len() as u64)
-        }
+        _ => each_and_average(&view.recent_times, view.recent_first),
     }
 }
 
@@ -209,9 +225,10 @@ fn colors(i: usize, theme: Theme) -> (Color, Color) {
 }
 
 /// The numbers first, so that they survive a narrow pane; each in the
-/// colour of its line.
-fn title(views: &[&AlvisView], mode: ChartMode, theme: Theme) -> Line<'static> {
-    let mut spans = vec![Span::raw(" Time per goal · ")];
+/// colour of its line; `short` words for a narrow one.
+fn title(views: &[&AlvisView], mode: ChartMode, theme: Theme, words: Words) -> Line<'static> {
+    let short = words == Words::Short;
+    let mut spans = vec![Span::raw(if short { " Time/goal · " } else { " Time per goal · " })];
     for (i, v) in views.iter().enumerate() {
         let mean = v.mean_time.map_or("-".to_string(), |m| format!("{m:.0}"));
         let (who, color) = if views.len() > 1 {
@@ -222,12 +239,14 @@ fn title(views: &[&AlvisView], mode: ChartMode, theme: Theme) -> Line<'static> {
         spans.push(Span::styled(format!("{who}mean {mean}"), Style::new().fg(color)));
         spans.push(Span::raw(" · "));
     }
+    let baseline = if short { "random" } else { "random baseline" };
     spans.push(Span::styled(
-        format!("random baseline {:.0}", views[0].random_baseline),
+        format!("{baseline} {:.0}", views[0].random_baseline),
         Style::new().fg(theme.baseline()),
     ));
     let ended = views.iter().map(|v| v.achieved + v.capped).min().unwrap_or(0);
     let what = match mode {
+        _ if words > Words::Long => " ".to_string(),
         ChartMode::Whole => format!(" · whole run, {} goals in bins of {} ", ended, views[0].bin_width),
         ChartMode::First => format!(" · first {} goals ", views[0].first_times.len().min(ended as usize)),
         _ => format!(
@@ -239,16 +258,18 @@ fn title(views: &[&AlvisView], mode: ChartMode, theme: Theme) -> Line<'static> {
     Line::from(spans)
 }
 
-/// What each marker is, each named once.
-fn legend(views: &[&AlvisView], chart: ChartView, theme: Theme) -> Line<'static> {
-    let bold = |marker: &str| match chart.mode {
-        ChartMode::Whole => format!("{marker} bins"),
-        _ => format!("{marker} avg of {AVERAGE}"),
+/// What each marker is, each named once; `short` words for a narrow pane.
+fn legend(views: &[&AlvisView], chart: ChartView, theme: Theme, words: Words) -> Line<'static> {
+    let short = words == Words::Short;
+    let bold = |marker: &str| match (chart.mode, short) {
+        (ChartMode::Whole, _) => format!("{marker} bins"),
+        (_, false) => format!("{marker} avg of {AVERAGE}"),
+        (_, true) => format!("{marker} avg {AVERAGE}"),
     };
-    let mut spans = vec![Span::raw(if chart.mode == ChartMode::Whole {
-        " ".to_string()
-    } else {
-        " ⠂ each goal · ".to_string()
+    let mut spans = vec![Span::raw(match (chart.mode, short) {
+        (ChartMode::Whole, _) => " ",
+        (_, false) => " ⠂ each goal · ",
+        (_, true) => " ⠂ each · ",
     })];
     if views.len() > 1 {
         for (i, v) in views.iter().enumerate() {
@@ -260,7 +281,8 @@ fn legend(views: &[&AlvisView], chart: ChartView, theme: Theme) -> Line<'static>
         spans.push(Span::styled(format!("{} · ", bold("⠤")), Style::new().fg(theme.goal())));
         spans.push(Span::styled("• mean · ", Style::new().fg(theme.arm())));
     }
-    spans.push(Span::styled("▀ random baseline", Style::new().fg(theme.baseline())));
+    let baseline = if short { "⠒ random" } else { "⠒ random baseline" };
+    spans.push(Span::styled(baseline, Style::new().fg(theme.baseline())));
     spans.push(Span::raw(if chart.log { " · log " } else { " " }));
     Line::from(spans)
 }

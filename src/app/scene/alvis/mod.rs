@@ -33,6 +33,11 @@ pub struct AlvisScene {
     last: Option<Iteration>,
     /// The newest goal to end, for the message line and the success frame.
     ending: Option<Ending>,
+    /// The preset as named before `--set`, while the run is the one the
+    /// command line began.
+    named: Option<crate::sim::model::preset::Preset>,
+    /// Side by side, the goal the chart's recent window ends at.
+    chart_upto: Option<u64>,
 }
 
 impl AlvisScene {
@@ -49,7 +54,17 @@ impl AlvisScene {
             recording: JournalRecording::default(),
             last: None,
             ending: None,
+            named: None,
+            chart_upto: None,
         }
+    }
+
+    /// Told against `named` (the preset before `--set`) rather than the
+    /// preset the run started from.
+    #[must_use]
+    pub fn named(mut self, named: Option<crate::sim::model::preset::Preset>) -> Self {
+        self.named = named;
+        self
     }
 
     /// The worker's scene: with the journal it was given, recording into
@@ -195,6 +210,8 @@ impl AlvisScene {
             Ok((path, saved)) => {
                 let own_preset = (saved.run.preset != self.run().preset).then(|| saved.run.preset.name.clone());
                 let journal = saved.journal.unwrap_or_else(|| Journal::of(&saved.run));
+                // Another run: told against the preset it started from.
+                self.named = None;
                 let failed = self.restart(saved.run, journal);
                 Effect::notice(failed.unwrap_or(Notice::Loaded { path, own_preset })).paused()
             }
@@ -239,6 +256,10 @@ impl Scene for AlvisScene {
                 Effect::notice(self.change(Change::Set(assignment.clone()), done))
             }
             Command::RestoreParams => Effect::notice(self.restore_params()),
+            Command::ChartUpTo(goal) => {
+                self.chart_upto = Some(*goal);
+                Effect::quiet()
+            }
             Command::ToggleMode => Effect {
                 open: Some(Box::new(ReachScene::new(&self.run().preset, &self.run().net))),
                 ..Effect::notice(Notice::Scene(SceneKind::Reach))
@@ -294,13 +315,17 @@ impl Scene for AlvisScene {
         let back = run.total_iterations - self.timeline.base();
         let now = run.total_iterations;
         let mut view = AlvisView::of(run, self.trail.points(), &self.tally, back);
+        if self.chart_upto.is_some() {
+            view.recent_upto(&run.history, self.chart_upto);
+        }
         view.last = self.last.clone().filter(|l| l.at == now);
         view.ending.clone_from(&self.ending);
         if let Some(success) = self.ending.as_ref().filter(|e| e.at == now && !e.record.capped) {
             view.show_success(run, success.record);
         }
         view.timeline = TimelineView::of(&self.timeline);
-        view.params = ParamView::rows(&run.preset, &self.timeline.journal().start);
+        let start = &self.timeline.journal().start;
+        view.params = ParamView::rows(&run.preset, start, self.named.as_ref().unwrap_or(start));
         SceneView::Alvis(Box::new(view))
     }
 }

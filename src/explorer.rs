@@ -193,6 +193,13 @@ fn event_loop(terminal: &mut DefaultTerminal, app: &mut App, links: &[Link]) -> 
     let mut dirty = true;
     while !app.quit {
         dirty |= drain(app, links)?;
+        if std::mem::take(&mut app.suspend) && !crate::signals::suspend() {
+            app.tell(crate::app::Notice::CannotSuspend);
+        }
+        if crate::signals::take_redraw() {
+            terminal.clear()?;
+            dirty = true;
+        }
         if let Some(command) = app.chart.align(app.view.as_ref(), app.partner.as_ref()) {
             broadcast(links, &command);
         }

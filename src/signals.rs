@@ -4,15 +4,22 @@
 //! explorer holds it (raw mode off, main screen, cursor shown, no mouse
 //! reports), and then dies of the same signal, so the parent sees the
 //! conventional status (a shell prints 128 + the signal's number).
+//!
+//! And job control: SIGTSTP (from `kill`, or `^Z`, which raw mode delivers
+//! as a key and the explorer sends to its job) gives the terminal back and
+//! stops the process; SIGCONT takes the terminal again and asks for a full
+//! redraw. With no shell to continue it (the explorer started as a tmux
+//! pane's command, say) a stop is ignored, as the kernel ignores one sent to
+//! an orphaned process group, rather than leave it stopped for good.
 
 use std::io::Write;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc;
 use std::time::Duration;
 
-use crossterm::event::DisableMouseCapture;
-use crossterm::terminal::{LeaveAlternateScreen, disable_raw_mode};
-use signal_hook::consts::{SIGHUP, SIGINT, SIGQUIT, SIGTERM};
+use crossterm::event::{DisableBracketedPaste, DisableMouseCapture, EnableBracketedPaste, EnableMouseCapture};
+use crossterm::terminal::{EnterAlternateScreen, LeaveAlternateScreen, disable_raw_mode, enable_raw_mode};
+use signal_hook::consts::{SIGCONT, SIGHUP, SIGINT, SIGQUIT, SIGTERM, SIGTSTP};
 use signal_hook::iterator::Signals;
 
 use crate::sim::store::temporaries;
@@ -27,8 +34,12 @@ const RESTORE_WAIT: Duration = Duration::from_secs(1);
 /// Set while the explorer has the terminal in raw mode.
 static TERMINAL_HELD: AtomicBool = AtomicBool::new(false);
 
-/// Start the thread that waits for the handled signals. Call once, first
-/// thing in `main`.
+/// Set when the terminal was taken again after a stop: the screen must be
+/// drawn afresh.
+static REDRAW: AtomicBool = AtomicBool::new(false);
+
+/// Start the threads that wait for the handled signals and for job
+/// control. Call once, first thing in `main`.
 pub fn install() -> std::io::Result<()> {
     let mut signals = Signals::new(HANDLED)?;
     std::thread::Builder::new()
@@ -38,7 +49,79 @@ pub fn install() -> std::io::Result<()> {
                 die_of(signal);
             }
         })?;
+    let mut jobs = Signals::new([SIGTSTP, SIGCONT])?;
+    std::thread::Builder::new()
+        .name("alvis-job-control".into())
+        .spawn(move || {
+            for signal in jobs.forever() {
+                if signal == SIGTSTP {
+                    stop();
+                } else {
+                    resume();
+                }
+            }
+        })?;
     Ok(())
+}
+
+/// Stop the job as a shell's `^Z` would (the explorer's key for it);
+/// false, doing nothing, when no shell can continue it.
+pub fn suspend() -> bool {
+    resumable() && rustix::process::kill_current_process_group(rustix::process::Signal::TSTP).is_ok()
+}
+
+/// Whether a job-control shell can continue the process once stopped: it
+/// runs in a process group of its own, not its session leader's (which a
+/// shell without job control, or no shell, leaves it in).
+fn resumable() -> bool {
+    let leader = rustix::process::getsid(None);
+    leader.is_ok_and(|leader| leader != rustix::process::getpgrp())
+}
+
+/// Whether the terminal was taken again since the last call: draw it all.
+pub fn take_redraw() -> bool {
+    REDRAW.swap(false, Ordering::SeqCst)
+}
+
+/// SIGTSTP: give the terminal back, then stop. Standard output stays locked
+/// until the process is continued, so no frame lands on the shell's screen.
+fn stop() {
+    if !resumable() {
+        return;
+    }
+    let held = TERMINAL_HELD.load(Ordering::SeqCst);
+    let mut out = std::io::stdout().lock();
+    if held {
+        let _ = disable_raw_mode();
+        let _ = crossterm::execute!(
+            out,
+            DisableMouseCapture,
+            DisableBracketedPaste,
+            LeaveAlternateScreen,
+            crossterm::cursor::Show
+        );
+        let _ = out.flush();
+    }
+    let _ = signal_hook::low_level::emulate_default_handler(SIGTSTP);
+}
+
+/// SIGCONT: take the terminal again as the explorer set it up, and ask for
+/// a full redraw (the shell drew over it, or it was stopped from outside).
+fn resume() {
+    if !TERMINAL_HELD.load(Ordering::SeqCst) {
+        return;
+    }
+    let mut out = std::io::stdout().lock();
+    let _ = enable_raw_mode();
+    let _ = crossterm::execute!(
+        out,
+        EnterAlternateScreen,
+        EnableMouseCapture,
+        EnableBracketedPaste,
+        crossterm::cursor::Hide
+    );
+    let _ = out.flush();
+    REDRAW.store(true, Ordering::SeqCst);
 }
 
 /// While the guard lives, a handled signal gives the terminal back before the
@@ -71,7 +154,7 @@ fn restore_terminal() {
         let _ = crossterm::execute!(
             out,
             DisableMouseCapture,
-            crossterm::event::DisableBracketedPaste,
+            DisableBracketedPaste,
             LeaveAlternateScreen,
             crossterm::cursor::Show
         );

@@ -1,7 +1,8 @@
 //! The explorer in a real terminal, run in tmux: killed by SIGTERM, SIGHUP or
 //! SIGQUIT it leaves the terminal as it found it (`stty -a` unchanged, main
 //! screen, cursor shown, no mouse reports) and dies of the signal; `l` on a
-//! FIFO is refused at once and `q` still ends the program.
+//! FIFO is refused at once and `q` still ends the program; a stop (SIGTSTP or
+//! `^Z`) gives the terminal back and a continue takes it again.
 
 mod common;
 
@@ -146,4 +147,83 @@ fn loading_a_fifo_is_refused_at_once_and_quitting_still_works() {
     wait_for("the explorer to end", || read(dir.join("after.txt")).is_some());
     assert_eq!(read(dir.join("status.txt")).unwrap().trim(), "0");
     assert_eq!(read(dir.join("before.txt")), read(dir.join("after.txt")));
+}
+
+/// Whether process `pid` is stopped (state `T` in /proc).
+fn stopped(pid: &str) -> bool {
+    fs::read_to_string(format!("/proc/{pid}/stat"))
+        .ok()
+        .and_then(|s| s.rsplit(')').next().map(|rest| rest.trim_start().starts_with('T')))
+        .unwrap_or(false)
+}
+
+/// The explorer as a job of an interactive shell with job control, in a
+/// subshell that records the terminal before and after and its status.
+fn job(bin: &str) -> String {
+    format!(
+        "(stty -a > before.txt; sh -c 'echo $$ > pid.txt; exec \"$0\"' '{bin}'; echo $? > status.txt; stty -a > after.txt)"
+    )
+}
+
+#[test]
+fn a_stop_gives_the_terminal_back_and_a_continue_takes_it_again() {
+    let dir = common::temp_dir("terminal-stop");
+    let tmux = Tmux::start("stop", &dir, "exec bash --norc --noprofile -i\n");
+    tmux.keys(&["-l", &job(env!("CARGO_BIN_EXE_alvis-tui"))]);
+    tmux.keys(&["Enter"]);
+    let held = "alternate 1 mouse 1";
+    let state = || tmux.pane("alternate #{alternate_on} mouse #{mouse_any_flag}");
+    wait_for("the explorer", || state() == held && read(dir.join("pid.txt")).is_some());
+    let pid = read(dir.join("pid.txt")).unwrap().trim().to_string();
+    let signal = |name: &str| {
+        let sent = Command::new("kill").args([format!("-{name}"), pid.clone()]).status();
+        assert!(sent.unwrap().success());
+    };
+    // From outside (`kill -TSTP`, continued by `kill -CONT`), and by the
+    // explorer's own ^Z key (the shell reports the job stopped, `fg`
+    // continues it).
+    for stop in ["kill", "key"] {
+        if stop == "kill" {
+            signal("TSTP");
+        } else {
+            tmux.keys(&["C-z"]);
+        }
+        wait_for("the stop", || stopped(&pid));
+        wait_for("the terminal given back", || state() == "alternate 0 mouse 0");
+        assert_eq!(tmux.pane("#{cursor_flag}"), "1", "{stop}: the cursor shown");
+        if stop == "kill" {
+            signal("CONT");
+        } else {
+            wait_for("the shell's prompt", || tmux.screen().contains("Stopped"));
+            tmux.keys(&["fg", "Enter"]);
+        }
+        wait_for("the terminal taken again", || state() == held && !stopped(&pid));
+        wait_for("the screen drawn again", || tmux.screen().contains("Time per goal"));
+    }
+    // Raw mode again: `q` acts without Enter, and the terminal ends as it began.
+    tmux.keys(&["q"]);
+    wait_for("the explorer to end", || read(dir.join("after.txt")).is_some());
+    assert_eq!(read(dir.join("status.txt")).unwrap().trim(), "0");
+    assert_eq!(read(dir.join("before.txt")), read(dir.join("after.txt")));
+}
+
+/// Started as the terminal's own command, with no shell to continue it, the
+/// explorer ignores a stop, as the kernel would, and says so for ^Z.
+#[test]
+fn with_no_shell_to_continue_it_a_stop_is_ignored() {
+    let dir = common::temp_dir("terminal-orphan");
+    let tmux = Tmux::start("orphan", &dir, &script(""));
+    let state = || tmux.pane("alternate #{alternate_on} mouse #{mouse_any_flag}");
+    wait_for("the explorer", || state() == "alternate 1 mouse 1" && read(dir.join("pid.txt")).is_some());
+    let pid = read(dir.join("pid.txt")).unwrap().trim().to_string();
+    tmux.keys(&["C-z"]);
+    wait_for("the notice", || tmux.screen().contains("^Z ignored"));
+    let sent = Command::new("kill").args(["-TSTP", &pid]).status();
+    assert!(sent.unwrap().success());
+    std::thread::sleep(Duration::from_millis(300));
+    assert!(!stopped(&pid), "not stopped for good");
+    assert_eq!(state(), "alternate 1 mouse 1");
+    tmux.keys(&["q"]);
+    wait_for("the explorer to end", || read(dir.join("after.txt")).is_some());
+    assert_eq!(read(dir.join("status.txt")).unwrap().trim(), "0");
 }

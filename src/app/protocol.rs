@@ -186,6 +186,8 @@ pub enum Notice {
     NotWhileReaching,
     /// A key of one screen pressed on another.
     NotOnThisScreen(Screen),
+    /// `^Z` with no job-control shell to continue the explorer.
+    CannotSuspend,
     /// Reaching restarted from the preset's start and target.
     ReachRestarted,
     /// A moved arrow has no pose, so errors went back to the arrow.

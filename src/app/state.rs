@@ -40,6 +40,8 @@ pub struct App {
     pub messages: Vec<Message>,
     /// The user asked to leave.
     pub quit: bool,
+    /// The user asked to stop to the shell (`^Z`); the front end does it.
+    pub suspend: bool,
     /// Colours on (off under `NO_COLOR`).
     pub color: bool,
     /// While the mouse drags an end of the target arrow: the tail or not.
@@ -112,6 +114,7 @@ impl App {
             prompt: None,
             messages: Vec::new(),
             quit: false,
+            suspend: false,
             color,
             dragging: None,
             panel: None,
@@ -266,6 +269,10 @@ impl App {
                 self.quit = true;
                 Some(Command::Quit)
             }
+            Action::Suspend => {
+                self.suspend = true;
+                None
+            }
             // The overlay covers the screen: other keys wait until it closes.
             _ if self.help => None,
             Action::Load => {
@@ -333,7 +340,8 @@ impl App {
         self.help_scroll = self.help_scroll.saturating_add_signed(rows);
     }
 
-    fn tell(&mut self, notice: Notice) {
+    /// Show a notice of the explorer's own on the message line.
+    pub(crate) fn tell(&mut self, notice: Notice) {
         self.show(notice, false);
     }
 

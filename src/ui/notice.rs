@@ -53,6 +53,7 @@ pub fn text(notice: &Notice) -> String {
         Notice::RecordFailed(reason) => format!("recording stopped: {reason}"),
         Notice::NotWhileReaching => "stepping back is for the ALVIS run (m switches)".into(),
         Notice::NotOnThisScreen(Screen::Compare) => "not while two runs are side by side".into(),
+        Notice::CannotSuspend => "^Z ignored: no job-control shell started the explorer to bring it back with fg".into(),
         Notice::NotOnThisScreen(Screen::Reach) => "not while reaching (m goes back to ALVIS)".into(),
         Notice::NotOnThisScreen(Screen::Alvis) => "that key is for reaching (m switches)".into(),
         Notice::ReachRestarted => "reach restarted: the preset's start and target".into(),

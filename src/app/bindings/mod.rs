@@ -39,6 +39,8 @@ pub enum Action {
     Lens(Lens),
     /// Close the help or the zoomed chart.
     Close,
+    /// Stop to the shell, as `^Z` does outside raw mode (`fg` brings it back).
+    Suspend,
     /// Leave.
     Quit,
 }

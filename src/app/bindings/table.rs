@@ -333,6 +333,14 @@ pub static BINDINGS: &[Binding] = &[
         acts: &[(Key::Code(KeyCode::Esc), Action::Close)],
     },
     Binding {
+        screens: ALL,
+        keys: "^Z",
+        help: "suspend to the shell; fg brings the explorer back",
+        footer: None,
+        short: None,
+        acts: &[(Key::Ctrl('z'), Action::Suspend)],
+    },
+    Binding {
         screens: RUNS,
         keys: "q ^C",
         help: "quit",

@@ -101,6 +101,21 @@ fn the_generalisation_experiment_writes_its_table_and_plot() {
     assert!(rows[1]["network"]["mean"].is_number());
 }
 
+/// Too few goals to train: the training phase has no row, nothing reads
+/// "goals 1-0" or "-0", and the CSV leaves what was never posed empty.
+#[test]
+fn a_run_too_short_to_train_says_so_without_empty_phases() {
+    let dir = common::temp_dir("generalise-short");
+    let args = ["--headless", "--generalise", "--reps", "2", "--goals", "1", "--out", "g.csv"];
+    let out = common::alvis(&args, &dir);
+    assert!(out.status.success(), "{}", common::stderr(&out));
+    let text = common::stdout(&out);
+    assert!(!text.contains("1-0") && !text.contains("-0 ±"), "{text}");
+    assert!(text.contains("goals 1-1 |"), "{text}");
+    let csv = std::fs::read_to_string(dir.join("g.csv")).unwrap();
+    assert!(!csv.contains("NaN") && csv.contains(",,0,,,0,"), "{csv}");
+}
+
 /// A run of the generalisation experiment's preset (20 training goals).
 fn experiment_run(goals_as: GoalsAs) -> Run {
     let (preset, net) = common::preset("paper");

@@ -7,7 +7,7 @@ use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
 use super::live_view::ParamView;
 use super::prompt::is_chord;
-use super::protocol::{Command, Screen};
+use super::protocol::{Command, Notice, Screen};
 use super::state::App;
 use super::timeline::Seek;
 use crate::sim::model::run::live;
@@ -127,12 +127,24 @@ impl App {
         let done = match edit(text, key) {
             Edited::Typing => return Taken::Command(None),
             Edited::Dropped => None,
-            Edited::Done(text) => Some(text),
+            Edited::Done(text) if text.trim().is_empty() => None,
+            Edited::Done(text) => {
+                let Some(seek) = target(&text) else {
+                    // Left open with the text, to be mended, and said why.
+                    self.tell(Notice::NotATarget(text.chars().take(TOLD).collect()));
+                    self.goto = Some(text);
+                    return Taken::Command(None);
+                };
+                Some(seek)
+            }
         };
         self.goto = None;
-        Taken::Command(done.and_then(|text| target(&text)).map(Command::Seek))
+        Taken::Command(done.map(Command::Seek))
     }
 }
+
+/// The most of a refused line the message repeats.
+const TOLD: usize = 40;
 
 /// Where a line being typed is.
 enum Edited {
@@ -182,6 +194,19 @@ fn target(text: &str) -> Option<Seek> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn an_unreadable_target_keeps_the_prompt_open_and_says_why() {
+        let mut app = App::new(false);
+        app.goto = Some("twelve".into());
+        let enter = KeyEvent::new(KeyCode::Enter, KeyModifiers::NONE);
+        assert_eq!(app.on_key(enter), None);
+        assert_eq!(app.goto.as_deref(), Some("twelve"), "left open to be mended");
+        assert_eq!(app.notice(), Some(&Notice::NotATarget("twelve".into())));
+        app.goto = Some("g12".into());
+        assert_eq!(app.on_key(enter), Some(Command::Seek(Seek::Goal(12))));
+        assert_eq!(app.goto, None);
+    }
 
     #[test]
     fn iterations_and_goals_are_typed_as_numbers() {

@@ -188,6 +188,8 @@ pub enum Notice {
     NotOnThisScreen(Screen),
     /// `^Z` with no job-control shell to continue the explorer.
     CannotSuspend,
+    /// The go-to prompt's text (its start) is neither an iteration nor a goal.
+    NotATarget(String),
     /// Reaching restarted from the preset's start and target.
     ReachRestarted,
     /// A moved arrow has no pose, so errors went back to the arrow.
@@ -208,7 +210,8 @@ impl Notice {
             | Notice::LoadFailed(_)
             | Notice::Refused(_)
             | Notice::RecordFailed(_)
-            | Notice::Stopped(_) => Tone::Error,
+            | Notice::Stopped(_)
+            | Notice::NotATarget(_) => Tone::Error,
             _ => Tone::Info,
         }
     }

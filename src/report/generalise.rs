@@ -129,9 +129,14 @@ impl Pair<'_> {
             &goals_of(p, Class::Trained),
             t as usize,
         ));
+        // A phase with no goals has no row (not "goals 1-0").
         let goals = self.local.plan.goals;
-        rows.push(self.mean(format!("mean time per goal, goals 1-{t} (training)"), 1, t));
-        rows.push(self.mean(format!("mean time per goal, goals {}-{goals}", t + 1), t + 1, goals));
+        if t >= 1 {
+            rows.push(self.mean(format!("mean time per goal, goals 1-{t} (training)"), 1, t));
+        }
+        if goals > t {
+            rows.push(self.mean(format!("mean time per goal, goals {}-{goals}", t + 1), t + 1, goals));
+        }
         rows
     }
 }
@@ -176,15 +181,17 @@ pub fn csv(rows: &[Row]) -> String {
         String::from("targets,local_mean,local_ci95,local_capped,network_mean,network_ci95,network_capped,visits\n");
     for r in rows {
         let (l, n) = (&r.local, &r.network);
+        // A target never posed has an empty field, as the text's "not posed".
+        let number = |v: f64| if v.is_finite() { v.to_string() } else { String::new() };
         let _ = writeln!(
             s,
             "\"{}\",{},{},{},{},{},{},{}",
             r.targets.trim().replace('"', "\"\""),
-            l.mean,
-            l.ci95,
+            number(l.mean),
+            number(l.ci95),
             l.capped,
-            n.mean,
-            n.ci95,
+            number(n.mean),
+            number(n.ci95),
             n.capped,
             l.visits
         );
@@ -303,5 +310,22 @@ mod tests {
             "{table}"
         );
         assert!(csv(&rows).contains("\"key \"\"5\"\"\",800,5,1,200,5,1,9"));
+    }
+
+    #[test]
+    fn a_target_never_posed_is_empty_in_the_csv() {
+        let none = Cell {
+            mean: f64::NAN,
+            ci95: f64::NAN,
+            capped: 0,
+            visits: 0,
+        };
+        let rows = [Row {
+            targets: "  key \"3\"".into(),
+            local: none,
+            network: none,
+        }];
+        assert!(markdown(&rows).contains("| not posed | not posed | - |"));
+        assert!(csv(&rows).ends_with("\"key \"\"3\"\"\",,,0,,,0,0\n"), "{}", csv(&rows));
     }
 }

@@ -8,27 +8,29 @@ use super::per_key::{EDGE_DEPTH, KeyStats, PerKey, RELAPSE_FACTOR};
 use super::summary::counted;
 
 /// A share as a percentage; a dash where there is nothing to share (no
-/// do-be recorded under the random policy).
+/// do-be recorded under the random policy). No "-0.0%": a share is never
+/// below nothing.
 fn percent(v: f64) -> String {
-    if v.is_nan() {
-        "-".to_string()
-    } else {
-        format!("{:.1}%", 100.0 * v)
-    }
+    if v.is_nan() { "-".to_string() } else { format!("{:.1}%", (100.0 * v).max(0.0) + 0.0) }
 }
 
-/// A depth to two places, or a dash where none was recorded.
+/// `v` to `places` places, or a dash where there is none (a key never
+/// posed has no time per goal, a do-be never recorded no depth).
+fn decimal(v: f64, places: usize) -> String {
+    if v.is_nan() { "-".to_string() } else { format!("{v:.places$}") }
+}
+
 fn depth(v: f64) -> String {
-    if v.is_nan() { "-".to_string() } else { format!("{v:.2}") }
+    decimal(v, 2)
 }
 
 fn text_row(s: &KeyStats) -> String {
     format!(
-        "  {:<5} {:>6} {:>9.1} {:>7.1} {:>8} {:>7} {:>8} {:>8} {:>8} {:>8}\n",
+        "  {:<5} {:>6} {:>9} {:>7} {:>8} {:>7} {:>8} {:>8} {:>8} {:>8}\n",
         s.label,
         s.presentations,
-        s.steady_iterations_per_goal,
-        s.median,
+        decimal(s.steady_iterations_per_goal, 1),
+        decimal(s.median, 1),
         s.relapses,
         percent(s.relapse_rate),
         percent(s.relapse_share_of_time),
@@ -143,4 +145,18 @@ pub fn comparison(rows: &[(&str, &PerKey)]) -> String {
         out.push('\n');
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nothing_is_a_dash_and_no_share_is_negative() {
+        assert_eq!(percent(-0.0), "0.0%");
+        assert_eq!(percent(0.25), "25.0%");
+        assert_eq!(percent(f64::NAN), "-");
+        assert_eq!(decimal(f64::NAN, 1), "-");
+        assert_eq!(decimal(933.0, 1), "933.0");
+    }
 }

@@ -117,19 +117,39 @@ fn is_struct(fields: &serde_json::Map<String, Value>) -> bool {
 
 /// The value's text as the tree node it replaces: RON for numbers, lists,
 /// points and variants with data; a name for a named value or a string.
+/// The most of a refused value a message repeats.
+const QUOTED: usize = 48;
+
+/// A refused value, its start only when it is long, so that the message
+/// stays one readable line.
+fn elided(text: &str) -> String {
+    let n = text.chars().count();
+    if n <= QUOTED {
+        text.to_string()
+    } else {
+        let start: String = text.chars().take(QUOTED).collect();
+        format!("{start}… ({n} characters)")
+    }
+}
+
+/// [`elided`] in quotes.
+fn quoted(text: &str) -> String {
+    format!("'{}'", elided(text))
+}
+
 fn value_of(text: &str, old: &Value) -> Result<Value, String> {
     if let Ok(number) = ron::from_str::<f64>(text)
         && !number.is_finite()
     {
-        return Err(format!("must be a finite number, got {text}"));
+        return Err(format!("must be a finite number, got {}", elided(text)));
     }
     if let Some((variant, data)) = variant_with_data(text) {
-        let data = ron::from_str::<Value>(data).map_err(|e| format!("'{text}' is not valid: {}", e.code))?;
+        let data = ron::from_str::<Value>(data).map_err(|e| format!("{} is not valid: {}", quoted(text), e.code))?;
         return Ok(Value::Object([(variant.to_string(), data)].into_iter().collect()));
     }
     if is_bare_name(text) {
         if old.is_number() {
-            return Err(format!("'{text}' is not a number"));
+            return Err(format!("{} is not a number", quoted(text)));
         }
         return Ok(Value::String(text.to_string()));
     }
@@ -142,7 +162,7 @@ fn value_of(text: &str, old: &Value) -> Result<Value, String> {
         Ok(value) => Ok(value),
         // A string field takes any text as it stands.
         Err(_) if old.is_string() => Ok(Value::String(text.to_string())),
-        Err(e) => Err(format!("'{text}' is not a value of this field: {}", e.code)),
+        Err(e) => Err(format!("{} is not a value of this field: {}", quoted(text), e.code)),
     }
 }
 
@@ -203,6 +223,14 @@ mod tests {
 
     fn set(preset: &Preset, assignment: &str) -> Result<Preset, String> {
         apply(preset, assignment).map_err(|e| e.to_string())
+    }
+
+    #[test]
+    fn a_long_refused_value_is_quoted_by_its_start() {
+        let long = "x".repeat(3000);
+        let e = set(&paper(), &format!("alvis.k_r={long}")).unwrap_err();
+        assert!(e.len() < 140 && e.contains("(3000 characters)"), "{e}");
+        assert_eq!(set(&paper(), "alvis.k_r=abc").unwrap_err(), "alvis.k_r: 'abc' is not a number");
     }
 
     #[test]

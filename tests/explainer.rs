@@ -148,7 +148,11 @@ fn far_ahead_the_faster_run_is_drawn_on_the_slower_run_s_goals() {
         let alvis = v.and_then(View::alvis).unwrap();
         alvis.recent_first + alvis.recent_times.len() as u64 - 1
     };
-    assert_eq!(window_end(a.view.as_ref()), 700, "untold, ALVIS shows its own last goals");
+    assert_eq!(
+        window_end(a.view.as_ref()),
+        700,
+        "untold, ALVIS shows its own last goals"
+    );
     let command = a.chart.align(a.view.as_ref(), a.partner.as_ref());
     assert_eq!(command, Some(alvis_tui::app::Command::ChartUpTo(200)));
     assert_eq!(a.chart.align(a.view.as_ref(), a.partner.as_ref()), None, "sent once");
@@ -160,7 +164,10 @@ fn far_ahead_the_faster_run_is_drawn_on_the_slower_run_s_goals() {
         assert_eq!(window_end(v), 200, "each run's window ends at goal 200");
     }
     let screen = render_to_string(&a, 120, 40);
-    assert!(screen.contains("ALVIS ⠤") && screen.contains("last 200 of 200 goals"), "{screen}");
+    assert!(
+        screen.contains("ALVIS ⠤") && screen.contains("last 200 of 200 goals"),
+        "{screen}"
+    );
 }
 
 #[test]
@@ -272,7 +279,9 @@ fn chart_pane(screen: &str) -> String {
         .position(|l| l.contains("Time per goal") || l.contains("Time/goal"))
         .expect("a chart");
     let title: Vec<char> = lines[top].chars().collect();
-    let time = (0..title.len()).find(|&i| title[i..].starts_with(&['T', 'i', 'm', 'e'])).unwrap();
+    let time = (0..title.len())
+        .find(|&i| title[i..].starts_with(&['T', 'i', 'm', 'e']))
+        .unwrap();
     let left = (0..time).rev().find(|&i| title[i] == '┌').expect("a border");
     let bottom = (top + 1..lines.len())
         .find(|&r| lines[r].chars().nth(left) == Some('└'))

@@ -106,7 +106,16 @@ fn the_generalisation_experiment_writes_its_table_and_plot() {
 #[test]
 fn a_run_too_short_to_train_says_so_without_empty_phases() {
     let dir = common::temp_dir("generalise-short");
-    let args = ["--headless", "--generalise", "--reps", "2", "--goals", "1", "--out", "g.csv"];
+    let args = [
+        "--headless",
+        "--generalise",
+        "--reps",
+        "2",
+        "--goals",
+        "1",
+        "--out",
+        "g.csv",
+    ];
     let out = common::alvis(&args, &dir);
     assert!(out.status.success(), "{}", common::stderr(&out));
     let text = common::stdout(&out);

@@ -173,7 +173,9 @@ fn a_stop_gives_the_terminal_back_and_a_continue_takes_it_again() {
     tmux.keys(&["Enter"]);
     let held = "alternate 1 mouse 1";
     let state = || tmux.pane("alternate #{alternate_on} mouse #{mouse_any_flag}");
-    wait_for("the explorer", || state() == held && read(dir.join("pid.txt")).is_some());
+    wait_for("the explorer", || {
+        state() == held && read(dir.join("pid.txt")).is_some()
+    });
     let pid = read(dir.join("pid.txt")).unwrap().trim().to_string();
     let signal = |name: &str| {
         let sent = Command::new("kill").args([format!("-{name}"), pid.clone()]).status();
@@ -214,7 +216,9 @@ fn with_no_shell_to_continue_it_a_stop_is_ignored() {
     let dir = common::temp_dir("terminal-orphan");
     let tmux = Tmux::start("orphan", &dir, &script(""));
     let state = || tmux.pane("alternate #{alternate_on} mouse #{mouse_any_flag}");
-    wait_for("the explorer", || state() == "alternate 1 mouse 1" && read(dir.join("pid.txt")).is_some());
+    wait_for("the explorer", || {
+        state() == "alternate 1 mouse 1" && read(dir.join("pid.txt")).is_some()
+    });
     let pid = read(dir.join("pid.txt")).unwrap().trim().to_string();
     tmux.keys(&["C-z"]);
     wait_for("the notice", || tmux.screen().contains("^Z ignored"));

@@ -66,15 +66,17 @@ impl Worker {
             allow_edited: options.allow_edited,
         };
         let mut worker = Self {
-            scenes: vec![Box::new(AlvisScene::open(
-                run,
-                options.journal,
-                options
-                    .record
-                    .and_then(|r| r.lock().unwrap_or_else(std::sync::PoisonError::into_inner).take()),
-                files,
-            )
-            .named(options.named))],
+            scenes: vec![Box::new(
+                AlvisScene::open(
+                    run,
+                    options.journal,
+                    options
+                        .record
+                        .and_then(|r| r.lock().unwrap_or_else(std::sync::PoisonError::into_inner).take()),
+                    files,
+                )
+                .named(options.named),
+            )],
             mode: if options.paused { Mode::Paused } else { Mode::Running },
             speed: options.speed,
             pacer: Pacer::default(),

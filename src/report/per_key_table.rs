@@ -11,13 +11,21 @@ use super::summary::counted;
 /// do-be recorded under the random policy). No "-0.0%": a share is never
 /// below nothing.
 fn percent(v: f64) -> String {
-    if v.is_nan() { "-".to_string() } else { format!("{:.1}%", (100.0 * v).max(0.0) + 0.0) }
+    if v.is_nan() {
+        "-".to_string()
+    } else {
+        format!("{:.1}%", (100.0 * v).max(0.0) + 0.0)
+    }
 }
 
 /// `v` to `places` places, or a dash where there is none (a key never
 /// posed has no time per goal, a do-be never recorded no depth).
 fn decimal(v: f64, places: usize) -> String {
-    if v.is_nan() { "-".to_string() } else { format!("{v:.places$}") }
+    if v.is_nan() {
+        "-".to_string()
+    } else {
+        format!("{v:.places$}")
+    }
 }
 
 fn depth(v: f64) -> String {

@@ -56,7 +56,9 @@ pub fn text(notice: &Notice) -> String {
         Notice::NotATarget(text) => {
             format!("'{text}' is neither an iteration (1234) nor a goal (g12); mend it or Esc")
         }
-        Notice::CannotSuspend => "^Z ignored: no job-control shell started the explorer to bring it back with fg".into(),
+        Notice::CannotSuspend => {
+            "^Z ignored: no job-control shell started the explorer to bring it back with fg".into()
+        }
         Notice::NotOnThisScreen(Screen::Reach) => "not while reaching (m goes back to ALVIS)".into(),
         Notice::NotOnThisScreen(Screen::Alvis) => "that key is for reaching (m switches)".into(),
         Notice::ReachRestarted => "reach restarted: the preset's start and target".into(),

@@ -54,7 +54,7 @@ pub fn replace(path: &Path, target: &Path, contents: &[u8]) -> Result<(), LoadEr
         .metadata()
         .map_err(|e| io_error(path, "cannot write", e))?
         .uid();
-    temporaries::remove_stale(dir, name, owner);
+    temporaries::remove_stale(dir, owner);
     if let Some(old) = &old {
         keep_attributes(temp.file(), old).map_err(|e| io_error(path, "cannot keep its mode", e))?;
     }

@@ -7,8 +7,9 @@
 //! One is removed on every error path (dropping it), on SIGINT, SIGTERM,
 //! SIGHUP and SIGQUIT (through [`while_removed`], called by the signal
 //! handler), and, when SIGKILL or a power cut left one behind, by the next
-//! write to the same destination: a leftover is recognised by its name, its
-//! owner and its lock, which no live writer has released.
+//! write in the same directory (whatever its destination: the explorer's
+//! saves take a new name each time): a leftover is recognised by its name,
+//! its owner, its age and its lock, which no live writer has released.
 
 use std::ffi::OsStr;
 use std::fs::{self, File, OpenOptions, Permissions};
@@ -45,16 +46,31 @@ fn prefix(name: &OsStr) -> String {
     format!(".{}.", &name[..end])
 }
 
-/// True when `entry` is named as a temporary of a destination with `prefix`.
-fn is_named_for(entry: &OsStr, prefix: &str) -> bool {
+/// True when `entry` is named as a temporary of some destination:
+/// `.` + a name part + `.` + the random part + the suffix.
+fn is_temporary_name(entry: &OsStr) -> bool {
     entry.to_str().is_some_and(|e| {
-        e.len() == prefix.len() + RANDOM + SUFFIX.len()
-            && e.starts_with(prefix)
-            && e.ends_with(SUFFIX)
-            && e[prefix.len()..prefix.len() + RANDOM]
-                .bytes()
-                .all(|b| b.is_ascii_alphanumeric())
+        let Some(rest) = e.strip_suffix(SUFFIX) else {
+            return false;
+        };
+        let Some(name_end) = rest.len().checked_sub(RANDOM + 1) else {
+            return false;
+        };
+        let (head, random) = rest.split_at(name_end);
+        e.starts_with('.')
+            && (2..=1 + NAME_PART).contains(&head.len())
+            && random.starts_with('.')
+            && random[1..].bytes().all(|b| b.is_ascii_alphanumeric())
     })
+}
+
+/// True when `entry` is named as a temporary of a destination with `prefix`.
+#[cfg(test)]
+fn is_named_for(entry: &OsStr, prefix: &str) -> bool {
+    is_temporary_name(entry)
+        && entry
+            .to_str()
+            .is_some_and(|e| e.len() == prefix.len() + RANDOM + SUFFIX.len() && e.starts_with(prefix))
 }
 
 /// An open, locked temporary file, removed when dropped unless persisted.
@@ -129,16 +145,15 @@ fn is_stale(path: &Path, owner: u32) -> bool {
     ours && flock(&file, FlockOperation::NonBlockingLockExclusive).is_ok()
 }
 
-/// Remove the leftover temporaries of the destination `name` in `dir`, those
-/// owned by `owner` that no live writer holds.
-pub fn remove_stale(dir: &Path, name: &OsStr, owner: u32) {
-    let prefix = prefix(name);
+/// Remove the leftover temporaries in `dir`, of any destination, those owned
+/// by `owner` that no live writer holds.
+pub fn remove_stale(dir: &Path, owner: u32) {
     let Ok(entries) = fs::read_dir(dir) else {
         return;
     };
     for entry in entries.filter_map(Result::ok) {
         let path = entry.path();
-        if is_named_for(&entry.file_name(), &prefix) && is_stale(&path, owner) {
+        if is_temporary_name(&entry.file_name()) && is_stale(&path, owner) {
             let _ = fs::remove_file(&path);
         }
     }
@@ -198,29 +213,36 @@ mod tests {
     }
 
     #[test]
-    fn only_unlocked_leftovers_of_the_same_destination_are_removed() {
+    fn only_old_unlocked_leftovers_are_removed_whatever_their_destination() {
         let dir = tempfile::tempdir().unwrap();
-        let leftover = dir.path().join(".a.txt.Zz9Yy8.alvis-tmp");
-        fs::write(&leftover, "half").unwrap();
-        // A fresh one may be a writer's that has not locked it yet.
-        let fresh = dir.path().join(".a.txt.Xx7Ww6.alvis-tmp");
-        fs::write(&fresh, "just made").unwrap();
         let past = std::time::SystemTime::now() - 2 * STALE_AFTER;
-        File::options()
-            .write(true)
-            .open(&leftover)
-            .unwrap()
-            .set_modified(past)
-            .unwrap();
-        let other = dir.path().join(".b.txt.Zz9Yy8.alvis-tmp");
-        fs::write(&other, "someone else's").unwrap();
+        let plant = |name: &str, old: bool| {
+            let path = dir.path().join(name);
+            fs::write(&path, "half").unwrap();
+            if old {
+                File::options()
+                    .write(true)
+                    .open(&path)
+                    .unwrap()
+                    .set_modified(past)
+                    .unwrap();
+            }
+        };
+        plant(".a.txt.Zz9Yy8.alvis-tmp", true);
+        // Another destination's leftover (the explorer's saves take new names).
+        plant(".paper-alvis-seed1-iter12.Qq1Rr2.alvis-tmp", true);
+        // A fresh one may be a writer's that has not locked it yet.
+        plant(".a.txt.Xx7Ww6.alvis-tmp", false);
+        // Not named as a temporary.
+        plant(".a.txt.Zz9Yy8.tmp", true);
         let held = Temporary::create(dir.path(), OsStr::new("a.txt")).unwrap();
         let owner = held.file().metadata().unwrap().uid();
-        remove_stale(dir.path(), OsStr::new("a.txt"), owner);
+        remove_stale(dir.path(), owner);
         let left = names(dir.path());
         assert!(!left.contains(&".a.txt.Zz9Yy8.alvis-tmp".to_string()), "{left:?}");
-        assert!(left.contains(&".b.txt.Zz9Yy8.alvis-tmp".to_string()), "{left:?}");
+        assert!(!left.iter().any(|n| n.starts_with(".paper")), "{left:?}");
         assert!(left.contains(&".a.txt.Xx7Ww6.alvis-tmp".to_string()), "{left:?}");
+        assert!(left.contains(&".a.txt.Zz9Yy8.tmp".to_string()), "{left:?}");
         assert_eq!(left.len(), 3, "the live temporary stays: {left:?}");
         assert!(held.file.as_ref().unwrap().path().exists());
     }
@@ -232,7 +254,7 @@ mod tests {
         fs::write(&victim, "keep").unwrap();
         let planted = dir.path().join(".a.txt.Zz9Yy8.alvis-tmp");
         std::os::unix::fs::symlink(&victim, &planted).unwrap();
-        remove_stale(dir.path(), OsStr::new("a.txt"), fs::metadata(&victim).unwrap().uid());
+        remove_stale(dir.path(), fs::metadata(&victim).unwrap().uid());
         assert!(fs::symlink_metadata(&planted).is_ok());
         assert_eq!(fs::read_to_string(&victim).unwrap(), "keep");
     }

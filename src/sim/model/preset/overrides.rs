@@ -230,7 +230,10 @@ mod tests {
         let long = "x".repeat(3000);
         let e = set(&paper(), &format!("alvis.k_r={long}")).unwrap_err();
         assert!(e.len() < 140 && e.contains("(3000 characters)"), "{e}");
-        assert_eq!(set(&paper(), "alvis.k_r=abc").unwrap_err(), "alvis.k_r: 'abc' is not a number");
+        assert_eq!(
+            set(&paper(), "alvis.k_r=abc").unwrap_err(),
+            "alvis.k_r: 'abc' is not a number"
+        );
     }
 
     #[test]

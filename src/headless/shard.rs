@@ -8,7 +8,7 @@ use crate::cli::HeadlessArgs;
 use crate::error::Result;
 use crate::report::progress::bar;
 use crate::report::shard::{End, Header, Kind, Line, PROGRAM, Rep, SHARD_FORMAT, Shard, ShardError, network_digest};
-use crate::report::sweep::{self, Axis};
+use crate::report::sweep::{Axis, Grid, MOST_UNITS};
 use crate::setup::Setup;
 use crate::sim::lab::experiment::{self, Plan, threads};
 use crate::sim::model::net::fk_net::FkNet;
@@ -29,30 +29,46 @@ pub(crate) fn experiment(setup: &Setup, args: &HeadlessArgs, shard: Shard) -> Re
         seed: setup.preset.seed,
         threads: threads(args.threads),
     };
-    let points = [(Vec::new(), setup.preset.clone())];
-    write(Kind::Experiment, &setup.preset, &points, &[], &setup.net, plan, shard)
+    let grid = Grid::new(&setup.preset, &[]).map_err(crate::error::Error::Set)?;
+    write(Kind::Experiment, grid, &[], &setup.net, plan, shard)
 }
 
 /// `sweep --shard I/N`: this shard's (grid point, repetition) pairs.
 pub(crate) fn sweep(setup: &Setup, grid: &[Axis], plan: Plan, shard: Shard) -> Result<()> {
-    let points = sweep::presets(&setup.preset, grid).map_err(crate::error::Error::Set)?;
-    write(Kind::Sweep, &setup.preset, &points, grid, &setup.net, plan, shard)
+    let points = Grid::new(&setup.preset, grid).map_err(crate::error::Error::Set)?;
+    write(Kind::Sweep, points, grid, &setup.net, plan, shard)
 }
 
-/// Run this shard's units of `points` (from `base` and `grid`) and print the
-/// file.
-fn write(
-    kind: Kind,
-    base: &Preset,
-    points: &[(Vec<String>, Preset)],
-    grid: &[Axis],
-    net: &FkNet,
-    plan: Plan,
-    shard: Shard,
-) -> Result<()> {
-    let all = sweep::jobs(points, &plan);
-    let mine: Vec<usize> = (0..all.len()).filter(|&u| shard.takes(u as u64)).collect();
-    let jobs: Vec<Preset> = mine.iter().map(|&u| all[u].clone()).collect();
+/// This shard's units of `grid` (point-major: unit `point · reps + rep`),
+/// each made only when taken, so memory and start-up follow the share, not
+/// the plan; every one checked before any runs.
+fn jobs(grid: Grid<'_>, plan: &Plan, shard: Shard) -> Result<(Vec<u64>, Vec<Preset>)> {
+    let reps = u64::from(plan.reps);
+    let total = grid
+        .len()
+        .checked_mul(reps)
+        .filter(|&n| n <= MOST_UNITS)
+        .ok_or(ShardError::Usage(
+            "the plan has more units than a shard can index (2^53)",
+        ))?;
+    let mine: Vec<u64> = shard.units(total).collect();
+    let mut point: Option<(u64, Preset)> = None;
+    let mut jobs = Vec::with_capacity(mine.len());
+    for &u in &mine {
+        if point.as_ref().is_none_or(|(p, _)| *p != u / reps) {
+            let (_, preset) = grid.point(u / reps).map_err(crate::error::Error::Set)?;
+            point = Some((u / reps, preset));
+        }
+        let base = &point.as_ref().expect("just made").1;
+        jobs.push(experiment::job(base, plan, (u % reps) as u32));
+    }
+    Ok((mine, jobs))
+}
+
+/// Run this shard's units of `grid` and print the file.
+fn write(kind: Kind, grid: Grid<'_>, axes: &[Axis], net: &FkNet, plan: Plan, shard: Shard) -> Result<()> {
+    let base = grid.base();
+    let (mine, jobs) = jobs(grid, &plan, shard)?;
     let progress = bar(jobs.len() as u64 * u64::from(plan.goals), &format!("shard {shard}"));
     let ran = experiment::run_jobs(&jobs, net, plan.goals, plan.threads, &mut |done, _| {
         progress.set_position(done);
@@ -67,10 +83,10 @@ fn write(
         goals: plan.goals,
         seed: plan.seed,
         network: network_digest(net),
-        grid: grid.to_vec(),
+        grid: axes.to_vec(),
         preset: base.clone(),
     };
-    let reps = plan.reps as usize;
+    let reps = u64::from(plan.reps);
     let mut text = String::new();
     let mut push = |line: &Line| {
         text.push_str(&serde_json::to_string(line).expect("a shard line always serialises"));
@@ -78,6 +94,7 @@ fn write(
     };
     push(&Line::Header(Box::new(header)));
     for (&u, (history, _)) in mine.iter().zip(&ran.results) {
+        // Within u32: a grid has at most u32::MAX points, a plan as many reps.
         push(&Line::Rep(Rep::new((u / reps) as u32, (u % reps) as u32, history)));
     }
     // The checksum covers every byte before the end line.

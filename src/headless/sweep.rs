@@ -18,11 +18,12 @@ pub(crate) fn sweep(
     threads: Option<u32>,
     part: Option<Shard>,
 ) -> Result<()> {
-    let points = sweep::presets(&setup.preset, grid).map_err(crate::error::Error::Set)?;
     let plan = plan(setup, reps, goals, threads);
     if let Some(part) = part {
+        // Made point by point as the share takes them, never all at once.
         return shard::sweep(setup, grid, plan, part);
     }
+    let points = sweep::presets(&setup.preset, grid).map_err(crate::error::Error::Set)?;
     eprintln!("{} grid points x {reps} repetitions x {goals} goals", points.len());
     let progress = bar(points.len() as u64 * u64::from(reps) * u64::from(goals), "sweep");
     let table = sweep::run(&points, &setup.net, plan, grid, &mut |done, _| {

@@ -73,6 +73,12 @@ impl Shard {
     pub fn takes(self, unit: u64) -> bool {
         unit % u64::from(self.count) == u64::from(self.index)
     }
+
+    /// The units of `0..total` this shard takes, in order, without
+    /// enumerating the others.
+    pub fn units(self, total: u64) -> impl Iterator<Item = u64> {
+        (u64::from(self.index)..total).step_by(self.count as usize)
+    }
 }
 
 /// What a shard file holds.

@@ -42,8 +42,10 @@ impl std::str::FromStr for Axis {
     }
 }
 
-/// Every combination of the axes' values, as `name=value` lists.
-pub fn combinations(axes: &[Axis]) -> Vec<Vec<String>> {
+/// Every combination of the axes' values, as `name=value` lists: the
+/// order [`Grid::point`] numbers them in, made all at once.
+#[cfg(test)]
+fn combinations(axes: &[Axis]) -> Vec<Vec<String>> {
     axes.iter().fold(vec![Vec::new()], |acc, axis| {
         acc.iter()
             .flat_map(|prefix| {
@@ -79,20 +81,68 @@ fn check_axis(axis: &Axis) -> Result<(), FieldError> {
     }
 }
 
+/// The most units (point, repetition) a plan may have: counters stay exact
+/// in a float (the README's ranges).
+pub const MOST_UNITS: u64 = 1 << 53;
+
+/// The most points a grid may have: a shard file numbers them in 32 bits.
+const MOST_POINTS: u64 = u32::MAX as u64;
+
+/// A grid of points, enumerated on demand: its size is known at once and a
+/// point is made only when asked for, so a shard of a huge sweep costs what
+/// its share costs. Point `i` is the `i`-th of [`combinations`] (the last
+/// axis varies fastest).
+#[derive(Clone, Copy, Debug)]
+pub struct Grid<'a> {
+    base: &'a Preset,
+    axes: &'a [Axis],
+    len: u64,
+}
+
+impl<'a> Grid<'a> {
+    /// The grid of `axes` over `base`: every axis one that varies what its
+    /// rows say, and at most 2^32 - 1 points.
+    pub fn new(base: &'a Preset, axes: &'a [Axis]) -> Result<Self, FieldError> {
+        axes.iter().try_for_each(check_axis)?;
+        let len = axes
+            .iter()
+            .try_fold(1u64, |n, a| n.checked_mul(a.values.len() as u64))
+            .filter(|&n| n <= MOST_POINTS)
+            .ok_or_else(|| FieldError::new("--grid", "has more points than a sweep can number (2^32 - 1)"))?;
+        Ok(Self { base, axes, len })
+    }
+
+    /// How many points.
+    pub fn len(&self) -> u64 {
+        self.len
+    }
+
+    /// The preset every point varies.
+    pub fn base(&self) -> &'a Preset {
+        self.base
+    }
+
+    /// Point `i`'s assignments and preset (`--set`'s checks on each).
+    pub fn point(&self, mut i: u64) -> Result<(Vec<String>, Preset), FieldError> {
+        let mut assignments = vec![String::new(); self.axes.len()];
+        for (slot, axis) in assignments.iter_mut().zip(self.axes).rev() {
+            let n = axis.values.len() as u64;
+            *slot = format!("{}={}", axis.name, axis.values[(i % n) as usize]);
+            i /= n;
+        }
+        let mut preset = self.base.clone();
+        for a in &assignments {
+            preset.set(a)?;
+        }
+        Ok((assignments, preset))
+    }
+}
+
 /// Check that every combination makes a valid preset before anything runs,
 /// and that every axis varies what its rows say.
 pub fn presets(base: &Preset, axes: &[Axis]) -> Result<Vec<(Vec<String>, Preset)>, FieldError> {
-    axes.iter().try_for_each(check_axis)?;
-    combinations(axes)
-        .into_iter()
-        .map(|assignments| {
-            let mut preset = base.clone();
-            for a in &assignments {
-                preset.set(a)?;
-            }
-            Ok((assignments, preset))
-        })
-        .collect()
+    let grid = Grid::new(base, axes)?;
+    (0..grid.len()).map(|i| grid.point(i)).collect()
 }
 
 /// Every (grid point, repetition) of a sweep as a job, point-major: unit
@@ -184,5 +234,24 @@ mod tests {
         assert_eq!(combos[5], ["a=2", "b=z"]);
         assert!("nothing".parse::<Axis>().is_err());
         assert!("a=".parse::<Axis>().is_err());
+    }
+
+    #[test]
+    fn a_grid_numbers_its_points_as_the_product_without_making_them() {
+        let base = Preset::builtin("paper").unwrap();
+        let axes: Vec<Axis> = ["alvis.k_r=1,2".parse().unwrap(), "alvis.q=0.1,0.2,0.3".parse().unwrap()].into();
+        let grid = Grid::new(&base, &axes).unwrap();
+        assert_eq!(grid.len(), 6);
+        for (i, combo) in combinations(&axes).iter().enumerate() {
+            let (assignments, preset) = grid.point(i as u64).unwrap();
+            assert_eq!(&assignments, combo);
+            assert_eq!(preset.alvis.k_r, if i < 3 { 1.0 } else { 2.0 });
+        }
+        // Four axes of a hundred values: numbered at once, never made.
+        let values = (1..=100).map(|v| format!("0.{v:03}")).collect::<Vec<_>>().join(",");
+        let huge: Vec<Axis> = (0..4).map(|_| format!("alvis.q={values}").parse().unwrap()).collect();
+        assert_eq!(Grid::new(&base, &huge).unwrap().len(), 100_000_000);
+        let too_many: Vec<Axis> = (0..5).map(|_| format!("alvis.q={values}").parse().unwrap()).collect();
+        assert!(Grid::new(&base, &too_many).is_err(), "10^10 points cannot be numbered");
     }
 }

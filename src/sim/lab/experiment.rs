@@ -177,12 +177,15 @@ pub fn run_jobs_watching<T: Send>(
 
 /// The jobs of a plan: `preset` with each repetition's seed.
 pub fn jobs(preset: &Preset, plan: &Plan) -> Vec<Preset> {
-    (0..plan.reps)
-        .map(|rep| Preset {
-            seed: rep_seed(plan, rep),
-            ..preset.clone()
-        })
-        .collect()
+    (0..plan.reps).map(|rep| job(preset, plan, rep)).collect()
+}
+
+/// Repetition `rep` of `preset` under `plan`: the preset with its seed.
+pub fn job(preset: &Preset, plan: &Plan, rep: u32) -> Preset {
+    Preset {
+        seed: rep_seed(plan, rep),
+        ..preset.clone()
+    }
 }
 
 /// Run the plan on `plan.threads` threads (see [`run_jobs`]).

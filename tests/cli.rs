@@ -39,7 +39,11 @@ fn json_summary_of_a_small_fixed_run() {
     insta::assert_json_snapshot!(value, {
         ".wall_seconds" => "[wall time]",
         ".iterations_per_second" => "[rate]",
+        ".simd" => "[simd]",
     });
+    let simd = value["simd"].as_str().expect("the summary names the SIMD level");
+    let known = alvis_tui::sim::model::simd::SIMD_LEVELS;
+    assert!(known.iter().any(|(_, level)| *level == simd), "{simd}");
 }
 
 #[test]

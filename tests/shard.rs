@@ -24,6 +24,8 @@ fn without_timing(text: &str) -> String {
                 "\"wall_seconds\"",
                 "\"iterations_per_second\"",
                 "\"threads\"",
+                // The machine the whole run ran on; a merge does not say.
+                "\"simd\"",
             ]
             .iter()
             .any(|k| l.contains(k))

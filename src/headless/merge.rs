@@ -43,7 +43,9 @@ fn experiment(main: Series, baseline: Option<Series>, json: bool, outputs: &Outp
     }
     let outcome = outcomes(main).remove(0);
     let baseline = baseline.map(|b| outcomes(b).remove(0));
-    let summary = Summary::new(&preset, &outcome);
+    let mut summary = Summary::new(&preset, &outcome);
+    // The shards may have run on other machines: this one's SIMD says nothing.
+    summary.simd = None;
     let curve = outputs.wanted(0).then(|| csv::curve(&outcome));
     // A random run is its own baseline.
     let level = baseline.as_ref().unwrap_or(&outcome);

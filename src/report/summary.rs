@@ -51,6 +51,11 @@ pub struct Summary {
     pub wall_seconds: f64,
     /// Worker threads.
     pub threads: u32,
+    /// The instruction set the kernels ran with on this machine
+    /// ([`crate::sim::model::simd::SIMD_LEVELS`]); none for a merge of shards
+    /// that may have run elsewhere.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub simd: Option<&'static str>,
 }
 
 impl Summary {
@@ -81,6 +86,7 @@ impl Summary {
             iterations_per_second: outcome.total_iterations as f64 / wall.max(1e-9),
             wall_seconds: wall,
             threads: outcome.plan.threads,
+            simd: Some(crate::sim::model::simd::simd_level()),
         }
     }
 

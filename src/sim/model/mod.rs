@@ -3,12 +3,12 @@
 //! presets and runs.
 //!
 //! May use: std without `fs`, `os`, `thread`, `process`; serde, ron,
-//! nalgebra, rand, rand_xoshiro, libm, thiserror. Never: `sim::store`,
+//! nalgebra, rand, rand_xoshiro, libm, thiserror, pulp. Never: `sim::store`,
 //! `sim::lab`, anything above `sim`. Shaped to become a workspace member by a
 //! `git mv` (docs/architecture.md says what that needs).
 //!
 //! The floor is the shared vocabulary (`error`, `validate`, `limits`,
-//! `rng`, `choice`); above it, one folder per concept of the paper.
+//! `rng`, `choice`, `simd`); above it, one folder per concept of the paper.
 
 pub mod agent;
 pub mod body;
@@ -21,4 +21,5 @@ pub mod preset;
 pub mod reaching;
 pub mod rng;
 pub mod run;
+pub mod simd;
 pub(crate) mod validate;

@@ -59,7 +59,7 @@ impl<'n> Batch<'n> {
     pub fn new(net: &'n FkNet) -> Self {
         Self {
             net,
-            arch: pulp::Arch::new(),
+            arch: *crate::sim::model::simd::ARCH,
             slots: std::array::from_fn(|_| None),
             trunks: Trunks::default(),
         }

@@ -100,7 +100,7 @@ impl Alvis {
         if ablation.exact_jacobian {
             body.trunk.jacobian(theta).tr_mul(error)
         } else {
-            body.net.input_gradient(&body.net.forward(theta), error)
+            body.net.error_channel(theta, error)
         }
     }
 

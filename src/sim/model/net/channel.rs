@@ -64,9 +64,10 @@ fn dot<S: pulp::Simd, const N: usize>(simd: S, a: &[f64], b: &[f64; N]) -> f64 {
     total
 }
 
-/// Hidden units whose back-pass sums run side by side in the vector
-/// registers (every instruction set pulp targets has four `f64` lanes or
-/// more).
+/// Hidden units whose back-pass sums run side by side: one AVX2 register of
+/// `f64` (an AVX-512 register holds two such groups, SSE2 and NEON half of
+/// one, and `pulp::Scalar` runs them one after the other, all with the same
+/// bits).
 const UNITS: usize = 4;
 
 /// [`dot`] of [`UNITS`] consecutive columns of `w` (N rows each, as stored)

@@ -69,6 +69,10 @@ pub enum Command {
     SetParam(String),
     /// Every live parameter back to the preset's value.
     RestoreParams,
+    /// Side by side: end the time per goal's recent window at this goal,
+    /// the last both runs have ended, so that the faster run's goal n is
+    /// drawn against the slower's goal n however far ahead it is.
+    ChartUpTo(u64),
     /// Stop the thread.
     Quit,
 }
@@ -182,6 +186,10 @@ pub enum Notice {
     NotWhileReaching,
     /// A key of one screen pressed on another.
     NotOnThisScreen(Screen),
+    /// `^Z` with no job-control shell to continue the explorer.
+    CannotSuspend,
+    /// The go-to prompt's text (its start) is neither an iteration nor a goal.
+    NotATarget(String),
     /// Reaching restarted from the preset's start and target.
     ReachRestarted,
     /// A moved arrow has no pose, so errors went back to the arrow.
@@ -202,7 +210,8 @@ impl Notice {
             | Notice::LoadFailed(_)
             | Notice::Refused(_)
             | Notice::RecordFailed(_)
-            | Notice::Stopped(_) => Tone::Error,
+            | Notice::Stopped(_)
+            | Notice::NotATarget(_) => Tone::Error,
             _ => Tone::Info,
         }
     }

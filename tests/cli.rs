@@ -16,6 +16,14 @@ fn help_text() {
     insta::assert_snapshot!(stdout(&out));
 }
 
+/// A JSON summary names the instruction set the kernels ran with, one pulp
+/// can dispatch to.
+fn names_a_known_simd_level(value: &serde_json::Value) {
+    let simd = value["simd"].as_str().expect("the summary names the SIMD level");
+    let known = alvis_tui::sim::model::simd::SIMD_LEVELS;
+    assert!(known.iter().any(|(_, level)| *level == simd), "{simd}");
+}
+
 #[test]
 fn json_summary_of_a_small_fixed_run() {
     let dir = temp_dir("json");
@@ -41,9 +49,7 @@ fn json_summary_of_a_small_fixed_run() {
         ".iterations_per_second" => "[rate]",
         ".simd" => "[simd]",
     });
-    let simd = value["simd"].as_str().expect("the summary names the SIMD level");
-    let known = alvis_tui::sim::model::simd::SIMD_LEVELS;
-    assert!(known.iter().any(|(_, level)| *level == simd), "{simd}");
+    names_a_known_simd_level(&value);
 }
 
 #[test]
@@ -500,6 +506,7 @@ fn ignored_option_combinations_are_refused() {
     assert!(json.status.success(), "{}", stderr(&json));
     let value: serde_json::Value = serde_json::from_str(&stdout(&json)).unwrap();
     assert_eq!(value["total_iterations"], 50);
+    names_a_known_simd_level(&value);
 }
 
 /// Counters from a file cannot wrap, and records a run could not have made

@@ -26,6 +26,9 @@ pub struct StepsSummary {
     pub iterations_this_goal: u64,
     /// Iterations this process ran, per second of wall time.
     pub iterations_per_second: f64,
+    /// The instruction set the error channel ran with here
+    /// ([`crate::sim::model::simd::SIMD_LEVELS`]).
+    pub simd: &'static str,
 }
 
 impl StepsSummary {
@@ -45,6 +48,7 @@ impl StepsSummary {
             current_goal: run.preset.goals.labels[run.goal as usize].clone(),
             iterations_this_goal: run.iterations_this_goal,
             iterations_per_second: steps as f64 / wall.max(1e-9),
+            simd: crate::sim::model::simd::simd_level(),
         }
     }
 

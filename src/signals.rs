@@ -38,6 +38,9 @@ static TERMINAL_HELD: AtomicBool = AtomicBool::new(false);
 /// drawn afresh.
 static REDRAW: AtomicBool = AtomicBool::new(false);
 
+/// Set while the terminal is given back for a stop.
+static RELEASED: AtomicBool = AtomicBool::new(false);
+
 /// Start the threads that wait for the handled signals and for job
 /// control. Call once, first thing in `main`.
 pub fn install() -> std::io::Result<()> {
@@ -67,7 +70,13 @@ pub fn install() -> std::io::Result<()> {
 /// Stop the job as a shell's `^Z` would (the explorer's key for it);
 /// false, doing nothing, when no shell can continue it.
 pub fn suspend() -> bool {
-    resumable() && rustix::process::kill_current_process_group(rustix::process::Signal::TSTP).is_ok()
+    if !resumable() {
+        return false;
+    }
+    // Before the job stops: once the shell has the terminal back, a
+    // process of the stopped job that changes its mode is stopped itself.
+    give_back(&mut std::io::stdout().lock());
+    rustix::process::kill_current_process_group(rustix::process::Signal::TSTP).is_ok()
 }
 
 /// Whether a job-control shell can continue the process once stopped: it
@@ -89,26 +98,37 @@ fn stop() {
     if !resumable() {
         return;
     }
-    let held = TERMINAL_HELD.load(Ordering::SeqCst);
     let mut out = std::io::stdout().lock();
-    if held {
-        let _ = disable_raw_mode();
-        let _ = crossterm::execute!(
-            out,
-            DisableMouseCapture,
-            DisableBracketedPaste,
-            LeaveAlternateScreen,
-            crossterm::cursor::Show
-        );
-        let _ = out.flush();
-    }
+    give_back(&mut out);
     let _ = signal_hook::low_level::emulate_default_handler(SIGTSTP);
+}
+
+/// Raw mode off, main screen, cursor shown, no mouse reports, once per stop.
+fn give_back(out: &mut std::io::StdoutLock<'_>) {
+    if !TERMINAL_HELD.load(Ordering::SeqCst) || RELEASED.swap(true, Ordering::SeqCst) {
+        return;
+    }
+    let _ = disable_raw_mode();
+    let _ = crossterm::execute!(
+        out,
+        DisableMouseCapture,
+        DisableBracketedPaste,
+        LeaveAlternateScreen,
+        crossterm::cursor::Show
+    );
+    let _ = out.flush();
 }
 
 /// SIGCONT: take the terminal again as the explorer set it up, and ask for
 /// a full redraw (the shell drew over it, or it was stopped from outside).
 fn resume() {
     if !TERMINAL_HELD.load(Ordering::SeqCst) {
+        return;
+    }
+    // Stopped by SIGSTOP, which cannot be caught, it still holds the
+    // terminal: only the screen needs drawing again.
+    if !RELEASED.swap(false, Ordering::SeqCst) {
+        REDRAW.store(true, Ordering::SeqCst);
         return;
     }
     let mut out = std::io::stdout().lock();

@@ -51,6 +51,14 @@ pub fn text(notice: &Notice) -> String {
         Notice::Restored(n) => format!("{n} parameters back to the preset's values"),
         Notice::Branched { at, then } => format!("new branch from iteration {}: {}", grouped(*at), text(then)),
         Notice::RecordFailed(reason) => format!("recording stopped: {reason}"),
+        Notice::Ended(ending) => ended(ending),
+        _ => screens(notice),
+    }
+}
+
+/// The words for a key that does not act here and for reaching's notices.
+fn screens(notice: &Notice) -> String {
+    match notice {
         Notice::NotWhileReaching => "stepping back is for the ALVIS run (m switches)".into(),
         Notice::NotOnThisScreen(Screen::Compare) => "not while two runs are side by side".into(),
         Notice::NotATarget(text) => {
@@ -66,7 +74,7 @@ pub fn text(notice: &Notice) -> String {
         Notice::NoPoseForArrow => "no pose of the arm puts a and b on this arrow: errors stay on the arrow".into(),
         Notice::Errors(Errors::Arrow) => "errors: the arrow (a and b)".into(),
         Notice::Errors(Errors::AllJoints) => "errors: every joint of the pose".into(),
-        Notice::Ended(ending) => ended(ending),
+        _ => unreachable!("every other notice is worded by `text`"),
     }
 }
 

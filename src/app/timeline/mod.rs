@@ -55,10 +55,13 @@ pub const DENSE: usize = 10;
 pub const SPARSE: usize = 128;
 
 /// A run without its history or folded goals, how many goals had ended
-/// (folded ones included), and how many journal entries it has taken.
+/// (folded ones included), and how many journal entries it has taken. The
+/// run is boxed: the maps shift their entries as checkpoints come and go,
+/// and a pointer moves where the whole run would (a tenth of the worker's
+/// time beside the simulation, measured with `perf`).
 #[derive(Clone, Debug)]
 struct Checkpoint {
-    run: Run,
+    run: Box<Run>,
     goals: u64,
     applied: usize,
 }
@@ -161,7 +164,7 @@ impl Timeline {
         let mut run = self.run.without_history();
         run.folded = GoalBins::default();
         Checkpoint {
-            run,
+            run: Box::new(run),
             goals: self.folded_total().goals + self.run.history.len() as u64,
             applied: self.next,
         }
@@ -276,7 +279,7 @@ impl Timeline {
             .get(&at)
             .or_else(|| self.sparse.get(&at))
             .expect("a checkpoint found by start_for");
-        let mut run = checkpoint.run.clone();
+        let mut run = Run::clone(&checkpoint.run);
         let kept = checkpoint.goals - self.folded_total().goals;
         run.history = self.goals[..kept as usize].to_vec();
         run.folded = std::mem::take(&mut self.run.folded);
@@ -349,6 +352,7 @@ mod tests {
         assert!(most <= SPARSE + DENSE + 1, "{most} checkpoints");
         let units = t.run().alvis.do_be.len() + t.run().alvis.dont_be.len();
         let bytes = std::mem::size_of::<Checkpoint>()
+            + std::mem::size_of::<Run>()
             + units * std::mem::size_of::<crate::sim::model::agent::units::SphericalUnit>();
         assert!(
             bytes < 24_000,

@@ -3,7 +3,7 @@
 //! between keys), local ALVIS and the goal network on the same plan, seeds
 //! and schedule.
 
-use super::{plan, run_with_bar};
+use super::{plan, run_watching_with_bar, run_with_bar};
 use crate::cli::HeadlessArgs;
 use crate::error::Result;
 use crate::report::generalise::{self as report, Pair};
@@ -31,7 +31,9 @@ pub(crate) fn generalise(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
     };
     let (local, network) = (contender(GoalsAs::Units), contender(GoalsAs::Inputs));
     let local_outcome = run_with_bar(&local, plan, "local ALVIS");
-    let network_outcome = run_with_bar(&network, plan, "goal network");
+    let undone_trainings =
+        |run: &crate::sim::model::run::Run| run.goal_inputs.as_ref().map_or(0, |g| g.undone_trainings);
+    let (network_outcome, undone) = run_watching_with_bar(&network, plan, "goal network", &undone_trainings);
     let pair = Pair {
         preset: &network.preset,
         training,
@@ -55,12 +57,13 @@ pub(crate) fn generalise(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
         )
     } else {
         format!(
-            "{} x {}, seed {}, preset '{}', training on {} goals\n\n{table}",
+            "{} x {}, seed {}, preset '{}', training on {} goals\n\n{table}{}",
             counted(u64::from(plan.reps), "repetition"),
             counted(u64::from(plan.goals), "goal"),
             plan.seed,
             setup.preset.name,
-            training
+            training,
+            diverged(&undone)
         )
     };
     let contents = [
@@ -68,4 +71,32 @@ pub(crate) fn generalise(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
         figure.as_deref().map(str::as_bytes),
     ];
     Ok(outputs.finish(&text, &contents)?)
+}
+
+/// The note that the goal network's training diverged (and was undone, see
+/// [`crate::sim::model::net::goal_net::GoalNet::train`]) in some
+/// repetitions; empty when it never did.
+fn diverged(undone: &[Vec<u64>]) -> String {
+    let per_rep: Vec<u64> = undone.iter().map(|r| r.last().copied().unwrap_or(0)).collect();
+    let total: u64 = per_rep.iter().sum();
+    if total == 0 {
+        return String::new();
+    }
+    let reps = per_rep.iter().filter(|&&n| n > 0).count();
+    format!(
+        "\nThe goal network's training diverged and was undone, then taken at half the rate, {} in {} of {}.\n",
+        counted(total, "time"),
+        reps,
+        counted(per_rep.len() as u64, "repetition")
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_note_counts_undone_trainings_and_is_silent_without() {
+        assert_eq!(super::diverged(&[vec![0, 0], vec![0]]), "");
+        let note = super::diverged(&[vec![0, 2, 3], vec![], vec![1]]);
+        assert!(note.contains(", 4 times in 2 of 3 repetitions."), "{note}");
+    }
 }

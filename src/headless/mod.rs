@@ -41,10 +41,23 @@ fn plan(setup: &Setup, reps: u32, goals: u32, requested: Option<u32>) -> Plan {
 
 /// Run `plan` with a progress bar of its goals.
 fn run_with_bar(setup: &Setup, plan: Plan, what: &str) -> Outcome {
+    run_watching_with_bar(setup, plan, what, &|_| ()).0
+}
+
+/// [`run_with_bar`], keeping per repetition what `watch` reads of the run
+/// after each goal (see [`runner::run_jobs_watching`]).
+fn run_watching_with_bar<T: Send>(
+    setup: &Setup,
+    plan: Plan,
+    what: &str,
+    watch: runner::Watch<'_, T>,
+) -> (Outcome, Vec<Vec<T>>) {
     let progress = bar(u64::from(plan.reps) * u64::from(plan.goals), what);
-    let outcome = runner::run(&setup.preset, &setup.net, plan, &mut |done, _| {
-        progress.set_position(done);
-    });
+    let jobs = runner::jobs(&setup.preset, &plan);
+    let (ran, watched) =
+        runner::run_jobs_watching(&jobs, &setup.net, (plan.goals, watch), plan.threads, &mut |done, _| {
+            progress.set_position(done);
+        });
     progress.finish_and_clear();
-    outcome
+    (Outcome::new(plan, ran), watched)
 }

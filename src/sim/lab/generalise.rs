@@ -159,6 +159,30 @@ mod tests {
     }
 
     #[test]
+    fn the_repetition_whose_goal_network_blew_up_now_trains() {
+        // Seed 2's repetition 37 started saturated: at rate 0.3 its first
+        // training overflowed the weights and every later goal was capped;
+        // at 0.45 (which validation accepts) likewise.
+        let base = paper();
+        let plan = Plan {
+            reps: 38,
+            goals: 12,
+            seed: 2,
+            threads: 1,
+        };
+        for rate in [0.3, 0.45] {
+            let mut p = preset(&base, 300, GoalsAs::Inputs);
+            p.alvis.goal_net.rate = rate;
+            p.seed = crate::sim::lab::experiment::rep_seed(&plan, 37);
+            let mut run = crate::sim::model::run::Run::new(p, base.builtin_network().unwrap());
+            run.run_goals_checked(plan.goals as usize).unwrap();
+            run.check_all().unwrap();
+            assert!(run.history.iter().all(|r| !r.capped), "rate {rate}");
+            assert!(run.goal_inputs.as_ref().unwrap().undone_trainings > 0, "rate {rate}");
+        }
+    }
+
+    #[test]
     fn first_visits_take_each_goals_first_time_after_training() {
         let rec = |goal, iterations, capped| GoalRecord {
             goal,

@@ -118,6 +118,16 @@ pub fn format_version_in(found: u32, oldest: u32, newest: u32) -> Result<(), Fie
     }
 }
 
+/// A counter left out of files while it is zero (serde's
+/// `skip_serializing_if`), so files of runs that never counted read as before.
+#[expect(
+    clippy::trivially_copy_pass_by_ref,
+    reason = "serde's skip_serializing_if passes a reference"
+)]
+pub(crate) fn is_zero(n: &u64) -> bool {
+    *n == 0
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -48,6 +48,10 @@ pub struct GoalInputs {
     pub strength: f64,
     /// X₀: the configuration when the current goal was posed.
     pub start: Config,
+    /// Trainings undone because they diverged ([`GoalNet::train`]): zero in
+    /// a run whose network never did, and left out of its files then.
+    #[serde(default, skip_serializing_if = "crate::sim::model::validate::is_zero")]
+    pub undone_trainings: u64,
 }
 
 /// A goal judged at X' (step 5's test): which goal, the don't-be that won,
@@ -71,6 +75,7 @@ impl GoalInputs {
             net: GoalNet::random(&mut rng),
             strength: 0.0,
             start: *x,
+            undone_trainings: 0,
         }
     }
 
@@ -118,12 +123,12 @@ impl GoalInputs {
     }
 
     /// Steps 5.1 and 5.2 of the variant: G(target, X₀) moves towards X' by
-    /// `goal_net.steps` gradient steps of rate `goal_net.rate`, and s⁺ grows.
+    /// `goal_net.steps` gradient steps of rate `goal_net.rate` (each undone
+    /// if it overshoots, see [`GoalNet::train`]), and s⁺ grows.
     pub fn learn(&mut self, params: &AlvisParams, target: (f64, f64), x: &Config) {
         let u = input(target, &self.start);
-        for _ in 0..params.goal_net.steps {
-            self.net.train_step(&u, x, params.goal_net.rate);
-        }
+        let undone = self.net.train(&u, x, (params.goal_net.rate, params.goal_net.steps));
+        self.undone_trainings = self.undone_trainings.saturating_add(u64::from(undone));
         self.strength = grown(self.strength, params.p_plus, params.strength_cap);
     }
 
@@ -161,6 +166,7 @@ mod tests {
             },
             strength: 2.0,
             start: Config::zeros(),
+            undone_trainings: 0,
         }
     }
 

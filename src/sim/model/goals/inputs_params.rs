@@ -69,7 +69,9 @@ impl GoalNetParams {
     /// Check the ranges: a rate in (0, 0.5] and at most 1000 steps, so that
     /// a success costs bounded time. Inputs and targets are coordinates of an
     /// arm of length about 1; measured on `paper`, rate 0.6 already diverges
-    /// (almost every goal capped), 0.3 does not.
+    /// (almost every goal capped), 0.3 does not. No rate bound alone keeps
+    /// every training stable (see `GoalNet::train`, which undoes one that
+    /// diverges).
     pub fn validate(&self) -> Result<(), FieldError> {
         in_range("rate", self.rate, f64::MIN_POSITIVE, 0.5)?;
         count("steps", u64::from(self.steps), 1, 1000)

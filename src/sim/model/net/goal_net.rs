@@ -43,6 +43,11 @@ impl GoalNet {
         Self::random_with(rng, 1.0)
     }
 
+    /// ½|G(u) − `target`|², the squared distance a training step reduces.
+    pub fn loss(&self, u: &Input, target: &Config) -> f64 {
+        0.5 * (self.forward(u).output - target).norm_squared()
+    }
+
     /// One plain gradient step of rate `rate` towards output `target` at `u`.
     pub fn train_step(&mut self, u: &Input, target: &Config, rate: f64) {
         let g = self.gradient(u, &self.forward(u), target);
@@ -51,7 +56,48 @@ impl GoalNet {
         self.w2 -= g.w2 * rate;
         self.b2 -= g.b2 * rate;
     }
+
+    /// Step 5.1 of the variant: `steps` gradient steps of rate `rate`
+    /// towards `target` at `u`, kept only if together they did not raise the
+    /// loss and left every weight within [`Mlp::validate`]'s bound; if they
+    /// did, they are undone and taken again at half the rate, at most
+    /// [`RETRIES`] times (then the network stays as it was). Returns how many
+    /// times they were undone.
+    ///
+    /// Why a check and not a smaller rate: on one pair the output error of a
+    /// step is multiplied by about 1 − rate·λ, where λ ≥ 1 + |h|² (the
+    /// output layer's part; the hidden layer's adds to it) and |h|² reaches
+    /// [`HIDDEN`] as the hidden units saturate. The steps converge only while
+    /// rate·λ < 2, so no rate above 2/17 is safe for every state of the
+    /// network, and the default 0.3 is safe only while |h|² < 5.7: a network
+    /// that starts saturated (seed 2's repetition 37) multiplied its error by
+    /// about 4 a step until the weights overflowed. Why the steps together
+    /// and not each: single steps of a converging training do overshoot a
+    /// little now and then (seed 1's runs do), and they are the rule as
+    /// published; only a training that ends further from X' than it began
+    /// has diverged.
+    pub fn train(&mut self, u: &Input, target: &Config, (rate, steps): (f64, u32)) -> u32 {
+        let loss = self.loss(u, target);
+        let before = self.clone();
+        let mut rate = rate;
+        for undone in 0..RETRIES {
+            for _ in 0..steps {
+                self.train_step(u, target, rate);
+            }
+            if self.loss(u, target) <= loss && self.validate().is_ok() {
+                return undone;
+            }
+            *self = before.clone();
+            rate *= 0.5;
+        }
+        RETRIES
+    }
 }
+
+/// How many times a diverging training is halved before it is given up:
+/// 2⁻¹⁰ of the largest rate validation accepts is below 2/17 · 2⁻⁶, far
+/// inside the stable range whatever the hidden units' state.
+pub const RETRIES: u32 = 10;
 
 #[cfg(test)]
 mod tests {
@@ -67,7 +113,7 @@ mod tests {
     }
 
     fn loss(net: &GoalNet, u: &Input, target: &Config) -> f64 {
-        0.5 * (net.forward(u).output - target).norm_squared()
+        net.loss(u, target)
     }
 
     #[test]
@@ -143,6 +189,63 @@ mod tests {
         assert!((net.w1[(0, 1)] - 0.02).abs() < 1e-15);
         // Units without a path to the error are untouched.
         assert_eq!((net.b1[1], net.w2[(1, 0)], net.b2[1]), (0.0, 0.0, 0.0));
+    }
+
+    /// A network whose input weights are scaled by `gain`: at gain 4 and
+    /// more most hidden units sit on their knees' far side, |h|² near 16.
+    fn saturated(seed: u64, gain: f64) -> GoalNet {
+        let mut net = GoalNet::random(&mut SimRng::seed_from(seed));
+        net.w1 *= gain;
+        net.b1 *= gain;
+        net
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(200))]
+        /// At every rate validation accepts, on fresh and saturated networks
+        /// alike, a training never ends further from its target than it began,
+        /// and leaves a network that would load.
+        #[test]
+        fn training_cannot_diverge_at_an_accepted_rate(
+            rate in f64::MIN_POSITIVE..=0.5,
+            seed in 0u64..1000,
+            gain in 1.0..8.0f64,
+            steps in 1u32..=30,
+        ) {
+            let mut net = saturated(seed, gain);
+            let mut rng = SimRng::seed_from(seed ^ 0x5eed);
+            let u = Input::from_fn(|_, _| rng.symmetric(1.0));
+            let target = Config::from_fn(|_, _| rng.symmetric(1.0));
+            let before = net.loss(&u, &target);
+            let undone = net.train(&u, &target, (rate, steps));
+            let after = net.loss(&u, &target);
+            proptest::prop_assert!(after <= before, "{before} -> {after} at rate {rate}");
+            proptest::prop_assert!(net.validate().is_ok());
+            proptest::prop_assert!(undone < RETRIES, "a training was given up at rate {rate}");
+        }
+    }
+
+    #[test]
+    fn a_diverging_training_is_undone_and_taken_again_at_half_the_rate() {
+        // Saturated, |h|² ≈ 16: rate 0.45 multiplies the error by about
+        // 1 − 0.45 · 17 ≈ −6.7 a step; 0.45/4 < 2/17 converges.
+        let (mut net, mut plain) = (saturated(4, 6.0), saturated(4, 6.0));
+        let u = input((0.1, 0.3), &Config::repeat(0.2));
+        let target = Config::repeat(0.3);
+        for _ in 0..30 {
+            plain.train_step(&u, &target, 0.45);
+        }
+        assert!(
+            plain.loss(&u, &target) > 1e6 * net.loss(&u, &target),
+            "the plain rule diverges"
+        );
+        let before = net.loss(&u, &target);
+        assert_eq!(net.train(&u, &target, (0.45, 30)), 2);
+        assert!(net.loss(&u, &target) < 1e-6 * before);
+        // What a training at a quarter of the rate does in the first place.
+        let mut quarter = saturated(4, 6.0);
+        assert_eq!(quarter.train(&u, &target, (0.45 / 4.0, 30)), 0);
+        assert_eq!(quarter, net);
     }
 
     #[test]

@@ -35,21 +35,13 @@ pub struct GoalBin {
     /// Of which abandoned at the cap.
     pub capped: u64,
     /// Of which interrupted by a posed goal (left out of files while zero).
-    #[serde(default, skip_serializing_if = "is_zero")]
+    #[serde(default, skip_serializing_if = "crate::sim::model::validate::is_zero")]
     pub interrupted: u64,
     /// Iterations they took.
     pub iterations: u64,
     /// Of which the interrupted goals took (left out of files while zero).
-    #[serde(default, skip_serializing_if = "is_zero")]
+    #[serde(default, skip_serializing_if = "crate::sim::model::validate::is_zero")]
     pub interrupted_iterations: u64,
-}
-
-#[expect(
-    clippy::trivially_copy_pass_by_ref,
-    reason = "serde's skip_serializing_if passes a reference"
-)]
-fn is_zero(n: &u64) -> bool {
-    *n == 0
 }
 
 impl GoalBin {

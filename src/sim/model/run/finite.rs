@@ -1,6 +1,6 @@
 //! A run's state checked for finiteness where it can go bad, cheaply: after
-//! each goal (the arm and the units of the goal that just ended, the only
-//! ones its search changed), every [`CHECK_EVERY`] iterations of one long
+//! each goal (the arm, the units of the goal that just ended, the only ones
+//! its search changed, and the goal network if there is one), every [`CHECK_EVERY`] iterations of one long
 //! goal, and in full before every save. The validated ranges
 //! ([`crate::sim::model::limits`]) keep the arithmetic finite, so a failed check means a
 //! range let through a value it should not have: the run stops with the
@@ -71,7 +71,13 @@ impl Run {
                 return Err(self.non_finite(FieldError::new(name, "is not finite or out of range")));
             }
         }
-        Ok(())
+        match &self.goal_inputs {
+            Some(g) => g
+                .net
+                .validate()
+                .map_err(|e| self.non_finite(e.under("goal_inputs.net"))),
+            None => Ok(()),
+        }
     }
 
     /// The check due after the step that returned `event`: the goal that
@@ -139,6 +145,14 @@ mod tests {
         assert!(run.check_after(&Event::Searching).is_err());
         assert!(run.check_all().is_err());
         run.alvis.dont_be[bad].w_in[3] = 0.0;
+        let mut variant = run.clone();
+        variant.goal_inputs = Some(Box::new(crate::sim::model::agent::goal_inputs::GoalInputs::new(
+            1, &run.arm.x,
+        )));
+        assert!(variant.check_after(&ended(other)).is_ok());
+        variant.goal_inputs.as_mut().unwrap().net.w2[(2, 3)] = f64::INFINITY;
+        let message = variant.check_after(&ended(other)).unwrap_err().to_string();
+        assert!(message.contains("(goal_inputs.net: contains a NaN"), "{message}");
         run.arm.x[0] = f64::INFINITY;
         assert!(
             run.check_after(&ended(other))

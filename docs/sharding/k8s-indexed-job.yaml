@@ -1,13 +1,31 @@
 # The same sweep as a Kubernetes Indexed Job: each pod's completion index is
-# its shard. The shards land on a shared volume; when the Job has completed,
+# its shard. Needs Kubernetes 1.29 or later (backoffLimitPerIndex is beta and
+# on by default from 1.29; older clusters reject or ignore it), and a storage
+# class that offers ReadWriteMany (NFS, CephFS, a cloud file share), since up
+# to ten pods on different nodes write to the one volume. The image is built
+# by docs/sharding/Containerfile.
 #
 #   kubectl apply -f docs/sharding/k8s-indexed-job.yaml
-#   kubectl wait --for=condition=complete job/alvis-sweep --timeout=2h
-#   alvis-tui merge /mnt/alvis-shards/sweep-*.jsonl > sweep.md     # wherever the volume is mounted
+#   until kubectl get job/alvis-sweep -o jsonpath='{.status.conditions[?(@.status=="True")].type}' \
+#       | grep -qE 'Complete|Failed'; do sleep 30; done     # returns on failure too
+#   kubectl get job/alvis-sweep -o jsonpath='{.status.conditions[?(@.type=="Complete")].status}' | grep -q True
+#   kubectl apply -f docs/sharding/k8s-merge-job.yaml
+#   kubectl wait --for=condition=complete job/alvis-merge --timeout=10m && kubectl logs job/alvis-merge > sweep.md
 #
-# A pod writes to a temporary name and renames it when alvis-tui has exited
-# successfully, so a retried index never leaves a half-written shard behind.
-# `completions` and the N of --shard must agree.
+# (`kubectl wait --for=condition=complete` alone would wait out its timeout
+# when the Job fails.) A pod writes to a temporary name and renames it when
+# alvis-tui has exited successfully, so a retried index never leaves a
+# half-written shard behind. `completions` and the N of --shard must agree.
+apiVersion: v1
+kind: PersistentVolumeClaim
+metadata:
+  name: alvis-shards
+spec:
+  accessModes: ["ReadWriteMany"]
+  resources:
+    requests:
+      storage: 1Gi
+---
 apiVersion: batch/v1
 kind: Job
 metadata:
@@ -22,7 +40,7 @@ spec:
       restartPolicy: Never
       containers:
         - name: shard
-          image: registry.example.org/alvis-tui:latest # any image with the alvis-tui binary on its PATH
+          image: registry.example.org/alvis-tui:0.1.0 # built by docs/sharding/Containerfile
           command: ["/bin/sh", "-c"]
           args:
             - >-

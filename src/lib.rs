@@ -94,9 +94,16 @@ pub fn run(cli: &Cli) -> Result<(), Error> {
                     headless::steps(&setup, h, &cli.snapshot)
                 }
                 RunMode::Alvis if let Some(part) = cli.shard.shard => headless::shard_experiment(&setup, h, part),
+                RunMode::Alvis if let (true, Some(seeds)) = (h.generalise, h.seeds) => {
+                    headless::pooled_generalise(&setup, h, seeds)
+                }
                 RunMode::Alvis if h.generalise => headless::generalise(&setup, h),
                 RunMode::Alvis if h.per_key => headless::per_key(&setup, h),
+                RunMode::Alvis if let (true, Some(seeds)) = (h.compare, h.seeds) => {
+                    headless::pooled_compare(&setup, h, seeds)
+                }
                 RunMode::Alvis if h.compare => headless::compare(&setup, h),
+                RunMode::Alvis if let Some(seeds) = h.seeds => headless::pooled_experiment(&setup, h, seeds),
                 RunMode::Alvis => headless::experiment(&setup, h),
             }
         }

@@ -62,7 +62,7 @@ const TABLE: &[(Context, &str, bool, &[&str])] = &[
         Context::Experiment,
         "the headless experiment",
         true,
-        &["headless", "reps", "goals", "threads", "json", "out", "plot"],
+        &["headless", "reps", "goals", "threads", "json", "out", "plot", "seeds"],
     ),
     (
         Context::Shard,
@@ -88,6 +88,7 @@ const TABLE: &[(Context, &str, bool, &[&str])] = &[
             "out",
             "plot",
             "contenders",
+            "seeds",
         ],
     ),
     (
@@ -122,6 +123,7 @@ const TABLE: &[(Context, &str, bool, &[&str])] = &[
             "json",
             "out",
             "plot",
+            "seeds",
         ],
     ),
     (

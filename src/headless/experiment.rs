@@ -49,19 +49,8 @@ fn plot(setup: &Setup, outcome: &Outcome) -> String {
 pub(crate) fn compare(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
     let outputs = Outputs::check(&[args.out.as_deref(), args.plot.as_deref()])?;
     let plan = plan(setup, args.reps, args.goals, args.threads);
-    let set = args.contenders.as_deref().map_or(&comparison::SETS[0], |name| {
-        comparison::SETS
-            .iter()
-            .find(|s| s.name == name)
-            .expect("clap checked the name")
-    });
-    let total = set.runs.len() as u64 * u64::from(plan.reps) * u64::from(plan.goals);
-    let progress = bar(total, "comparing");
-    let rows = comparison::run_set(set, &setup.preset, &setup.net, plan, &mut |name, done, _| {
-        progress.set_message(name.to_string());
-        progress.set_position(done);
-    });
-    progress.finish_and_clear();
+    let set = contender_set(args);
+    let rows = compare_rows(setup, set, plan);
     let table = comparison::markdown(&rows, true) + &per_key_tables(&rows);
     let written_table = args.out.as_ref().map(|path| {
         if path.extension().is_some_and(|e| e == "md") {
@@ -97,6 +86,28 @@ pub(crate) fn compare(setup: &Setup, args: &HeadlessArgs) -> Result<()> {
         figure.as_deref().map(str::as_bytes),
     ];
     Ok(outputs.finish(&text, &contents)?)
+}
+
+/// The set of contenders `--contenders` names (the first by default).
+pub(super) fn contender_set(args: &HeadlessArgs) -> &'static comparison::Contenders {
+    args.contenders.as_deref().map_or(&comparison::SETS[0], |name| {
+        comparison::SETS
+            .iter()
+            .find(|s| s.name == name)
+            .expect("clap checked the name")
+    })
+}
+
+/// Every contender of `set` on `plan`, with a progress bar.
+pub(super) fn compare_rows(setup: &Setup, set: &comparison::Contenders, plan: Plan) -> Vec<comparison::Row> {
+    let total = set.runs.len() as u64 * u64::from(plan.reps) * u64::from(plan.goals);
+    let progress = bar(total, "comparing");
+    let rows = comparison::run_set(set, &setup.preset, &setup.net, plan, &mut |name, done, _| {
+        progress.set_message(name.to_string());
+        progress.set_position(done);
+    });
+    progress.finish_and_clear();
+    rows
 }
 
 /// The per-key comparison, for a set whose rows carry per-key reports.

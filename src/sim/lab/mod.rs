@@ -1,7 +1,7 @@
 //! Experiments: the Figure 7 runner and its plans, the thread pool that
 //! cannot hang, repetitions in lock-step SIMD lanes (bit for bit the scalar
 //! run), the generalisation experiment of goals as inputs, and each goal's
-//! recorded do-be.
+//! recorded do-be, and results pooled over base seeds.
 //!
 //! May use: `sim::model`, std `thread`/`sync`, pulp. Never: `sim::store`,
 //! the disk, anything above `sim`.
@@ -11,3 +11,4 @@ pub mod generalise;
 pub mod lanes;
 pub(crate) mod pool;
 pub(crate) mod recorded;
+pub mod seeds;

@@ -1,0 +1,100 @@
+//! `--seeds A..B`: each seed's row is that seed's own run, the pooled row
+//! their mean, and ratios are to the random baseline run on the same seed.
+
+mod common;
+
+use common::{alvis, stderr, stdout, temp_dir};
+
+fn ok(args: &[&str], dir: &std::path::Path) -> String {
+    let out = alvis(args, dir);
+    assert!(out.status.success(), "{args:?}: {}", stderr(&out));
+    stdout(&out)
+}
+
+fn json(args: &[&str], dir: &std::path::Path) -> serde_json::Value {
+    serde_json::from_str(&ok(args, dir)).unwrap()
+}
+
+const SMALL: [&str; 6] = ["--reps", "3", "--goals", "8", "--threads", "1"];
+
+#[test]
+fn each_seeds_row_is_its_own_run_and_the_pooled_row_their_mean() {
+    let dir = temp_dir("seeds-experiment");
+    let pooled = ok(&[&["--headless", "--seeds", "2..4"], &SMALL[..]].concat(), &dir);
+    let mut ratios = Vec::new();
+    for seed in ["2", "3", "4"] {
+        let run = |policy| {
+            json(
+                &[
+                    &["--headless", "--json", "--seed", seed, "--policy", policy],
+                    &SMALL[..],
+                ]
+                .concat(),
+                &dir,
+            )
+        };
+        let (a, r) = (run("alvis"), run("random"));
+        let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap();
+        let ratio = f(&a, "steady_iterations_per_goal") / f(&r, "mean_iterations_per_goal");
+        let row = format!(
+            "| {seed} | {:.1} ± {:.1} | {:.1} ± {:.1} | {ratio:.3} |",
+            f(&a, "steady_iterations_per_goal"),
+            f(&a, "steady_ci95"),
+            f(&r, "mean_iterations_per_goal"),
+            f(&r, "mean_ci95")
+        );
+        assert!(pooled.contains(&row), "{row} in\n{pooled}");
+        ratios.push(ratio);
+    }
+    let mean = ratios.iter().sum::<f64>() / 3.0;
+    assert!(pooled.contains(&format!("| **{mean:.3} ± ")), "{mean} in\n{pooled}");
+    assert!(pooled.contains("(Student's t, 2 degrees of freedom)"), "{pooled}");
+}
+
+/// The ratio column of a generalisation table, row by row.
+fn ratio_column(table: &str) -> Vec<String> {
+    table
+        .lines()
+        .filter(|l| l.starts_with("| ") && !l.starts_with("| targets"))
+        .map(|l| l.trim_end_matches(" |").rsplit(" | ").next().unwrap().to_string())
+        .collect()
+}
+
+#[test]
+fn the_generalisation_per_seed_ratios_are_each_seeds_own_table() {
+    let dir = temp_dir("seeds-generalise");
+    let small = ["--reps", "3", "--goals", "20", "--threads", "1"];
+    let pooled = ok(
+        &[&["--headless", "--generalise", "--seeds", "1..2"], &small[..]].concat(),
+        &dir,
+    );
+    let per_seed = pooled.split("network / local per seed:").nth(1).unwrap();
+    let rows: Vec<Vec<&str>> = per_seed
+        .lines()
+        .filter(|l| l.starts_with("| ") && !l.starts_with("| targets"))
+        .map(|l| l.trim_end_matches(" |").split(" | ").skip(1).collect())
+        .collect();
+    for (column, seed) in ["1", "2"].iter().enumerate() {
+        let own = ok(
+            &[&["--headless", "--generalise", "--seed", seed], &small[..]].concat(),
+            &dir,
+        );
+        let mine: Vec<String> = rows.iter().map(|r| r[column].to_string()).collect();
+        assert_eq!(mine, ratio_column(&own), "seed {seed}:\n{pooled}\n{own}");
+    }
+}
+
+#[test]
+fn a_bad_range_or_a_command_without_seeds_is_refused_in_one_line() {
+    let dir = temp_dir("seeds-refused");
+    for args in [
+        &["--headless", "--seeds", "3..1"][..],
+        &["--headless", "--seeds", "1..8", "--seed", "2"],
+        &["--headless", "--per-key", "--seeds", "1..8"],
+        &["sweep", "--grid", "alvis.k_r=1", "--seeds", "1..8"],
+    ] {
+        let out = alvis(args, &dir);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(stdout(&out).is_empty(), "{args:?}");
+    }
+}

@@ -75,7 +75,7 @@ fn shard_files(dir: &Path, prefix: &str) -> Vec<String> {
     let mut files: Vec<String> = std::fs::read_dir(dir)
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .filter(|n| n.starts_with(prefix) && n.ends_with(".jsonl"))
+        .filter(|n| n.starts_with(prefix) && Path::new(n).extension().is_some_and(|e| e == "jsonl"))
         .map(|n| dir.join(n).display().to_string())
         .collect();
     files.sort();

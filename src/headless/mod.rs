@@ -8,6 +8,7 @@ mod generalise;
 mod merge;
 mod per_key;
 mod replay;
+mod seeds;
 mod sensitivity;
 mod shard;
 mod steps;
@@ -18,6 +19,7 @@ pub(crate) use experiment::{compare, experiment};
 pub(crate) use generalise::generalise;
 pub(crate) use merge::merge;
 pub(crate) use per_key::per_key;
+pub(crate) use seeds::{compare as pooled_compare, experiment as pooled_experiment, generalise as pooled_generalise};
 pub(crate) use sensitivity::sensitivity;
 pub(crate) use shard::experiment as shard_experiment;
 pub(crate) use steps::{reach, steps};
@@ -41,10 +43,23 @@ fn plan(setup: &Setup, reps: u32, goals: u32, requested: Option<u32>) -> Plan {
 
 /// Run `plan` with a progress bar of its goals.
 fn run_with_bar(setup: &Setup, plan: Plan, what: &str) -> Outcome {
+    run_watching_with_bar(setup, plan, what, &|_| ()).0
+}
+
+/// [`run_with_bar`], keeping per repetition what `watch` reads of the run
+/// after each goal (see [`runner::run_jobs_watching`]).
+fn run_watching_with_bar<T: Send>(
+    setup: &Setup,
+    plan: Plan,
+    what: &str,
+    watch: runner::Watch<'_, T>,
+) -> (Outcome, Vec<Vec<T>>) {
     let progress = bar(u64::from(plan.reps) * u64::from(plan.goals), what);
-    let outcome = runner::run(&setup.preset, &setup.net, plan, &mut |done, _| {
-        progress.set_position(done);
-    });
+    let jobs = runner::jobs(&setup.preset, &plan);
+    let (ran, watched) =
+        runner::run_jobs_watching(&jobs, &setup.net, (plan.goals, watch), plan.threads, &mut |done, _| {
+            progress.set_position(done);
+        });
     progress.finish_and_clear();
-    outcome
+    (Outcome::new(plan, ran), watched)
 }

@@ -45,20 +45,21 @@ fn worker_rate() -> f64 {
     let (update_tx, updates) = mpsc::channel();
     let handle = std::thread::spawn(move || worker.serve(&command_rx, &update_tx));
     let start = Instant::now();
-    let mut last = 0;
-    // The UI side: take every view as the explorer would, ~30 times a second.
+    // The rate between the first view and the last, each stamped as it
+    // arrives: a view is up to a frame old when read, and that lag cancels.
+    let mut first: Option<(Instant, u64)> = None;
+    let mut last: Option<(Instant, u64)> = None;
     while start.elapsed().as_secs_f64() < SECONDS {
-        std::thread::sleep(Duration::from_millis(33));
-        for update in updates.try_iter() {
-            if let Update::View(view) = update {
-                last = view.alvis().map_or(last, |a| a.total_iterations);
-            }
+        if let Ok(Update::View(view)) = updates.recv_timeout(Duration::from_millis(100)) {
+            let seen = (Instant::now(), view.alvis().map_or(0, |a| a.total_iterations));
+            first.get_or_insert(seen);
+            last = Some(seen);
         }
     }
-    let elapsed = start.elapsed().as_secs_f64();
     commands.send(Command::Quit).unwrap();
     handle.join().unwrap();
-    last as f64 / elapsed
+    let ((t0, i0), (t1, i1)) = (first.expect("views came"), last.expect("views came"));
+    (i1 - i0) as f64 / (t1 - t0).as_secs_f64()
 }
 
 fn main() {

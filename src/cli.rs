@@ -23,6 +23,7 @@ use crate::sim::model::preset::RunMode;
 #[command(name = "alvis-tui", version, about, long_about, max_term_width = 100)]
 #[command(group(clap::ArgGroup::new("single_run").args(["steps", "replay"]).multiple(true)))]
 #[command(group(clap::ArgGroup::new("screens").args(["render", "cast"]).multiple(true)))]
+#[command(group(clap::ArgGroup::new("checksummed").args(["load", "replay"]).multiple(false)))]
 pub struct Cli {
     /// What to do instead of opening the explorer.
     #[command(subcommand)]
@@ -184,9 +185,9 @@ pub struct SnapshotArgs {
     /// Where the explorer's `s` key saves snapshots.
     #[arg(long, value_name = "DIR", default_value = "snapshots", conflicts_with = "headless")]
     pub snapshot_dir: PathBuf,
-    /// Load a snapshot whose checksum does not match (one edited by hand);
-    /// every other check still applies.
-    #[arg(long, requires = "load")]
+    /// Load a snapshot or replay a journal whose checksums do not match (one
+    /// edited by hand); every other check still applies.
+    #[arg(long, requires = "checksummed")]
     pub allow_edited: bool,
 }
 

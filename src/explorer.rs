@@ -50,7 +50,7 @@ fn runs(setup: Setup, snapshots: &SnapshotArgs, side_by_side: bool) -> Result<(V
         return Ok((runs, None));
     }
     if let Some(path) = &snapshots.replay {
-        let replay = journal_file::read(path)?;
+        let replay = journal_file::read(path, snapshots.allow_edited)?;
         if let Some(dropped) = &replay.dropped {
             eprintln!("alvis-tui: {}", crate::report::printable::line(dropped));
         }

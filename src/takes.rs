@@ -50,7 +50,7 @@ const TABLE: &[(Context, &str, bool, &[&str])] = &[
         Context::ExplorerReplay,
         "the explorer's --replay (the journal names its preset)",
         false,
-        &["replay", "record", "snapshot-dir"],
+        &["replay", "allow-edited", "record", "snapshot-dir"],
     ),
     (
         Context::ExplorerReach,
@@ -146,7 +146,17 @@ const TABLE: &[(Context, &str, bool, &[&str])] = &[
         Context::Replay,
         "a headless --replay (the journal names its preset)",
         false,
-        &["headless", "replay", "steps", "render", "cast", "size", "json", "save"],
+        &[
+            "headless",
+            "replay",
+            "allow-edited",
+            "steps",
+            "render",
+            "cast",
+            "size",
+            "json",
+            "save",
+        ],
     ),
     (
         Context::Reach,

@@ -71,7 +71,7 @@ fn a_headless_replay_saves_what_the_session_reached() {
     let saved = std::fs::read_to_string(dir.join("end.ron")).unwrap();
     let expected = alvis_tui::sim::store::snapshot::to_ron_with(timeline.run(), Some(timeline.journal()));
     assert!(saved == expected, "the binary's replay differs from the session");
-    assert!(journal(&dir.join("s.journal")).is_ok());
+    assert!(journal(&dir.join("s.journal"), false).is_ok());
     std::fs::write(dir.join("bad.journal"), "Start(format_version: 9)\n").unwrap();
     let out = alvis(&["--headless", "--replay", "bad.journal"], &dir);
     assert_eq!(out.status.code(), Some(2));

@@ -71,7 +71,7 @@ fn saved(notice: Option<Notice>) -> PathBuf {
 
 /// The file's journal replayed to `until`, as snapshot text.
 fn replayed(record: &Path, until: u64) -> String {
-    let replay = journal_file::read(record).expect("the recording reads back");
+    let replay = journal_file::read(record, false).expect("the recording reads back");
     let run = replay.journal.replay(replay.net, until).expect("it replays");
     snapshot::to_ron_with(&run, Some(&replay.journal))
 }

@@ -10,14 +10,16 @@ use std::time::Duration;
 
 use common::{alvis, alvis_within, stderr, temp_dir};
 
-/// A journal of a fresh paper run with `lines` after its start record.
+/// A journal of a fresh paper run with `lines` after its start record,
+/// each with its checksum, as the program writes them.
 fn journal(dir: &Path, name: &str, lines: &[&str]) {
+    use alvis_tui::sim::store::journal_file::{Record, sealed};
     let run = common::run("paper");
     let journal = alvis_tui::sim::model::run::journal::Journal::of(&run);
-    let start = alvis_tui::sim::store::journal_file::Record::start(&journal, &run.net);
-    let mut text = ron::to_string(&start).unwrap() + "\n";
+    let start = Record::start(&journal, &run.net);
+    let mut text = sealed(&ron::to_string(&start).unwrap()) + "\n";
     for line in lines {
-        text += line;
+        text += &sealed(line);
         text += "\n";
     }
     std::fs::write(dir.join(name), text).unwrap();
@@ -68,4 +70,21 @@ fn a_torn_last_line_is_reported_and_the_rest_replays() {
         std::fs::read(dir.join("t.ron")).unwrap(),
         std::fs::read(dir.join("w.ron")).unwrap()
     );
+}
+
+#[test]
+fn an_edited_journal_is_refused_and_allow_edited_replays_it() {
+    let dir = temp_dir("journal-edited");
+    journal(&dir, "j.journal", &["Change(at: 120, change: Set(\"alvis.k_r=2\"))"]);
+    let text = std::fs::read_to_string(dir.join("j.journal")).unwrap();
+    std::fs::write(dir.join("j.journal"), text.replace("k_r=2", "k_r=3")).unwrap();
+    let out = alvis(&["--headless", "--replay", "j.journal"], &dir);
+    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("j.journal") && err.contains("line 2") && err.contains("was edited"),
+        "{err}"
+    );
+    let out = alvis(&["--headless", "--replay", "j.journal", "--allow-edited"], &dir);
+    assert!(out.status.success(), "{}", stderr(&out));
 }

@@ -28,7 +28,7 @@ impl Start {
     pub(crate) fn of(setup: &Setup, args: &HeadlessArgs, snapshots: &SnapshotArgs) -> Result<Self> {
         let steps = args.steps.unwrap_or(0);
         if let Some(path) = &snapshots.replay {
-            let replay = journal_file::read(path)?;
+            let replay = journal_file::read(path, snapshots.allow_edited)?;
             if let Some(dropped) = &replay.dropped {
                 eprintln!("alvis-tui: {}", crate::report::printable::line(dropped));
             }

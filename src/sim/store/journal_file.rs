@@ -1,13 +1,16 @@
 //! The journal as a file that grows as the session goes (`--record`) and
 //! plays it again (`--replay`): one RON record per line, each appended and
-//! flushed when it happens, so a crash loses nothing already done.
+//! flushed when it happens, so a crash loses nothing already done. Each
+//! record ends in a RON comment with the FNV-1a checksum of its text, so an
+//! edit is detected as a snapshot's is (`--allow-edited` reads it anyway);
+//! format 1 files, written before, carry none.
 //!
 //! ```text
-//! Start(format_version: 1, net: "8c0f…", start: (…the preset…), paired: false)
-//! Change(at: 1200, change: Set("alvis.k_r=2"))
-//! Change(at: 1450, change: Pose(4))
-//! Branch(at: 1300)
-//! Change(at: 1300, change: Policy(Random))
+//! Start(format_version: 2, net: "8c0f…", start: (…the preset…), paired: false) // fnv1a 3f0c…
+//! Change(at: 1200, change: Set("alvis.k_r=2")) // fnv1a 91d2…
+//! Change(at: 1450, change: Pose(4)) // fnv1a 0b7e…
+//! Branch(at: 1300) // fnv1a 5a11…
+//! Change(at: 1300, change: Policy(Random)) // fnv1a c4e9…
 //! ```
 //! `Branch(at)` drops every change after `at` (the user went back to `at`
 //! and changed something there); a later `Start` (a reset) begins again.
@@ -23,13 +26,34 @@ use crate::sim::model::error::{FieldError, FileProblem, LoadError};
 use crate::sim::model::net::fk_net::FkNet;
 use crate::sim::model::preset::Preset;
 use crate::sim::model::run::journal::{Change, Entry, Journal};
-use crate::sim::model::validate::format_version;
+use crate::sim::model::validate::format_version_in;
 use crate::sim::store::destination::Destination;
 use crate::sim::store::preset_file::{self, Origin};
 use crate::sim::store::snapshot::fnv1a;
 
-/// The journal file format this build writes and reads.
-pub const JOURNAL_FORMAT: u32 = 1;
+/// The journal file format this build writes; it reads this and the
+/// format before it, whose records carry no checksum.
+pub const JOURNAL_FORMAT: u32 = 2;
+
+/// What separates a record from its checksum on a line.
+const MARK: &str = " // fnv1a ";
+
+/// A record's line: its text and the checksum of that text.
+fn line_of(record: &Record) -> String {
+    sealed(&ron::to_string(record).expect("a record always serialises")) + "\n"
+}
+
+/// `text` with its checksum, as a line of a journal ends (without the
+/// newline).
+pub fn sealed(text: &str) -> String {
+    format!("{text}{MARK}{:016x}", fnv1a(text.as_bytes()))
+}
+
+/// Whether a line's record matches its checksum: `None` where it has none.
+fn checked(line: &str) -> Option<bool> {
+    let (text, sum) = line.rsplit_once(MARK)?;
+    Some(sum.trim() == format!("{:016x}", fnv1a(text.as_bytes())))
+}
 
 /// One line of a journal file.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -151,8 +175,7 @@ impl Recorder {
 
     /// Append one record and flush it to the operating system.
     pub fn write(&mut self, record: &Record) -> Result<(), LoadError> {
-        let mut line = ron::to_string(record).expect("a record always serialises");
-        line.push('\n');
+        let line = line_of(record);
         self.file
             .write_all(line.as_bytes())
             .and_then(|()| self.file.flush())
@@ -179,25 +202,52 @@ pub struct Replay {
     pub dropped: Option<String>,
 }
 
+/// Why a line's record is not the one written, if it is not: its checksum
+/// does not match, or a format 2 session's line has none. `edited` allows
+/// both, as `--allow-edited` does for snapshots.
+fn unwritten(line: &str, record: &Record, checksummed: bool, edited: bool) -> Option<&'static str> {
+    let required = match record {
+        Record::Start { format_version, .. } => *format_version >= 2,
+        _ => checksummed,
+    };
+    match checked(line) {
+        _ if edited => None,
+        Some(false) => Some("was edited: its checksum does not match (--allow-edited replays it anyway)"),
+        None if required => Some("has no checksum, which format 2 records carry (--allow-edited replays it anyway)"),
+        _ => None,
+    }
+}
+
 /// Read a journal file: the last session in it, with its network (found
 /// beside the file or among the shipped ones) checked against the recorded
-/// one.
-pub fn read(path: &Path) -> Result<Replay, LoadError> {
+/// one; `edited` reads records whose checksums do not match.
+pub fn read(path: &Path, edited: bool) -> Result<Replay, LoadError> {
     let text = super::input::read_text(path)?;
     let mut session: Option<(String, Journal)> = None;
+    let mut checksummed = false;
     let mut dropped = None;
     let lines: Vec<(usize, &str)> = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty()).collect();
     for (k, &(i, line)) in lines.iter().enumerate() {
-        let record: Record = match ron::from_str(line) {
-            Ok(record) => record,
-            // The crash case: the session ended while its last record was
-            // being written. Everything before it is replayed.
-            Err(_) if k + 1 == lines.len() && k > 0 && !text.ends_with('\n') => {
-                dropped = Some(format!(
-                    "{}: line {} is cut short (the recording stopped while writing it): replaying the {k} complete records before it",
-                    path.display(),
-                    i + 1
-                ));
+        // The crash case: the session ended while its last record was being
+        // written (cut in its text or in its checksum). Everything before it
+        // is replayed.
+        let torn = k + 1 == lines.len() && k > 0 && !text.ends_with('\n');
+        let record = match ron::from_str::<Record>(line) {
+            Ok(record) => match unwritten(line, &record, checksummed, edited) {
+                None => record,
+                Some(_) if torn => {
+                    dropped = Some(cut_short(path, i, k));
+                    break;
+                }
+                Some(problem) => {
+                    return Err(LoadError::invalid(
+                        path,
+                        FieldError::new(format!("line {}", i + 1), problem),
+                    ));
+                }
+            },
+            Err(_) if torn => {
+                dropped = Some(cut_short(path, i, k));
                 break;
             }
             Err(e) => {
@@ -208,6 +258,9 @@ pub fn read(path: &Path) -> Result<Replay, LoadError> {
                 return Err(error);
             }
         };
+        if let Record::Start { format_version, .. } = &record {
+            checksummed = *format_version >= 2;
+        }
         let at_line = |e: FieldError| LoadError::invalid(path, e.under(&format!("line {}", i + 1)));
         take(&mut session, record).map_err(at_line)?;
     }
@@ -225,6 +278,15 @@ pub fn read(path: &Path) -> Result<Replay, LoadError> {
     Ok(Replay { journal, net, dropped })
 }
 
+/// What a replay says of a last line cut short (line `i`, after `k` records).
+fn cut_short(path: &Path, i: usize, k: usize) -> String {
+    format!(
+        "{}: line {} is cut short (the recording stopped while writing it): replaying the {k} complete records before it",
+        path.display(),
+        i + 1
+    )
+}
+
 /// Fold one record into the session read so far.
 fn take(session: &mut Option<(String, Journal)>, record: Record) -> Result<(), FieldError> {
     match (record, session.as_mut()) {
@@ -237,7 +299,7 @@ fn take(session: &mut Option<(String, Journal)>, record: Record) -> Result<(), F
             },
             _,
         ) => {
-            format_version(v, JOURNAL_FORMAT)?;
+            format_version_in(v, 1, JOURNAL_FORMAT)?;
             let journal = Journal {
                 start: *start,
                 paired,
@@ -265,6 +327,44 @@ mod tests {
     }
 
     #[test]
+    fn an_edited_record_is_refused_unless_edits_are_allowed() {
+        let preset = Preset::builtin(DEFAULT_PRESET).unwrap();
+        let net = preset.builtin_network().unwrap();
+        let journal = Journal::of(&Run::new(preset, net.clone()));
+        let path = temp("edited");
+        let start = line_of(&Record::start(&journal, &net));
+        let change = line_of(&Record::Change {
+            at: 10,
+            change: Change::Set("alvis.q=0.05".into()),
+        });
+        std::fs::write(&path, format!("{start}{change}")).unwrap();
+        assert_eq!(read(&path, false).unwrap().journal.entries.len(), 1);
+        // One digit changed, the checksum kept.
+        std::fs::write(&path, format!("{start}{}", change.replace("0.05", "0.06"))).unwrap();
+        let err = read(&path, false).unwrap_err().to_string();
+        assert!(err.contains("line 2") && err.contains("was edited"), "{err}");
+        let edited = read(&path, true).unwrap();
+        assert_eq!(edited.journal.entries[0].change, Change::Set("alvis.q=0.06".into()));
+        // A format 2 record without its checksum is refused; cut inside the
+        // checksum at the end, it is the crash case.
+        let bare = change.split(MARK).next().unwrap().to_string();
+        std::fs::write(&path, format!("{start}{bare}\n")).unwrap();
+        assert!(read(&path, false).unwrap_err().to_string().contains("has no checksum"));
+        std::fs::write(&path, format!("{start}{}", &change[..change.len() - 5])).unwrap();
+        let torn = read(&path, false).unwrap();
+        assert!(torn.dropped.is_some() && torn.journal.entries.is_empty());
+        // Format 1, written before checksums, reads without them.
+        let old = start
+            .split(MARK)
+            .next()
+            .unwrap()
+            .replace("format_version:2", "format_version:1");
+        std::fs::write(&path, format!("{old}\n{bare}\n")).unwrap();
+        assert_eq!(read(&path, false).unwrap().journal.entries.len(), 1);
+        let _ = std::fs::remove_file(&path);
+    }
+
+    #[test]
     fn a_recorded_session_reads_back_with_its_branches() {
         let preset = Preset::builtin(DEFAULT_PRESET).unwrap();
         let net = preset.builtin_network().unwrap();
@@ -282,7 +382,7 @@ mod tests {
         ] {
             recorder.write(&record).unwrap();
         }
-        let replay = read(&path).unwrap();
+        let replay = read(&path, false).unwrap();
         assert_eq!(
             replay.journal.entries,
             [
@@ -298,10 +398,10 @@ mod tests {
         );
         assert_eq!(replay.net, net);
         std::fs::write(&path, "Change(at: 1, change: Pose(2))\n").unwrap();
-        let err = read(&path).unwrap_err().to_string();
+        let err = read(&path, false).unwrap_err().to_string();
         assert!(err.ends_with("line 1: comes before the Start record"), "{err}");
         std::fs::write(&path, "Start(\n").unwrap();
-        let err = read(&path).unwrap_err().to_string();
+        let err = read(&path, false).unwrap_err().to_string();
         assert!(err.starts_with(&format!("{}:1:", path.display())), "{err}");
         std::fs::remove_file(&path).unwrap();
     }
@@ -333,6 +433,6 @@ mod tests {
         assert!(full.unwrap_err().to_string().starts_with("/dev/full: cannot write"));
         let fresh = dir.path().join("k.journal");
         Recorder::create(&fresh).unwrap().begin(&session).unwrap();
-        assert_eq!(read(&fresh).unwrap().net, net);
+        assert_eq!(read(&fresh, false).unwrap().net, net);
     }
 }

@@ -109,6 +109,12 @@ fn give_back(out: &mut std::io::StdoutLock<'_>) {
         return;
     }
     let _ = disable_raw_mode();
+    leave_screen(out);
+}
+
+/// Main screen, cursor shown, no mouse or paste reports (raw mode is the
+/// terminal device's, set apart).
+fn leave_screen(out: &mut std::io::StdoutLock<'_>) {
     let _ = crossterm::execute!(
         out,
         DisableMouseCapture,
@@ -171,14 +177,7 @@ fn restore_terminal() {
     let (done, finished) = mpsc::channel();
     let spawned = std::thread::Builder::new().spawn(move || {
         let mut out = std::io::stdout().lock();
-        let _ = crossterm::execute!(
-            out,
-            DisableMouseCapture,
-            DisableBracketedPaste,
-            LeaveAlternateScreen,
-            crossterm::cursor::Show
-        );
-        let _ = out.flush();
+        leave_screen(&mut out);
         let _ = done.send(());
         loop {
             std::thread::park();

@@ -121,22 +121,13 @@ fn side_by_side_the_runs_are_aligned_by_goal() {
 /// window ends and each draws goals up to it.
 #[test]
 fn far_ahead_the_faster_run_is_drawn_on_the_slower_run_s_goals() {
-    use alvis_tui::app::{Options, Speed, Update, Worker};
+    use alvis_tui::app::{Update, Worker};
     let worker = |policy, goals| {
         let (mut preset, net) = common::preset("paper");
         preset.policy = policy;
         let mut run = Run::paired(preset, net);
         run.run_goals(goals);
-        let options = Options {
-            snapshot_dir: common::temp_dir("far-ahead"),
-            paused: true,
-            speed: Speed::PerSecond(1),
-            allow_edited: false,
-            journal: None,
-            record: None,
-            named: None,
-        };
-        Worker::new(run, options)
+        Worker::new(run, common::paused_options("far-ahead"))
     };
     let mut workers = [worker(Policy::Alvis, 700), worker(Policy::Random, 200)];
     let mut a = App::new(false);

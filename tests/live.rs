@@ -5,7 +5,7 @@ mod common;
 
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
-use alvis_tui::app::{App, Command, Options, Speed, Update, Worker};
+use alvis_tui::app::{App, Command, Update, Worker};
 use alvis_tui::ui::render_to_string;
 
 struct Explorer {
@@ -15,18 +15,9 @@ struct Explorer {
 
 impl Explorer {
     fn new() -> Self {
-        let options = Options {
-            snapshot_dir: common::temp_dir("live"),
-            paused: true,
-            speed: Speed::PerSecond(1),
-            allow_edited: false,
-            journal: None,
-            record: None,
-            named: None,
-        };
         let mut explorer = Self {
             app: App::new(false),
-            worker: Worker::new(common::run("paper"), options),
+            worker: Worker::new(common::run("paper"), common::paused_options("live")),
         };
         explorer.show();
         explorer
@@ -108,14 +99,9 @@ fn a_run_begun_with_set_is_starred_in_the_status() {
     let (named, net) = common::preset("paper");
     let mut preset = named.clone();
     preset.set("alvis.k_r=4").expect("an accepted value");
-    let options = Options {
-        snapshot_dir: common::temp_dir("live-set"),
-        paused: true,
-        speed: Speed::PerSecond(1),
-        allow_edited: false,
-        journal: None,
-        record: None,
+    let options = alvis_tui::app::Options {
         named: Some(named),
+        ..common::paused_options("live-set")
     };
     let mut explorer = Explorer {
         app: App::new(false),

@@ -96,3 +96,17 @@ pub fn stdout(o: &Output) -> String {
 pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
+
+/// A worker's options for a test: paused, at 1 iteration a second, saving
+/// into a fresh directory named for `name`, nothing loaded or recorded.
+pub fn paused_options(name: &str) -> alvis_tui::app::Options {
+    alvis_tui::app::Options {
+        snapshot_dir: temp_dir(name),
+        paused: true,
+        speed: alvis_tui::app::Speed::PerSecond(1),
+        allow_edited: false,
+        journal: None,
+        record: None,
+        named: None,
+    }
+}

@@ -10,7 +10,7 @@ mod common;
 use std::path::Path;
 use std::time::Duration;
 
-use alvis_tui::sim::store::snapshot::fnv1a;
+use alvis_tui::sim::model::fnv::fnv1a;
 use common::{alvis, alvis_within, stderr, stdout, temp_dir};
 
 /// Write shards 0..n of a small experiment to `s{i}.jsonl`.

@@ -295,6 +295,10 @@ fn a_trunk_snapshot_is_pinned() {
     let mut run = fresh(1, Policy::Alvis);
     steps(&mut run, 5_000);
     let text = snapshot::to_ron(&run);
-    let digest = format!("{:016x} {} bytes", snapshot::fnv1a(text.as_bytes()), text.len());
+    let digest = format!(
+        "{:016x} {} bytes",
+        alvis_tui::sim::model::fnv::fnv1a(text.as_bytes()),
+        text.len()
+    );
     insta::assert_snapshot!(digest);
 }

@@ -11,9 +11,9 @@ use crate::report::shard::{End, Header, Kind, Line, PROGRAM, Rep, SHARD_FORMAT, 
 use crate::report::sweep::{Axis, Grid, MOST_UNITS};
 use crate::setup::Setup;
 use crate::sim::lab::experiment::{self, Plan, threads};
+use crate::sim::model::fnv::fnv1a;
 use crate::sim::model::net::fk_net::FkNet;
 use crate::sim::model::preset::Preset;
-use crate::sim::store::snapshot::fnv1a;
 
 /// `--headless --shard I/N`: this shard's repetitions of the experiment.
 pub(crate) fn experiment(setup: &Setup, args: &HeadlessArgs, shard: Shard) -> Result<()> {

@@ -11,8 +11,8 @@ use proptest::prelude::*;
 use super::*;
 use crate::report::shard::{End, Line, PROGRAM, Rep, SHARD_FORMAT, Shard};
 use crate::report::{csv, summary::Summary};
+use crate::sim::model::fnv::fnv1a;
 use crate::sim::model::preset::Preset;
-use crate::sim::store::snapshot::fnv1a;
 
 /// A valid shard `index` of 2 of a 4-repetition, 3-goal experiment.
 fn valid(index: u32) -> String {

@@ -26,10 +26,10 @@ use serde::{Deserialize, Serialize};
 
 use super::sweep::Axis;
 use crate::sim::lab::experiment::RepResult;
+use crate::sim::model::fnv::fnv1a;
 use crate::sim::model::net::fk_net::FkNet;
 use crate::sim::model::preset::Preset;
 use crate::sim::model::run::GoalRecord;
-use crate::sim::store::snapshot::fnv1a;
 
 /// The shard file format this build writes and reads.
 pub const SHARD_FORMAT: u32 = 2;

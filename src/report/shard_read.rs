@@ -6,8 +6,8 @@
 use std::path::{Path, PathBuf};
 
 use super::shard::{End, Header, Line, PROGRAM, Rep, SHARD_FORMAT, ShardError};
+use crate::sim::model::fnv::fnv1a;
 use crate::sim::model::run::GoalRecord;
-use crate::sim::store::snapshot::fnv1a;
 
 /// The longest wall time a shard may report: a thousand years.
 const WALL_SECONDS: f64 = 3.2e10;

@@ -8,12 +8,13 @@
 //! `git mv` (docs/architecture.md says what that needs).
 //!
 //! The floor is the shared vocabulary (`error`, `validate`, `limits`,
-//! `rng`, `choice`, `simd`); above it, one folder per concept of the paper.
+//! `rng`, `choice`, `simd`, `fnv`); above it, one folder per concept of the paper.
 
 pub mod agent;
 pub mod body;
 pub(crate) mod choice;
 pub(crate) mod error;
+pub mod fnv;
 pub(crate) mod goals;
 pub(crate) mod limits;
 pub mod net;

@@ -54,6 +54,9 @@ pub fn replace(path: &Path, target: &Path, contents: &[u8]) -> Result<(), LoadEr
         .metadata()
         .map_err(|e| io_error(path, "cannot write", e))?
         .uid();
+    if temporaries::another_writer(dir, name, &temp) {
+        return Err(LoadError::file(path, crate::sim::model::error::FileProblem::Busy));
+    }
     temporaries::remove_stale(dir, owner);
     if let Some(old) = &old {
         keep_attributes(temp.file(), old).map_err(|e| io_error(path, "cannot keep its mode", e))?;

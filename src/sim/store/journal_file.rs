@@ -23,13 +23,13 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 
 use crate::sim::model::error::{FieldError, FileProblem, LoadError};
+use crate::sim::model::fnv::fnv1a;
 use crate::sim::model::net::fk_net::FkNet;
 use crate::sim::model::preset::Preset;
 use crate::sim::model::run::journal::{Change, Entry, Journal};
 use crate::sim::model::validate::format_version_in;
 use crate::sim::store::destination::Destination;
 use crate::sim::store::preset_file::{self, Origin};
-use crate::sim::store::snapshot::fnv1a;
 
 /// The journal file format this build writes; it reads this and the
 /// format before it, whose records carry no checksum.

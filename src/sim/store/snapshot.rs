@@ -16,6 +16,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use crate::sim::model::error::{FieldError, LoadError};
+use crate::sim::model::fnv::fnv1a;
 use crate::sim::model::run::Run;
 use crate::sim::model::run::journal::Journal;
 use crate::sim::model::validate::format_version_in;
@@ -57,13 +58,6 @@ pub struct Saved {
 #[serde(rename = "Snapshot")]
 struct VersionProbe {
     format_version: u32,
-}
-
-/// FNV-1a, 64 bits.
-pub fn fnv1a(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, b| {
-        (h ^ u64::from(*b)).wrapping_mul(0x0000_0100_0000_01b3)
-    })
 }
 
 /// The checksum of a run's state.

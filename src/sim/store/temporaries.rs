@@ -36,14 +36,24 @@ fn live() -> MutexGuard<'static, Vec<PathBuf>> {
     LIVE.lock().unwrap_or_else(PoisonError::into_inner)
 }
 
-/// The start of every temporary name for a destination called `name`.
+/// Bytes of a long name kept before its hash.
+const LONG_PART: usize = NAME_PART - 9;
+
+/// The start of every temporary name for a destination called `name`: the
+/// name itself when short, else its start, `~` and eight hex digits of its
+/// FNV-1a, so that two destinations never share one (their writers would
+/// take each other for one writing the same file).
 fn prefix(name: &OsStr) -> String {
-    let name = name.to_string_lossy();
-    let mut end = name.len().min(NAME_PART);
-    while !name.is_char_boundary(end) {
+    let text = name.to_string_lossy();
+    if text.len() <= NAME_PART {
+        return format!(".{text}.");
+    }
+    let mut end = LONG_PART;
+    while !text.is_char_boundary(end) {
         end -= 1;
     }
-    format!(".{}.", &name[..end])
+    let hash = crate::sim::model::fnv::fnv1a(name.as_encoded_bytes()) as u32;
+    format!(".{}~{hash:08x}.", &text[..end])
 }
 
 /// True when `entry` is named as a temporary of some destination:
@@ -65,7 +75,6 @@ fn is_temporary_name(entry: &OsStr) -> bool {
 }
 
 /// True when `entry` is named as a temporary of a destination with `prefix`.
-#[cfg(test)]
 fn is_named_for(entry: &OsStr, prefix: &str) -> bool {
     is_temporary_name(entry)
         && entry
@@ -145,6 +154,31 @@ fn is_stale(path: &Path, owner: u32) -> bool {
     ours && flock(&file, FlockOperation::NonBlockingLockExclusive).is_ok()
 }
 
+/// Whether another writer holds a temporary of the destination `name` in
+/// `dir` now (its lock taken), besides `mine`: two processes never write
+/// one file at once.
+pub fn another_writer(dir: &Path, name: &OsStr, mine: &Temporary) -> bool {
+    let prefix = prefix(name);
+    let mine = mine.file.as_ref().and_then(|f| f.path().file_name().map(OsStr::to_os_string));
+    let Ok(entries) = fs::read_dir(dir) else {
+        return false;
+    };
+    entries.filter_map(Result::ok).any(|entry| {
+        let entry_name = entry.file_name();
+        is_named_for(&entry_name, &prefix) && Some(&entry_name) != mine.as_ref() && is_held(&entry.path())
+    })
+}
+
+/// Whether a live writer holds `path`'s lock.
+fn is_held(path: &Path) -> bool {
+    let flags = (OFlags::NOFOLLOW | OFlags::NONBLOCK).bits() as i32;
+    OpenOptions::new()
+        .read(true)
+        .custom_flags(flags)
+        .open(path)
+        .is_ok_and(|file| flock(&file, FlockOperation::NonBlockingLockShared).is_err())
+}
+
 /// Remove the leftover temporaries in `dir`, of any destination, those owned
 /// by `owner` that no live writer holds.
 pub fn remove_stale(dir: &Path, owner: u32) {
@@ -188,8 +222,12 @@ mod tests {
     fn names_are_short_and_recognised() {
         let long = "x".repeat(250);
         assert_eq!(prefix(OsStr::new(&long)).len(), 1 + NAME_PART + 1);
-        // A multi-byte character is never cut in half.
-        assert_eq!(prefix(OsStr::new(&"é".repeat(20))), format!(".{}.", "é".repeat(12)));
+        // A multi-byte character is never cut in half; a long name ends in
+        // its hash.
+        let accented = prefix(OsStr::new(&"é".repeat(20)));
+        assert!(accented.starts_with(&format!(".{}~", "é".repeat(7))), "{accented}");
+        assert!(accented.len() <= 1 + NAME_PART + 1);
+        assert_eq!(prefix(OsStr::new(&"é".repeat(12))), format!(".{}.", "é".repeat(12)));
         let p = prefix(OsStr::new("fig7.csv"));
         assert!(is_named_for(OsStr::new(".fig7.csv.a1B2c3.alvis-tmp"), &p));
         assert!(!is_named_for(OsStr::new(".fig7.csv.a1B2c.alvis-tmp"), &p));
@@ -245,6 +283,27 @@ mod tests {
         assert!(left.contains(&".a.txt.Zz9Yy8.tmp".to_string()), "{left:?}");
         assert_eq!(left.len(), 3, "the live temporary stays: {left:?}");
         assert!(held.file.as_ref().unwrap().path().exists());
+    }
+
+    #[test]
+    fn a_destination_being_written_is_refused_to_a_second_writer() {
+        let dir = tempfile::tempdir().unwrap();
+        let first = Temporary::create(dir.path(), OsStr::new("out.csv")).unwrap();
+        let second = Temporary::create(dir.path(), OsStr::new("out.csv")).unwrap();
+        assert!(another_writer(dir.path(), OsStr::new("out.csv"), &second));
+        // Another file, even one whose name starts the same, is no conflict.
+        let other = Temporary::create(dir.path(), OsStr::new("out.csv.bak")).unwrap();
+        assert!(!another_writer(dir.path(), OsStr::new("out.csv.bak"), &other));
+        drop(first);
+        assert!(!another_writer(dir.path(), OsStr::new("out.csv"), &second));
+        // Long names that share their first 24 bytes have temporaries apart.
+        let a = OsStr::new("figure7-paper-seed1-reps75-a.csv");
+        let b = OsStr::new("figure7-paper-seed1-reps75-b.csv");
+        assert_ne!(prefix(a), prefix(b));
+        assert!(prefix(a).len() <= NAME_PART + 2);
+        let ta = Temporary::create(dir.path(), a).unwrap();
+        let tb = Temporary::create(dir.path(), b).unwrap();
+        assert!(!another_writer(dir.path(), a, &ta) && !another_writer(dir.path(), b, &tb));
     }
 
     #[test]

@@ -354,8 +354,18 @@ impl Cli {
     }
 
     /// Parse the process's arguments (exits with usage on error).
-    pub fn parse_args() -> Self {
-        Self::parse_from_args(std::env::args_os()).unwrap_or_else(|e| e.exit())
+    /// A refused command line is clap's first line, without its `error: `
+    /// and usage lines: one line, as every other refusal (help and
+    /// `--version` print and exit as clap does).
+    pub fn parse_args() -> Result<Self, String> {
+        Self::parse_from_args(std::env::args_os()).map_err(|e| {
+            if !e.use_stderr() {
+                e.exit()
+            }
+            let text = e.to_string();
+            let first = text.lines().next().unwrap_or_default();
+            format!("{} (--help lists the options)", first.trim_start_matches("error: "))
+        })
     }
 
     /// Parse `args` (the program's name first), noting which options were given.

@@ -9,7 +9,13 @@ fn main() -> ExitCode {
         eprintln!("alvis-tui: cannot watch for signals: {e}");
         return ExitCode::from(2);
     }
-    let cli = Cli::parse_args();
+    let cli = match Cli::parse_args() {
+        Ok(cli) => cli,
+        Err(line) => {
+            eprintln!("alvis-tui: {line}");
+            return ExitCode::from(2);
+        }
+    };
     match alvis_tui::run(&cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

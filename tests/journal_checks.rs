@@ -47,7 +47,10 @@ fn bad_values_far_iterations_and_unknown_fields_are_refused() {
         assert!(err.contains(&name) && err.contains(expected), "{line}: {err}");
     }
     let out = alvis(&["--headless", "--steps", "9007199254740993"], &dir);
-    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert_eq!(err.lines().count(), 1, "one line: {err}");
+    assert!(err.contains("9007199254740993 is not in 0..=9007199254740992"), "{err}");
 }
 
 #[test]

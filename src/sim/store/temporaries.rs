@@ -159,7 +159,10 @@ fn is_stale(path: &Path, owner: u32) -> bool {
 /// one file at once.
 pub fn another_writer(dir: &Path, name: &OsStr, mine: &Temporary) -> bool {
     let prefix = prefix(name);
-    let mine = mine.file.as_ref().and_then(|f| f.path().file_name().map(OsStr::to_os_string));
+    let mine = mine
+        .file
+        .as_ref()
+        .and_then(|f| f.path().file_name().map(OsStr::to_os_string));
     let Ok(entries) = fs::read_dir(dir) else {
         return false;
     };

@@ -9,6 +9,7 @@ use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand};
 use crate::app::{Screen, bindings};
 use crate::report::shard::Shard;
 use crate::report::sweep::Axis;
+use crate::sim::lab::experiment::MOST_HELD;
 use crate::sim::model::agent::policy::Policy;
 use crate::sim::model::choice::Choice;
 use crate::sim::model::preset::RunMode;
@@ -100,7 +101,7 @@ pub struct HeadlessArgs {
     #[arg(long)]
     pub headless: bool,
     /// Repetitions of the experiment.
-    #[arg(long, default_value_t = 75, value_name = "N", value_parser = clap::value_parser!(u32).range(1..),
+    #[arg(long, default_value_t = 75, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=i64::from(MOST_HELD)),
           requires = "headless", conflicts_with_all = ["steps", "load"])]
     pub reps: u32,
     /// Goals per repetition.
@@ -231,7 +232,7 @@ pub struct SensitivityArgs {
     #[arg(long, value_name = "NAME=V1,V2")]
     pub vary: Vec<Axis>,
     /// Repetitions per point.
-    #[arg(long, default_value_t = 20, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    #[arg(long, default_value_t = 20, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=i64::from(MOST_HELD)))]
     pub reps: u32,
     /// Goals per repetition.
     #[arg(long, default_value_t = 500, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
@@ -270,7 +271,7 @@ pub enum Command {
         #[arg(long, required = true, value_name = "NAME=V1,V2")]
         grid: Vec<Axis>,
         /// Repetitions per grid point.
-        #[arg(long, default_value_t = 20, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+        #[arg(long, default_value_t = 20, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=i64::from(MOST_HELD)))]
         reps: u32,
         /// Goals per repetition.
         #[arg(long, default_value_t = 500, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]

@@ -56,3 +56,31 @@ fn axes_that_would_not_vary_the_run_are_refused() {
         assert!(out.stdout.is_empty(), "{args:?}");
     }
 }
+
+/// A plan one process cannot hold is refused in one line before any work,
+/// never an abort allocating terabytes.
+#[test]
+fn a_plan_too_large_for_one_process_is_refused() {
+    let dir = common::temp_dir("too-large");
+    let many = |n: usize, scale: f64| {
+        (1..=n)
+            .map(|v| format!("{:.7}", v as f64 * scale))
+            .collect::<Vec<_>>()
+            .join(",")
+    };
+    let q = format!("alvis.q={}", many(1100, 1e-4));
+    let eta = format!("alvis.eta={}", many(1000, 1e-4));
+    for args in [
+        vec!["--headless", "--reps", "4294967295", "--goals", "1"],
+        vec!["--headless", "--reps", "4294967295", "--goals", "1", "--shard", "0/1"],
+        vec!["sweep", "--grid", &q, "--grid", &eta, "--reps", "1", "--goals", "1"],
+        vec![
+            "sweep", "--grid", &q, "--grid", &eta, "--reps", "1", "--goals", "1", "--shard", "0/1",
+        ],
+    ] {
+        let out = common::alvis(&args, &dir);
+        let err = common::stderr(&out);
+        assert_eq!(out.status.code(), Some(2), "{:?}: {err}", &args[..4]);
+        assert_eq!(err.lines().count(), 1, "{err}");
+    }
+}

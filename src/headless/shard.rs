@@ -51,6 +51,10 @@ fn jobs(grid: Grid<'_>, plan: &Plan, shard: Shard) -> Result<(Vec<u64>, Vec<Pres
         .ok_or(ShardError::Usage(
             "the plan has more units than a shard can index (2^53)",
         ))?;
+    let share = total
+        .saturating_sub(u64::from(shard.index))
+        .div_ceil(u64::from(shard.count));
+    held(share, "this shard's share")?;
     let mine: Vec<u64> = shard.units(total).collect();
     let mut point: Option<(u64, Preset)> = None;
     let mut jobs = Vec::with_capacity(mine.len());
@@ -63,6 +67,18 @@ fn jobs(grid: Grid<'_>, plan: &Plan, shard: Shard) -> Result<(Vec<u64>, Vec<Pres
         jobs.push(experiment::job(base, plan, (u % reps) as u32));
     }
     Ok((mine, jobs))
+}
+
+/// Refuse `units` (what `whose` would run at once) beyond what one process
+/// holds.
+pub(crate) fn held(units: u64, whose: &str) -> Result<()> {
+    if units > u64::from(experiment::MOST_HELD) {
+        return Err(crate::error::Error::Options(format!(
+            "{whose} is {units} repetitions, more than one process runs at once ({}): shard it (--shard I/N)",
+            experiment::MOST_HELD
+        )));
+    }
+    Ok(())
 }
 
 /// Run this shard's units of `grid` and print the file.

@@ -23,6 +23,10 @@ pub(crate) fn sweep(
         // Made point by point as the share takes them, never all at once.
         return shard::sweep(setup, grid, plan, part);
     }
+    let size = sweep::Grid::new(&setup.preset, grid)
+        .map_err(crate::error::Error::Set)?
+        .len();
+    shard::held(size.saturating_mul(u64::from(reps)), "the sweep")?;
     let points = sweep::presets(&setup.preset, grid).map_err(crate::error::Error::Set)?;
     eprintln!("{} grid points x {reps} repetitions x {goals} goals", points.len());
     let progress = bar(points.len() as u64 * u64::from(reps) * u64::from(goals), "sweep");

@@ -50,6 +50,11 @@ pub fn threads(requested: Option<u32>) -> u32 {
     requested.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get() as u32))
 }
 
+/// The most units (repetitions, or grid points' repetitions) one process
+/// runs at once: each holds its preset and its goal records until the plan
+/// ends, so a larger plan is refused and sharded instead.
+pub const MOST_HELD: u32 = 1 << 20;
+
 /// The repetition seed of a plan.
 pub fn rep_seed(plan: &Plan, rep: u32) -> u64 {
     derive_seed(plan.seed, u64::from(rep))

@@ -76,7 +76,18 @@ pub fn suspend() -> bool {
     // Before the job stops: once the shell has the terminal back, a
     // process of the stopped job that changes its mode is stopped itself.
     give_back(&mut std::io::stdout().lock());
-    rustix::process::kill_current_process_group(rustix::process::Signal::TSTP).is_ok()
+    if rustix::process::kill_current_process_group(rustix::process::Signal::TSTP).is_err() {
+        resume();
+        return false;
+    }
+    // The caller (the explorer's loop) waits as a stopped process would
+    // until the job is continued: drawing or reading the terminal after the
+    // shell has taken it back would stop the process a second time
+    // (SIGTTOU, SIGTTIN), after `fg`.
+    while RELEASED.load(Ordering::SeqCst) {
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    true
 }
 
 /// Whether a job-control shell can continue the process once stopped: it

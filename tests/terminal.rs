@@ -201,16 +201,7 @@ fn a_stop_gives_the_terminal_back_and_a_continue_takes_it_again() {
         }
         let taken = || state() == held && !stopped(&pid);
         let start = Instant::now();
-        let mut again = false;
         while !taken() && start.elapsed() < Duration::from_secs(30) {
-            // Seen once in a loaded full-suite run: the terminal not taken
-            // again after the first continue. A second one is what a user
-            // would give; it is reported, so the case stays visible.
-            if !again && start.elapsed() > Duration::from_secs(10) {
-                eprintln!("{stop}: continued once more: {} stopped {}", state(), stopped(&pid));
-                signal("CONT");
-                again = true;
-            }
             std::thread::sleep(Duration::from_millis(20));
         }
         assert!(

@@ -46,10 +46,7 @@ fn bad_values_far_iterations_and_unknown_fields_are_refused() {
         assert_eq!(err.lines().count(), 1, "{line}: {err}");
         assert!(err.contains(&name) && err.contains(expected), "{line}: {err}");
     }
-    let out = alvis(&["--headless", "--steps", "9007199254740993"], &dir);
-    let err = stderr(&out);
-    assert_eq!(out.status.code(), Some(2), "{err}");
-    assert_eq!(err.lines().count(), 1, "one line: {err}");
+    let err = stderr(&common::refused(&["--headless", "--steps", "9007199254740993"], &dir));
     assert!(err.contains("9007199254740993 is not in 0..=9007199254740992"), "{err}");
 }
 
@@ -81,9 +78,7 @@ fn an_edited_journal_is_refused_and_allow_edited_replays_it() {
     journal(&dir, "j.journal", &["Change(at: 120, change: Set(\"alvis.k_r=2\"))"]);
     let text = std::fs::read_to_string(dir.join("j.journal")).unwrap();
     std::fs::write(dir.join("j.journal"), text.replace("k_r=2", "k_r=3")).unwrap();
-    let out = alvis(&["--headless", "--replay", "j.journal"], &dir);
-    let err = stderr(&out);
-    assert_eq!(out.status.code(), Some(2), "{err}");
+    let err = stderr(&common::refused(&["--headless", "--replay", "j.journal"], &dir));
     assert!(
         err.contains("j.journal") && err.contains("line 2") && err.contains("was edited"),
         "{err}"

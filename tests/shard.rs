@@ -135,10 +135,7 @@ fn broken_shard_sets_are_refused_in_one_line() {
         ),
     ];
     for (args, expected) in cases {
-        let out = alvis(args, &dir);
-        let err = stderr(&out);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        let err = stderr(&common::refused(args, &dir));
         assert!(err.contains(expected), "{args:?}: {err}");
     }
     assert!(!dir.join("x.csv").exists() && !dir.join("p.svg").exists());

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{alvis, stderr, temp_dir};
+use common::{stderr, temp_dir};
 
 #[test]
 fn axes_that_would_not_vary_the_run_are_refused() {
@@ -48,10 +48,8 @@ fn axes_that_would_not_vary_the_run_are_refused() {
         ),
     ];
     for (args, expected) in cases {
-        let out = alvis(args, &dir);
+        let out = common::refused(args, &dir);
         let err = stderr(&out);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
         assert!(err.contains(expected), "{args:?}: {err}");
         assert!(out.stdout.is_empty(), "{args:?}");
     }
@@ -78,9 +76,6 @@ fn a_plan_too_large_for_one_process_is_refused() {
             "sweep", "--grid", &q, "--grid", &eta, "--reps", "1", "--goals", "1", "--shard", "0/1",
         ],
     ] {
-        let out = common::alvis(&args, &dir);
-        let err = common::stderr(&out);
-        assert_eq!(out.status.code(), Some(2), "{:?}: {err}", &args[..4]);
-        assert_eq!(err.lines().count(), 1, "{err}");
+        common::refused(&args, &dir);
     }
 }

@@ -308,14 +308,12 @@ impl AlvisView {
     /// first, of the goals up to goal `upto` (all ended ones without it);
     /// interrupted goals have none and no number.
     pub fn recent_upto(&mut self, history: &[GoalRecord], upto: Option<u64>) {
-        let ended: Vec<u64> = history
-            .iter()
-            .filter(|g| !g.interrupted)
-            .map(|g| g.iterations)
-            .collect();
-        let end = upto.map_or(ended.len(), |n| ended.len().min(n as usize));
+        let ended = || history.iter().filter(|g| !g.interrupted);
+        let count = ended().count();
+        let end = upto.map_or(count, |n| count.min(n as usize));
         let start = end.saturating_sub(RECENT_GOALS);
-        self.recent_times = ended[start..end].to_vec();
+        // Only the window is copied, not every goal's time (a view a frame).
+        self.recent_times = ended().skip(start).take(end - start).map(|g| g.iterations).collect();
         self.recent_first = start as u64 + 1;
     }
 }

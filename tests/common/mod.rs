@@ -110,3 +110,13 @@ pub fn paused_options(name: &str) -> alvis_tui::app::Options {
         named: None,
     }
 }
+
+/// The binary, run with `args` in `dir`, refused as every bad input is:
+/// exit code 2 and one line on standard error; its output.
+pub fn refused(args: &[&str], dir: &std::path::Path) -> Output {
+    let out = alvis(args, dir);
+    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+    assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+    out
+}

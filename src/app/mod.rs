@@ -13,6 +13,7 @@ pub(crate) mod chart;
 pub(crate) mod events;
 pub(crate) mod focus;
 pub(crate) mod framing;
+pub(crate) mod keys;
 pub(crate) mod link;
 pub(crate) mod live_view;
 pub(crate) mod pace;

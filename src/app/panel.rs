@@ -5,9 +5,9 @@
 
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
+use super::bindings::{Edit, Overlay};
 use super::live_view::ParamView;
-use super::prompt::is_chord;
-use super::protocol::{Command, Notice, Screen};
+use super::protocol::{Command, Notice};
 use super::state::App;
 use super::timeline::Seek;
 use crate::sim::model::run::live;
@@ -24,42 +24,16 @@ pub struct Panel {
     pub typing: Option<String>,
 }
 
-/// What a key did to the panel or the prompt.
-pub(crate) enum Taken {
-    /// Taken, with this for the worker.
-    Command(Option<Command>),
-    /// Not theirs: on to the key table.
-    Pass,
-}
-
 impl App {
-    /// A key for the go-to prompt or the panel, when one is open (they
-    /// belong to the ALVIS screen and close when it is not on show).
     /// A paste (with bracketed paste, one event however large): its
     /// printable characters, up to [`PASTE_LIMIT`], typed into the line
     /// being edited, if one is; otherwise nothing, so pasted text never acts
     /// as keys.
     pub fn on_paste(&mut self, text: &str) {
-        let typing =
-            self.prompt.is_some() || self.goto.is_some() || self.panel.as_ref().is_some_and(|p| p.typing.is_some());
-        if typing {
+        if matches!(self.overlay(), Some(Overlay::Load | Overlay::GoTo | Overlay::Typing)) {
             for c in text.chars().filter(|c| !c.is_control()).take(PASTE_LIMIT) {
                 let _ = self.on_key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE));
             }
-        }
-    }
-
-    pub(crate) fn on_live_key(&mut self, key: KeyEvent) -> Taken {
-        if self.screen() != Screen::Alvis {
-            self.panel = None;
-            self.goto = None;
-            Taken::Pass
-        } else if self.goto.is_some() {
-            self.on_goto_key(key)
-        } else if self.panel.is_some() {
-            self.on_panel_key(key)
-        } else {
-            Taken::Pass
         }
     }
 
@@ -67,65 +41,49 @@ impl App {
         self.view.as_ref().and_then(|v| v.alvis()).map_or(&[], |a| &a.params)
     }
 
-    fn on_panel_key(&mut self, key: KeyEvent) -> Taken {
-        let rows = self.params().len();
-        let Some(panel) = self.panel.as_mut() else {
-            return Taken::Pass;
-        };
-        if let Some(text) = panel.typing.as_mut() {
-            let done = match edit(text, key) {
-                Edited::Typing => return Taken::Command(None),
-                Edited::Dropped => None,
-                Edited::Done(value) => Some(value),
-            };
-            panel.typing = None;
-            let Some(live) = live::row(panel.selected) else {
-                return Taken::Command(None);
-            };
-            let name = live.name;
-            return Taken::Command(done.map(|value| Command::SetParam(format!("{name}={}", value.trim()))));
-        }
-        let command = match key.code {
-            KeyCode::Esc | KeyCode::Tab => {
-                self.panel = None;
-                None
+    /// A key the panel takes (see `app/bindings/overlays.rs`).
+    pub(crate) fn on_panel_edit(&mut self, edit: Edit) -> Option<Command> {
+        let rows = self.params().len().max(1);
+        let selected = self.panel.as_ref()?.selected;
+        match edit {
+            Edit::Close => self.panel = None,
+            Edit::Pick(step) => {
+                let next = (selected + rows).saturating_add_signed(step as isize) % rows;
+                self.panel.as_mut()?.selected = next;
             }
-            KeyCode::Up | KeyCode::Char('k') => {
-                panel.selected = (panel.selected + rows.max(1) - 1) % rows.max(1);
-                None
+            Edit::Nudge(up) => {
+                let value = self.params().get(selected)?.value;
+                return Some(Command::SetParam(live::row(selected)?.nudged(value, up)));
             }
-            KeyCode::Down | KeyCode::Char('j') => {
-                panel.selected = (panel.selected + 1) % rows.max(1);
-                None
-            }
-            KeyCode::Char(c @ ('+' | '=' | '-')) => {
-                let selected = panel.selected;
-                let value = self.params().get(selected).map(|p| p.value);
-                let live = live::row(selected);
-                value
-                    .zip(live)
-                    .map(|(v, live)| Command::SetParam(live.nudged(v, c != '-')))
-            }
-            KeyCode::Enter => {
-                let selected = panel.selected;
+            Edit::Retype => {
                 let value = self.params().get(selected).map(|p| p.value.text());
-                if let Some(panel) = self.panel.as_mut() {
-                    panel.typing = value;
-                }
-                None
+                self.panel.as_mut()?.typing = value;
             }
-            KeyCode::Char('d') => Some(Command::RestoreParams),
-            _ => return Taken::Pass,
-        };
-        Taken::Command(command)
+            Edit::Restore => return Some(Command::RestoreParams),
+            _ => {}
+        }
+        None
     }
 
-    fn on_goto_key(&mut self, key: KeyEvent) -> Taken {
-        let Some(text) = self.goto.as_mut() else {
-            return Taken::Pass;
+    /// A key for the value being typed in the panel.
+    pub(crate) fn on_typing_edit(&mut self, edit: Edit, key: KeyEvent) -> Option<Command> {
+        let panel = self.panel.as_mut()?;
+        let text = panel.typing.as_mut()?;
+        let done = match typed(text, edit, key) {
+            Edited::Typing => return None,
+            Edited::Dropped => None,
+            Edited::Done(value) => Some(value),
         };
-        let done = match edit(text, key) {
-            Edited::Typing => return Taken::Command(None),
+        panel.typing = None;
+        let name = live::row(panel.selected)?.name;
+        done.map(|value| Command::SetParam(format!("{name}={}", value.trim())))
+    }
+
+    /// A key for the go-to prompt's line.
+    pub(crate) fn on_goto_edit(&mut self, edit: Edit, key: KeyEvent) -> Option<Command> {
+        let text = self.goto.as_mut()?;
+        let seek = match typed(text, edit, key) {
+            Edited::Typing => return None,
             Edited::Dropped => None,
             Edited::Done(text) if text.trim().is_empty() => None,
             Edited::Done(text) => {
@@ -133,20 +91,20 @@ impl App {
                     // Left open with the text, to be mended, and said why.
                     self.tell(Notice::NotATarget(text.chars().take(TOLD).collect()));
                     self.goto = Some(text);
-                    return Taken::Command(None);
+                    return None;
                 };
                 Some(seek)
             }
         };
         self.goto = None;
-        Taken::Command(done.map(Command::Seek))
+        seek.map(Command::Seek)
     }
 }
 
 /// The most of a refused line the message repeats.
 const TOLD: usize = 40;
 
-/// Where a line being typed is.
+/// A key for a line being typed: the text as it stands after it.
 enum Edited {
     /// Still being typed.
     Typing,
@@ -156,17 +114,16 @@ enum Edited {
     Dropped,
 }
 
-/// A key for a line being typed.
-fn edit(text: &mut String, key: KeyEvent) -> Edited {
-    match key.code {
-        KeyCode::Enter => Edited::Done(std::mem::take(text)),
-        KeyCode::Esc => Edited::Dropped,
-        KeyCode::Char('c') if key.modifiers.contains(KeyModifiers::CONTROL) => Edited::Dropped,
-        KeyCode::Backspace => {
+/// What `edit` (from `key`) does to a line being typed.
+fn typed(text: &mut String, edit: Edit, key: KeyEvent) -> Edited {
+    match (edit, key.code) {
+        (Edit::Enter, _) => Edited::Done(std::mem::take(text)),
+        (Edit::Close, _) => Edited::Dropped,
+        (Edit::Erase, _) => {
             text.pop();
             Edited::Typing
         }
-        KeyCode::Char(c) if !is_chord(key) => {
+        (Edit::Text, KeyCode::Char(c)) => {
             text.push(c);
             Edited::Typing
         }
@@ -228,9 +185,9 @@ mod tests {
         let typed = &app.prompt.as_ref().unwrap().text;
         assert_eq!(typed.len(), PASTE_LIMIT);
         assert!(typed.starts_with("a/b.rona/b.ron") && !typed.contains('\n'));
-        let mut text = String::new();
+        app.prompt = Some(super::super::Prompt::default());
         let chord = KeyEvent::new(KeyCode::Char('u'), KeyModifiers::CONTROL);
-        assert!(matches!(edit(&mut text, chord), Edited::Typing));
-        assert_eq!(text, "", "Ctrl+U is not text");
+        assert_eq!(app.on_key(chord), None);
+        assert_eq!(app.prompt.as_ref().unwrap().text, "", "Ctrl+U is not text");
     }
 }

@@ -3,12 +3,9 @@
 
 use std::path::PathBuf;
 
-use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use crossterm::event::{KeyCode, KeyEvent};
 
-/// Ctrl or Alt with a letter: a command chord, never text to insert.
-pub(crate) fn is_chord(key: KeyEvent) -> bool {
-    key.modifiers.intersects(KeyModifiers::CONTROL | KeyModifiers::ALT)
-}
+use super::bindings::{Edit, Overlay, edit_for};
 
 /// The prompt's state while it is open.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -42,18 +39,24 @@ impl Prompt {
         }
     }
 
-    /// Take a key.
+    /// Take a key, as the load prompt's rows say (`app/bindings/overlays.rs`).
     pub fn key(&mut self, key: KeyEvent) -> Outcome {
-        match key.code {
-            KeyCode::Esc => return Outcome::Cancelled,
-            KeyCode::Char('c') if key.modifiers.contains(KeyModifiers::CONTROL) => return Outcome::Cancelled,
-            KeyCode::Enter => return Outcome::Load(self.chosen()),
-            KeyCode::Up => self.pick = self.pick.saturating_sub(1),
-            KeyCode::Down => self.pick = (self.pick + 1).min(self.files.len().saturating_sub(1)),
-            KeyCode::Backspace => {
+        edit_for(Overlay::Load, &key).map_or(Outcome::Open, |edit| self.edit(edit, key))
+    }
+
+    /// What one of the prompt's keys does.
+    pub(crate) fn edit(&mut self, edit: Edit, key: KeyEvent) -> Outcome {
+        match (edit, key.code) {
+            (Edit::Close, _) => return Outcome::Cancelled,
+            (Edit::Enter, _) => return Outcome::Load(self.chosen()),
+            (Edit::Pick(step), _) => {
+                let last = self.files.len().saturating_sub(1);
+                self.pick = self.pick.saturating_add_signed(step as isize).min(last);
+            }
+            (Edit::Erase, _) => {
                 self.text.pop();
             }
-            KeyCode::Char(c) if !is_chord(key) => self.text.push(c),
+            (Edit::Text, KeyCode::Char(c)) => self.text.push(c),
             _ => {}
         }
         Outcome::Open
@@ -72,6 +75,8 @@ impl Prompt {
 
 #[cfg(test)]
 mod tests {
+    use crossterm::event::KeyModifiers;
+
     use super::*;
 
     fn key(code: KeyCode) -> KeyEvent {

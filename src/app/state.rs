@@ -5,13 +5,10 @@
 
 use std::time::{Duration, Instant};
 
-use crossterm::event::{KeyCode, KeyEvent};
-
-use super::bindings::{Action, Lookup, lookup};
 use super::chart::ChartView;
 use super::focus;
 use super::framing::{Frames, Lens, Pane};
-use super::prompt::{Outcome, Prompt};
+use super::prompt::Prompt;
 use super::protocol::{Command, Notice, Screen, Update};
 use super::view::SceneKind;
 use super::view::View;
@@ -59,9 +56,6 @@ pub struct App {
     /// How each pane frames the plane.
     pub frames: Frames,
 }
-
-/// Rows Page Up and Page Down scroll the help.
-const HELP_PAGE: i16 = 8;
 
 /// How long a notice stays on the message line.
 pub const MESSAGE_TIME: Duration = Duration::from_secs(4);
@@ -227,119 +221,6 @@ impl App {
         }
     }
 
-    /// A key press; returns the command for the worker, if any.
-    pub fn on_key(&mut self, key: KeyEvent) -> Option<Command> {
-        if self.prompt.is_some() {
-            return self.on_prompt_key(key);
-        }
-        if self.help && self.on_help_key(key) {
-            return None;
-        }
-        if let super::panel::Taken::Command(command) = self.on_live_key(key) {
-            return command;
-        }
-        let screen = self.screen();
-        let action = match lookup(&key, screen) {
-            Lookup::Acts(action) => action,
-            Lookup::Elsewhere if !self.help => {
-                self.tell(Notice::NotOnThisScreen(screen));
-                return None;
-            }
-            Lookup::Elsewhere | Lookup::Unbound => return None,
-        };
-        self.act(action)
-    }
-
-    /// Carry out a key's action; the command for the worker, if any.
-    fn act(&mut self, action: Action) -> Option<Command> {
-        match action {
-            Action::Help => {
-                self.help = !self.help;
-                None
-            }
-            Action::Close => {
-                if self.help {
-                    self.help = false;
-                } else {
-                    self.chart.zoom = false;
-                }
-                None
-            }
-            Action::Quit => {
-                self.quit = true;
-                Some(Command::Quit)
-            }
-            Action::Suspend => {
-                self.suspend = true;
-                None
-            }
-            // The overlay covers the screen: other keys wait until it closes.
-            _ if self.help => None,
-            Action::Load => {
-                self.prompt = Some(Prompt::default());
-                Some(Command::ListSnapshots)
-            }
-            Action::Pose(label) => self.pose(&label.to_string()),
-            Action::Panel => {
-                self.panel = Some(super::panel::Panel::default());
-                None
-            }
-            Action::GoTo => {
-                self.goto = Some(String::new());
-                None
-            }
-            Action::Chart => {
-                self.chart.mode = self.chart.mode.next();
-                None
-            }
-            Action::LogScale => {
-                self.chart.log = !self.chart.log;
-                None
-            }
-            Action::Zoom => {
-                self.chart.zoom = !self.chart.zoom;
-                None
-            }
-            Action::Lens(lens) => {
-                self.frames.lens_all(lens);
-                None
-            }
-            Action::Worker(command) => Some(command),
-        }
-    }
-
-    /// The command posing the goal labelled `label`, if the preset has one.
-    fn pose(&mut self, label: &str) -> Option<Command> {
-        let goals = &self.view.as_ref()?.goals;
-        let goal = goals.labels.iter().position(|l| l == label);
-        if goal.is_none() {
-            self.tell(Notice::NoSuchGoal(label.to_string()));
-        }
-        goal.map(|g| Command::PoseGoal(g as u32))
-    }
-
-    /// The help's own keys: Tab turns the page, the arrows scroll.
-    fn on_help_key(&mut self, key: KeyEvent) -> bool {
-        match key.code {
-            KeyCode::Tab | KeyCode::BackTab => {
-                self.help_page = 1 - self.help_page.min(1);
-                self.help_scroll = 0;
-            }
-            KeyCode::Down => self.scroll_help(1),
-            KeyCode::Up => self.scroll_help(-1),
-            KeyCode::PageDown => self.scroll_help(HELP_PAGE),
-            KeyCode::PageUp => self.scroll_help(-HELP_PAGE),
-            _ => return false,
-        }
-        true
-    }
-
-    /// Scroll the help by `rows` (the wheel, the keys); the overlay keeps
-    /// it within its text when it draws (see `ui::clamp_help`).
-    pub fn scroll_help(&mut self, rows: i16) {
-        self.help_scroll = self.help_scroll.saturating_add_signed(rows);
-    }
-
     /// Show a notice of the explorer's own on the message line.
     pub(crate) fn tell(&mut self, notice: Notice) {
         self.show(notice, false);
@@ -368,25 +249,11 @@ impl App {
     pub fn notice(&self) -> Option<&Notice> {
         self.messages.iter().max_by_key(|m| m.since).map(|m| &m.notice)
     }
-
-    fn on_prompt_key(&mut self, key: KeyEvent) -> Option<Command> {
-        match self.prompt.as_mut()?.key(key) {
-            Outcome::Open => None,
-            Outcome::Cancelled => {
-                self.prompt = None;
-                None
-            }
-            Outcome::Load(path) => {
-                self.prompt = None;
-                Some(Command::Load(path))
-            }
-        }
-    }
 }
 
 #[cfg(test)]
 mod tests {
-    use crossterm::event::KeyModifiers;
+    use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
     use super::*;
     use crate::app::view::AlvisView;
@@ -401,52 +268,6 @@ mod tests {
         let preset = Preset::builtin("paper").unwrap();
         let net = preset.builtin_network().unwrap();
         AlvisView::still(&Run::new(preset, net), Vec::new())
-    }
-
-    #[test]
-    fn keys_become_commands() {
-        let mut app = App::new(true);
-        assert_eq!(app.on_key(key(KeyCode::Char(' '))), Some(Command::TogglePause));
-        assert_eq!(app.on_key(key(KeyCode::Right)), Some(Command::Step));
-        assert_eq!(app.on_key(key(KeyCode::Left)), Some(Command::StepBack));
-        assert_eq!(app.on_key(key(KeyCode::Char('s'))), Some(Command::Save));
-        assert!(!app.quit);
-        assert_eq!(app.on_key(key(KeyCode::Char('q'))), Some(Command::Quit));
-        assert!(app.quit);
-    }
-
-    #[test]
-    fn help_overlay_swallows_keys_until_closed() {
-        let mut app = App::new(true);
-        assert_eq!(app.on_key(key(KeyCode::Char('?'))), None);
-        assert!(app.help);
-        assert_eq!(app.on_key(key(KeyCode::Char(' '))), None);
-        assert_eq!(app.on_key(key(KeyCode::Esc)), None);
-        assert!(!app.help && !app.quit);
-        app.on_key(key(KeyCode::F(1)));
-        assert_eq!(app.on_key(key(KeyCode::Char('q'))), Some(Command::Quit));
-    }
-
-    #[test]
-    fn the_load_prompt_takes_a_path_or_nothing() {
-        let mut app = App::new(true);
-        assert_eq!(app.on_key(key(KeyCode::Char('l'))), Some(Command::ListSnapshots));
-        for c in "a/b.ronx".chars() {
-            app.on_key(key(KeyCode::Char(c)));
-        }
-        app.on_key(key(KeyCode::Backspace));
-        assert_eq!(app.prompt.as_ref().map(|p| p.text.as_str()), Some("a/b.ron"));
-        assert_eq!(
-            app.on_key(key(KeyCode::Enter)),
-            Some(Command::Load(Some("a/b.ron".into())))
-        );
-        app.on_key(key(KeyCode::Char('l')));
-        assert_eq!(app.on_key(key(KeyCode::Enter)), Some(Command::Load(None)));
-        app.on_key(key(KeyCode::Char('l')));
-        assert_eq!(app.on_key(key(KeyCode::Char('q'))), None);
-        assert_eq!(app.on_key(key(KeyCode::Esc)), None);
-        assert_eq!(app.prompt, None);
-        assert!(!app.quit);
     }
 
     #[test]

@@ -31,8 +31,18 @@ fn rows_and_height(lines: &[Line<'_>], area: Rect) -> (u16, u16) {
     (rows, (rows + 2).min(area.height))
 }
 
+/// Where the box may go in a screen of `area`: all but the last row, the
+/// footer, which lists the help's keys.
+fn room(area: Rect) -> Rect {
+    Rect {
+        height: area.height.saturating_sub(1),
+        ..area
+    }
+}
+
 /// Keep the help's scroll within its text in a screen of `area`.
 pub fn clamp(app: &mut App, area: Rect) {
+    let area = room(area);
     let (_, lines) = page(app, Theme::new(false));
     let (rows, height) = rows_and_height(&lines, area);
     app.help_scroll = app.help_scroll.min(rows.saturating_sub(height.saturating_sub(2)));
@@ -40,6 +50,7 @@ pub fn clamp(app: &mut App, area: Rect) {
 
 /// Draw the overlay centred in `area` for the app's screen.
 pub fn render(frame: &mut Frame<'_>, area: Rect, app: &App, theme: Theme) {
+    let area = room(area);
     let (name, lines) = page(app, theme);
     let width = WIDTH.min(area.width);
     let (rows, height) = rows_and_height(&lines, area);
@@ -56,9 +67,8 @@ pub fn render(frame: &mut Frame<'_>, area: Rect, app: &App, theme: Theme) {
         String::new()
     };
     let block = Block::bordered()
-        .title(format!(
-            " Help: {name} · Tab: other page · ↑↓ or wheel scroll · Esc close "
-        ))
+        // Its keys are the footer's, below it.
+        .title(format!(" Help: {name} "))
         .title_bottom(Line::from(more).style(theme.strong()))
         .title_bottom(Line::from(format!(" {}/2 ", app.help_page + 1)).right_aligned());
     let text = Paragraph::new(lines)

@@ -10,6 +10,7 @@ use ratatui::widgets::{Block, Clear, Paragraph, Wrap};
 
 use super::notice;
 use super::theme::Theme;
+use crate::app::bindings::{Overlay, own_keys};
 use crate::app::{App, Notice, Panel, ParamView};
 
 /// Rows the panel needs besides its parameters: the border, the heading,
@@ -31,10 +32,7 @@ pub fn render(frame: &mut Frame<'_>, area: Rect, app: &App, panel: &Panel, param
         )
     }));
     lines.push(Line::raw(""));
-    lines.push(Line::styled(
-        " ↑↓ pick · +/- change · Enter type · d preset's · Esc close",
-        theme.dim(),
-    ));
+    lines.push(Line::styled(format!(" {}", own_keys(Overlay::Panel)), theme.dim()));
     if let Some(Notice::Refused(reason)) = app.messages.last().map(|m| &m.notice) {
         lines.push(Line::styled(
             format!(" {}", notice::text(&Notice::Refused(reason.clone()))),

@@ -8,6 +8,7 @@ use ratatui::widgets::{Block, Clear, Paragraph};
 
 use super::theme::Theme;
 use crate::app::Prompt;
+use crate::app::bindings::{Overlay, own_keys};
 
 /// Files shown at most.
 const SHOWN: usize = 8;
@@ -36,6 +37,6 @@ pub fn render(frame: &mut Frame<'_>, panes: Rect, prompt: &Prompt, theme: Theme)
     let height = (lines.len() as u16 + 2).min(panes.height);
     let area = Rect::new(panes.x, panes.bottom().saturating_sub(height), panes.width, height);
     frame.render_widget(Clear, area);
-    let block = Block::bordered().title(" Snapshots, newest first · ↑↓ pick · Enter load · Esc cancel ");
+    let block = Block::bordered().title(format!(" Snapshots, newest first · {} ", own_keys(Overlay::Load)));
     frame.render_widget(Paragraph::new(lines).block(block), area);
 }

@@ -9,7 +9,7 @@ use super::areas::Areas;
 use super::narration::{self, grouped};
 use super::notice;
 use super::theme::Theme;
-use crate::app::bindings::{self, Overlay};
+use crate::app::bindings;
 use crate::app::{AlvisView, App, Mode, ReachView, SceneView, Speed, Tone, View};
 use crate::sim::model::reaching::Errors;
 
@@ -218,23 +218,6 @@ fn told_instead(app: &App, view: &View) -> bool {
         .all(|m| matches!(m.notice, crate::app::Notice::Ended(_)))
 }
 
-/// What takes the keys before the screen's table, if anything.
-fn overlay(app: &App) -> Option<Overlay> {
-    if app.prompt.is_some() {
-        Some(Overlay::Load)
-    } else if app.help {
-        Some(Overlay::Help)
-    } else if app.goto.is_some() {
-        Some(Overlay::GoTo)
-    } else {
-        match &app.panel {
-            Some(panel) if panel.typing.is_some() => Some(Overlay::Typing),
-            Some(_) => Some(Overlay::Panel),
-            None => None,
-        }
-    }
-}
-
 /// Draw the three bottom lines.
 pub fn render(frame: &mut Frame<'_>, areas: &Areas, app: &App, view: &View, theme: Theme) {
     let line = match &view.scene {
@@ -257,6 +240,6 @@ pub fn render(frame: &mut Frame<'_>, areas: &Areas, app: &App, view: &View, them
         },
     };
     frame.render_widget(Paragraph::new(message), areas.message);
-    let keys = bindings::footer_in(app.screen(), overlay(app), areas.footer.width);
+    let keys = bindings::footer_in(app.screen(), app.overlay(), areas.footer.width);
     frame.render_widget(Paragraph::new(Line::styled(keys, theme.dim())), areas.footer);
 }

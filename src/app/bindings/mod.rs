@@ -6,9 +6,13 @@
 
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
+mod overlays;
 mod table;
 
-pub use table::{BINDINGS, OVERLAYS};
+#[cfg(test)]
+pub use overlays::OVERLAY_KEYS;
+pub use overlays::{Edit, edit_for, own_keys, passes};
+pub use table::BINDINGS;
 
 use super::framing::Lens;
 use super::protocol::{Command, Screen};
@@ -61,6 +65,8 @@ pub enum Key {
     Ctrl(char),
     /// Alt and a named key.
     Alt(KeyCode),
+    /// Any character without Control or Alt: text, in a line being typed.
+    Text,
 }
 
 impl Key {
@@ -73,6 +79,7 @@ impl Key {
             Key::Alt(code) => alt && !ctrl && key.code == code,
             _ if ctrl || alt => false,
             Key::Char(c) => key.code == KeyCode::Char(c),
+            Key::Text => matches!(key.code, KeyCode::Char(_)),
             Key::Code(code) => key.code == code,
             Key::Plain(code) => key.code == code && !shift,
             Key::Shifted(code) => key.code == code && shift,
@@ -142,40 +149,23 @@ pub enum Overlay {
 }
 
 /// The footer in `width` columns where `overlay` (if any) takes the keys
-/// on `screen`: the overlay's own keys, then the screen's that still act.
+/// on `screen`: the overlay's own keys, then the screen's that still act
+/// there.
 pub fn footer_in(screen: Screen, overlay: Option<Overlay>, width: u16) -> String {
     let Some(overlay) = overlay else {
         return footer(screen, width);
     };
-    let own = OVERLAYS
-        .iter()
-        .find(|(o, _)| *o == overlay)
-        .map_or("", |(_, keys)| *keys);
-    let mut text = format!(" {own}");
-    // The panel passes on the run's keys it does not take: pause and step
-    // still act, + and - change the value instead of the speed.
-    if overlay == Overlay::Panel {
-        let passed: Vec<&str> = rows(screen)
-            .filter(|b| !b.acts.iter().any(|(k, _)| PANEL_KEYS.contains(k)))
-            .filter_map(|b| b.short)
-            .collect();
+    let mut text = format!(" {}", own_keys(overlay));
+    let passed: Vec<&str> = rows(screen)
+        .filter(|b| overlays::passes_row(overlay, b))
+        .filter_map(|b| b.short)
+        .collect();
+    if !passed.is_empty() {
         text.push_str(" │ ");
         text.push_str(&passed.join(" "));
     }
     text.chars().take(width as usize).collect()
 }
-
-/// The keys the live parameter panel takes before the table.
-const PANEL_KEYS: &[Key] = &[
-    Key::Char('+'),
-    Key::Char('='),
-    Key::Char('-'),
-    Key::Char('d'),
-    Key::Char('j'),
-    Key::Char('k'),
-    Key::Code(KeyCode::Tab),
-    Key::Code(KeyCode::Esc),
-];
 
 /// The footer of `screen` in `width` columns: the long form when it fits,
 /// else the short one, dropping entries before the last two (help, quit)
@@ -204,6 +194,25 @@ fn markdown(screen: Screen) -> String {
     out
 }
 
+/// The overlays' own keys as a Markdown table, as docs/explorer.md shows
+/// them.
+#[cfg(test)]
+fn overlay_markdown() -> String {
+    use std::fmt::Write;
+    let mut out = String::from("| open | keys |\n|---|---|\n");
+    for (overlay, _) in OVERLAY_KEYS {
+        let name = match overlay {
+            Overlay::Help => "the help (`?`)",
+            Overlay::Panel => "the parameter panel (`Tab`)",
+            Overlay::Typing => "a value being typed in the panel (`Enter`)",
+            Overlay::GoTo => "the go-to prompt (`t`)",
+            Overlay::Load => "the load prompt (`l`)",
+        };
+        let _ = writeln!(out, "| {name} | {} |", own_keys(*overlay));
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::table::{arrow, worker};
@@ -220,6 +229,17 @@ mod tests {
             let mut seen: Vec<Key> = Vec::new();
             for (key, _) in rows(screen).flat_map(|b| b.acts) {
                 assert!(!seen.contains(key), "{key:?} twice on {screen:?}");
+                seen.push(*key);
+            }
+        }
+    }
+
+    #[test]
+    fn every_key_acts_once_per_overlay() {
+        for (overlay, rows) in OVERLAY_KEYS {
+            let mut seen: Vec<Key> = Vec::new();
+            for (key, _) in rows.iter().flat_map(|r| r.acts) {
+                assert!(!seen.contains(key), "{key:?} twice in {overlay:?}");
                 seen.push(*key);
             }
         }
@@ -311,16 +331,17 @@ mod tests {
     #[test]
     fn the_guide_key_tables_are_the_table() {
         let readme = include_str!("../../../docs/explorer.md");
-        for (screen, name) in [
-            (Screen::Alvis, "alvis"),
-            (Screen::Reach, "reach"),
-            (Screen::Compare, "compare"),
+        for (table, name) in [
+            (markdown(Screen::Alvis), "alvis"),
+            (markdown(Screen::Reach), "reach"),
+            (markdown(Screen::Compare), "compare"),
+            (overlay_markdown(), "overlays"),
         ] {
             let open = format!("<!-- keys:{name} -->\n");
             let close = format!("<!-- /keys:{name} -->");
             let start = readme.find(&open).expect("docs/explorer.md marks each key table") + open.len();
             let end = readme[start..].find(&close).expect("each key table is closed") + start;
-            let expected = markdown(screen);
+            let expected = table;
             assert_eq!(
                 &readme[start..end],
                 expected,

@@ -4,7 +4,7 @@
 
 use crossterm::event::KeyCode;
 
-use super::{Action, Binding, Key, Overlay};
+use super::{Action, Binding, Key};
 use crate::app::framing::Lens;
 use crate::app::protocol::{ArrowEnd, Command, Screen};
 use crate::app::timeline::Seek;
@@ -357,30 +357,6 @@ pub static BINDINGS: &[Binding] = &[
         short: None,
         acts: QUIT,
     },
-];
-
-/// The keys the overlays and prompts take before the table, as their
-/// footers list them (each takes them in its own module: the panel and the
-/// go-to prompt in `app/panel.rs`, the load prompt in `app/prompt.rs`, the
-/// help in `app/state.rs`).
-pub static OVERLAYS: &[(Overlay, &str)] = &[
-    (
-        Overlay::Help,
-        "Tab other page · ↑↓ PgUp PgDn or wheel scroll · Esc close · q quit",
-    ),
-    (
-        Overlay::Panel,
-        "↑↓ pick · +/- change · Enter type · d preset's · Esc close",
-    ),
-    (Overlay::Typing, "type a value · Enter set · Esc drop"),
-    (
-        Overlay::GoTo,
-        "type an iteration (1234) or a goal (g12) · Enter go · Esc drop",
-    ),
-    (
-        Overlay::Load,
-        "type a path · Enter load (the newest without one) · Esc cancel",
-    ),
 ];
 
 const QUIT: &[(Key, Action)] = &[(Key::Char('q'), Action::Quit), (Key::Ctrl('c'), Action::Quit)];

@@ -242,6 +242,44 @@ fn the_log_axis_labels_sit_at_their_values() {
 }
 
 #[test]
+fn a_mean_in_the_baseline_s_row_still_shows() {
+    let run = grown(300, 0);
+    for (w, h) in SIZES {
+        for log in [false, true] {
+            // Every mean from 10% below the baseline to 10% above it: some
+            // share the baseline's row of cells, some do not.
+            let mut shared = 0;
+            for mean in 444..=542 {
+                let mut view = AlvisView::still(&run, Vec::new());
+                if let alvis_tui::app::SceneView::Alvis(a) = &mut view.scene {
+                    a.random_baseline = 493.0;
+                    a.mean_time = Some(f64::from(mean));
+                    a.recent_times.clear();
+                }
+                let mut a = app(view);
+                a.chart.log = log;
+                a.chart.zoom = true;
+                let screen = render_to_string(&a, w, h);
+                let baseline = braille_row(&screen, 8).expect("the baseline");
+                let line = |r: usize| screen.lines().nth(r).unwrap().chars().skip(8).collect::<String>();
+                let dots = |r: usize| line(r).matches('•').count();
+                let mean_row = row_of(&screen, '•', 8).expect("the mean shows");
+                assert!(dots(mean_row) >= 4, "mean {mean}, log {log}, {w}x{h}:\n{screen}");
+                if mean_row == baseline {
+                    shared += 1;
+                    let braille = line(baseline)
+                        .chars()
+                        .filter(|c| ('\u{2801}'..='\u{28FF}').contains(c))
+                        .count();
+                    assert!(braille > 2 * dots(baseline), "the baseline still a line:\n{screen}");
+                }
+            }
+            assert!(shared > 0, "some mean shares the baseline's row, log {log}, {w}x{h}");
+        }
+    }
+}
+
+#[test]
 fn the_help_s_explanation_opens_in_plain_words_and_scrolls_to_the_formulas() {
     let run = grown(20, 10);
     for (w, h) in SIZES {

@@ -62,8 +62,13 @@ pub fn render(
     let baseline = level(first.random_baseline);
     let mean = first.mean_time.map(level).unwrap_or_default();
     let lines: Vec<Lines> = lines.into_iter().map(|l| scale.lines(l)).collect();
+    let shared_row = first.mean_time.is_some_and(|m| {
+        let rows = plot_rows(area);
+        row_of(scale.y(m), scale.y_top(), rows, 1.0) == row_of(scale.y(first.random_baseline), scale.y_top(), rows, 4.0)
+    });
+    let mean_over = sparse(x, mean.first().map_or(0.0, |p| p.1), area);
     let mut datasets = Vec::new();
-    if views.len() == 1 {
+    if views.len() == 1 && !shared_row {
         datasets.push(dataset(&mean, Marker::Dot, theme.arm(), GraphType::Line));
     }
     for (i, l) in lines.iter().enumerate() {
@@ -73,6 +78,11 @@ pub fn render(
     }
     // Last, so that no other line breaks it.
     datasets.push(dataset(&baseline, Marker::Braille, theme.baseline(), GraphType::Line));
+    // In the baseline's row of cells the mean's line would vanish under it:
+    // there the mean is a dot every few cells, over it.
+    if views.len() == 1 && shared_row {
+        datasets.push(dataset(&mean_over, Marker::Dot, theme.arm(), GraphType::Scatter));
+    }
     let block = Block::bordered()
         .title(fitted(area, &|words| title(views, chart.mode, theme, words)))
         .title_bottom(fitted(area, &|words| legend(views, chart, theme, words)));
@@ -86,6 +96,31 @@ pub fn render(
         .y_axis(Axis::default().bounds([0.0, scale.y_top()]).labels(scale.labels()));
     frame.render_widget(chart, area);
 }
+
+/// The rows of cells the chart plots in, in a pane of `area`: all but its
+/// border and the x axis's line and labels.
+fn plot_rows(area: Rect) -> f64 {
+    f64::from(area.height.saturating_sub(4).max(1))
+}
+
+/// The row of cells (0 at the top) where ratatui's canvas puts a point at
+/// `y` of `0..=top` in `rows` rows of `per_cell` dots each (1 for a dot, 4
+/// for braille: the same value may fall in different rows for the two).
+fn row_of(y: f64, top: f64, rows: f64, per_cell: f64) -> usize {
+    (((top - y) * (rows * per_cell - 1.0) / top).round() as usize) / per_cell as usize
+}
+
+/// A level line at `y` across `x` as a point every [`MEAN_EVERY`] cells of
+/// a pane of `area`.
+fn sparse(x: [f64; 2], y: f64, area: Rect) -> Vec<(f64, f64)> {
+    let n = (area.width / MEAN_EVERY).max(2);
+    let step = (x[1] - x[0]) / f64::from(n);
+    (0..=n).map(|i| (x[0] + f64::from(i) * step, y)).collect()
+}
+
+/// How many cells apart the mean's dots are where it shares the baseline's
+/// row.
+const MEAN_EVERY: u16 = 4;
 
 /// How much a title or legend says: all of it, without the window's
 /// range, or in short words; the most that fits a pane's border.

@@ -1,6 +1,9 @@
 //! The explorer's worker, unthrottled, against the bare simulation on one
 //! core: how much of the headless speed survives the view publishing, the
-//! history checkpoints and the trail. Prints both rates and their ratio.
+//! history checkpoints and the trail. Prints both rates and their ratio in
+//! each of [`ROUNDS`] rounds, the two measured back to back so that a
+//! neighbour's load on a shared machine falls on both alike, and the median
+//! ratio.
 
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
@@ -9,7 +12,10 @@ use alvis_tui::app::{Command, Options, Speed, Update, Worker};
 use alvis_tui::sim::model::preset::Preset;
 use alvis_tui::sim::model::run::Run;
 
-const SECONDS: f64 = 3.0;
+const SECONDS: f64 = 2.0;
+
+/// Rounds of the two measurements.
+const ROUNDS: usize = 7;
 
 fn fresh() -> Run {
     let preset = Preset::builtin("paper").unwrap();
@@ -64,9 +70,21 @@ fn worker_rate() -> f64 {
 
 fn main() {
     // `cargo bench` passes harness flags; this benchmark takes none.
-    let headless = headless_rate();
-    let worker = worker_rate();
-    println!("headless, one core:      {:.3} M iterations/s", headless / 1e6);
-    println!("explorer worker, max:    {:.3} M iterations/s", worker / 1e6);
-    println!("worker / headless:       {:.1}%", 100.0 * worker / headless);
+    let mut ratios = Vec::new();
+    for round in 1..=ROUNDS {
+        let headless = headless_rate();
+        let worker = worker_rate();
+        ratios.push(worker / headless);
+        println!(
+            "round {round}: headless {:.3} M/s, worker {:.3} M/s, {:.1}%",
+            headless / 1e6,
+            worker / 1e6,
+            100.0 * worker / headless
+        );
+    }
+    ratios.sort_by(f64::total_cmp);
+    println!(
+        "worker / headless, median of {ROUNDS}: {:.1}%",
+        100.0 * ratios[ROUNDS / 2]
+    );
 }

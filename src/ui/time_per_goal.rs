@@ -48,27 +48,18 @@ pub fn render(
     let all = lines.iter().flat_map(|l| l.faint.iter().chain(&l.bold));
     let (lo, hi) = all.fold((f64::MAX, 0.0_f64), |(lo, hi), p| (lo.min(p.0), hi.max(p.0)));
     let x = if hi > 0.0 { [lo, hi.max(lo + 1.0)] } else { [0.0, 1.0] };
-    // The axis follows the averages, the mean and the baseline, not single
-    // long searches, which run off the top.
-    let top = lines
-        .iter()
-        .flat_map(|l| l.bold.iter().map(|p| p.1))
-        .chain(views.iter().filter_map(|v| v.mean_time))
-        .fold(first.random_baseline, f64::max)
-        .max(1.0)
-        * 1.3;
-    let scale = Scale::new(chart.log, top);
-    let level = |v: f64| vec![(x[0], scale.y(v)), (x[1], scale.y(v))];
-    let baseline = level(first.random_baseline);
-    let mean = first.mean_time.map(level).unwrap_or_default();
+    let scale = Scale::new(chart.log, top_of(&lines, views));
+    let baseline = vec![
+        (x[0], scale.y(first.random_baseline)),
+        (x[1], scale.y(first.random_baseline)),
+    ];
+    let (mean, over) = match first.mean_time {
+        Some(m) if views.len() == 1 => mean_line(m, first.random_baseline, (scale, x), area),
+        _ => (Vec::new(), false),
+    };
     let lines: Vec<Lines> = lines.into_iter().map(|l| scale.lines(l)).collect();
-    let shared_row = first.mean_time.is_some_and(|m| {
-        let rows = plot_rows(area);
-        row_of(scale.y(m), scale.y_top(), rows, 1.0) == row_of(scale.y(first.random_baseline), scale.y_top(), rows, 4.0)
-    });
-    let mean_over = sparse(x, mean.first().map_or(0.0, |p| p.1), area);
     let mut datasets = Vec::new();
-    if views.len() == 1 && !shared_row {
+    if !over {
         datasets.push(dataset(&mean, Marker::Dot, theme.arm(), GraphType::Line));
     }
     for (i, l) in lines.iter().enumerate() {
@@ -78,10 +69,8 @@ pub fn render(
     }
     // Last, so that no other line breaks it.
     datasets.push(dataset(&baseline, Marker::Braille, theme.baseline(), GraphType::Line));
-    // In the baseline's row of cells the mean's line would vanish under it:
-    // there the mean is a dot every few cells, over it.
-    if views.len() == 1 && shared_row {
-        datasets.push(dataset(&mean_over, Marker::Dot, theme.arm(), GraphType::Scatter));
+    if over {
+        datasets.push(dataset(&mean, Marker::Dot, theme.arm(), GraphType::Scatter));
     }
     let block = Block::bordered()
         .title(fitted(area, &|words| title(views, chart.mode, theme, words)))
@@ -95,6 +84,32 @@ pub fn render(
         ]))
         .y_axis(Axis::default().bounds([0.0, scale.y_top()]).labels(scale.labels()));
     frame.render_widget(chart, area);
+}
+
+/// The top of the y axis: above the averages, the mean and the baseline,
+/// not single long searches, which run off the top.
+fn top_of(lines: &[Lines], views: &[&AlvisView]) -> f64 {
+    let baseline = views.first().map_or(0.0, |v| v.random_baseline);
+    lines
+        .iter()
+        .flat_map(|l| l.bold.iter().map(|p| p.1))
+        .chain(views.iter().filter_map(|v| v.mean_time))
+        .fold(baseline, f64::max)
+        .max(1.0)
+        * 1.3
+}
+
+/// The run's mean as a level line across `x`, and whether it is drawn over
+/// the baseline: in the baseline's row of cells it would vanish under it
+/// (the baseline is drawn last), so there it is a dot every few cells, over
+/// it.
+fn mean_line(mean: f64, baseline: f64, (scale, x): (Scale, [f64; 2]), area: Rect) -> (Vec<(f64, f64)>, bool) {
+    let (y, top, rows) = (scale.y(mean), scale.y_top(), plot_rows(area));
+    if row_of(y, top, rows, 1.0) == row_of(scale.y(baseline), top, rows, 4.0) {
+        (sparse(x, y, area), true)
+    } else {
+        (vec![(x[0], y), (x[1], y)], false)
+    }
 }
 
 /// The rows of cells the chart plots in, in a pane of `area`: all but its

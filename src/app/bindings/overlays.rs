@@ -145,10 +145,7 @@ pub static OVERLAY_KEYS: &[(Overlay, &[OverlayRow])] = &[
                     (Key::Code(KeyCode::Down), Edit::Pick(1)),
                 ],
             ),
-            row(
-                "Enter load (the path typed, else the file picked)",
-                &[(Key::Code(KeyCode::Enter), Edit::Enter)],
-            ),
+            row("Enter load", &[(Key::Code(KeyCode::Enter), Edit::Enter)]),
             row("Esc cancel", CLOSE),
             ERASE,
         ],

@@ -8,6 +8,7 @@ use alvis_tui::sim::lab::lanes::kinematics::{TrunkForward, Trunks};
 use alvis_tui::sim::lab::lanes::net::JointError;
 use alvis_tui::sim::lab::lanes::{LANES, Wide};
 use alvis_tui::sim::model::body::robot::{Angles, COORDS, Config, JOINTS};
+use alvis_tui::sim::model::net::fk_net::HIDDEN;
 use alvis_tui::sim::model::preset::Preset;
 
 fn kernels(c: &mut Criterion) {
@@ -22,6 +23,7 @@ fn kernels(c: &mut Criterion) {
         trunks.set(l, &preset.robot);
     }
     let arch = pulp::Arch::new();
+    let (mut e_theta, mut delta, mut x) = ([[0.0; LANES]; JOINTS], [[0.0; LANES]; HIDDEN], [[0.0; LANES]; COORDS]);
     let one = Angles::new(0.4, 0.7, 1.0, 1.3, 1.6);
     let e = Config::from_fn(|k, _| 0.01 * (k as f64 - 6.0));
     let mut group = c.benchmark_group("lanes");
@@ -32,7 +34,9 @@ fn kernels(c: &mut Criterion) {
                 net: &net,
                 theta: std::hint::black_box(&theta),
                 error: &error,
-            })
+                delta: &mut delta,
+                out: &mut e_theta,
+            });
         });
     });
     group.bench_function("trunk_kinematics", |b| {
@@ -40,7 +44,8 @@ fn kernels(c: &mut Criterion) {
             arch.dispatch(TrunkForward {
                 trunks: &trunks,
                 theta: std::hint::black_box(&theta),
-            })
+                out: &mut x,
+            });
         });
     });
     group.throughput(Throughput::Elements(1));

@@ -125,7 +125,7 @@ fn lock_step<T: Send>(
         let ended = batch.step();
         if ended > 0 {
             shared.goals_done.fetch_add(u64::from(ended), Ordering::Relaxed);
-            for slot in batch.slots() {
+            for slot in batch.ended() {
                 let kept = watched.entry(slot.job).or_default();
                 if kept.len() < slot.run.history.len() {
                     kept.push(watch(&slot.run));

@@ -50,6 +50,32 @@ impl SimRng {
         ((u128::from(self.next_u64()) * u128::from(n)) >> 64) as u32
     }
 
+    /// The generator's four state words, as xoshiro256++ names them (s₀..s₃):
+    /// what a lane-wise copy of the generator starts from. Read through the
+    /// generator's own serialised form, its only view of the state; rare
+    /// (once a goal per repetition in lock-step), so the cost does not count.
+    pub(crate) fn state(&self) -> [u64; 4] {
+        #[derive(Deserialize)]
+        struct Words {
+            s: [u64; 4],
+        }
+        let tree = serde_json::to_value(&self.0).expect("a generator always serialises");
+        serde_json::from_value::<Words>(tree)
+            .expect("xoshiro256++ is four words")
+            .s
+    }
+
+    /// The generator in state `s` (from [`SimRng::state`], perhaps advanced
+    /// elsewhere by the same algorithm). `s` must not be all zeros.
+    pub(crate) fn from_state(s: [u64; 4]) -> Self {
+        debug_assert!(s.iter().any(|&w| w != 0), "xoshiro's all-zero state");
+        let mut seed = [0u8; 32];
+        for (bytes, word) in seed.chunks_exact_mut(8).zip(s) {
+            bytes.copy_from_slice(&word.to_le_bytes());
+        }
+        Self(Xoshiro256PlusPlus::from_seed(seed))
+    }
+
     /// True when the generator's state is usable: xoshiro's all-zero state only
     /// ever produces zeros, so a snapshot carrying it has been tampered with.
     pub fn is_valid(&self) -> bool {
@@ -84,6 +110,16 @@ mod tests {
         let mut rng = SimRng::seed_from(1);
         let expected = (words[0] >> 11) as f64 / (1u64 << 53) as f64;
         assert_eq!(rng.unit().to_bits(), expected.to_bits());
+    }
+
+    #[test]
+    fn the_state_read_out_is_the_generator() {
+        let mut rng = SimRng::seed_from(11);
+        rng.next_u64();
+        let mut copy = SimRng::from_state(rng.state());
+        assert_eq!(copy, rng);
+        assert_eq!(copy.next_u64(), rng.next_u64());
+        assert_ne!(rng.state(), SimRng::seed_from(11).state());
     }
 
     #[test]

@@ -1,20 +1,26 @@
 //! A batch: up to [`LANES`] runs that share one network, advanced one
 //! iteration at a time together. Each iteration has three phases: the new
-//! angles θ' of every lane (ALVIS's network error channel in lanes), the new
-//! position units X' (the trunk's kinematics or the network's forward pass in
-//! lanes), and the judgement and reinforcement, per lane through the scalar
-//! code. A lane whose run needs something the lanes do not cover (the exact
-//! Jacobian, the pincer's body) takes the scalar step for that part.
+//! angles θ' of every lane (steps 2 and 3, then the network's error channel
+//! and step 4, in lanes), the new position units X' (the trunk's kinematics or
+//! the network's forward pass in lanes), and the judgement and reinforcement
+//! (steps 5 and 6). θ and X stay in the batch's lanes across iterations; a
+//! plain run's units and generator too ([`plain`](super::plain)), so that
+//! only a goal's end, or a reader, takes them back into the run. A lane whose
+//! run needs something the lanes do not cover (the exact Jacobian, the
+//! pincer's body, the goal network, the random policy) takes the scalar code
+//! for that part, on its run.
 
-use super::kinematics::{TrunkForward, Trunks, gather_angles};
-use super::net::{JointError, Predict};
+mod phases;
+
+use super::kinematics::Trunks;
+use super::plain::{Plain, is_plain};
+use super::rng::Mask;
 use super::{LANES, Wide, splat};
-use crate::sim::model::agent::alvis::Alvis;
-use crate::sim::model::agent::arm::{Arm, PositionSource};
+use crate::sim::model::agent::arm::Arm;
 use crate::sim::model::agent::policy::Policy;
-use crate::sim::model::body::robot::{Angles, COORDS, JOINTS, Kind};
-use crate::sim::model::net::fk_net::FkNet;
-use crate::sim::model::run::{Event, Run, body};
+use crate::sim::model::body::robot::{COORDS, JOINTS, Kind};
+use crate::sim::model::net::fk_net::{FkNet, HIDDEN};
+use crate::sim::model::run::{Event, Run};
 
 /// With this few runs or fewer, stepping each alone is cheaper than the
 /// eight-lane kernels (`cargo bench --bench lanes`: eight lanes of the error
@@ -29,12 +35,47 @@ pub(crate) struct Slot {
     pub run: Run,
 }
 
+/// The lanes' values, owned by the batch so that no kernel returns or zeroes
+/// them: θ and X now, θ' and X' being formed, e(X), e(θ) and the scratch.
+struct Values {
+    theta: [Wide; JOINTS],
+    x: [Wide; COORDS],
+    next: [Wide; JOINTS],
+    x_next: [Wide; COORDS],
+    error: [Wide; COORDS],
+    e_theta: [Wide; JOINTS],
+    delta: [Wide; HIDDEN],
+    predicted: [Wide; COORDS],
+}
+
+impl Default for Values {
+    fn default() -> Self {
+        Self {
+            theta: [splat(0.0); JOINTS],
+            x: [splat(0.0); COORDS],
+            next: [splat(0.0); JOINTS],
+            x_next: [splat(0.0); COORDS],
+            error: [splat(0.0); COORDS],
+            e_theta: [splat(0.0); JOINTS],
+            delta: [splat(0.0); HIDDEN],
+            predicted: [splat(0.0); COORDS],
+        }
+    }
+}
+
 /// Up to [`LANES`] runs in lock-step.
 pub(crate) struct Batch<'n> {
     net: &'n FkNet,
     arch: pulp::Arch,
     slots: [Option<Slot>; LANES],
     trunks: Trunks,
+    /// The lanes whose θ and X are in `values` (a plain lane's only current
+    /// copy; any other's equal to its run's).
+    loaded: Mask,
+    plain: Box<Plain>,
+    values: Box<Values>,
+    /// The lanes whose goal ended in the last step.
+    ended: Mask,
 }
 
 /// Lane `l` of wide values as a nalgebra vector.
@@ -62,6 +103,10 @@ impl<'n> Batch<'n> {
             arch: *crate::sim::model::simd::ARCH,
             slots: std::array::from_fn(|_| None),
             trunks: Trunks::default(),
+            loaded: [false; LANES],
+            plain: Box::default(),
+            values: Box::default(),
+            ended: [false; LANES],
         }
     }
 
@@ -86,146 +131,100 @@ impl<'n> Batch<'n> {
             self.trunks.set(l, &run.preset.robot);
         }
         self.slots[l] = Some(Slot { job, run });
+        self.loaded[l] = false;
+        self.plain.on[l] = false;
     }
 
-    /// The runs in the lanes.
-    pub fn slots(&self) -> impl Iterator<Item = &Slot> {
+    /// The runs in the lanes, each brought up to date (the tests' view: the
+    /// experiments read only runs whose goal just ended, see [`Batch::ended`]).
+    #[cfg(test)]
+    pub fn slots(&mut self) -> impl Iterator<Item = &Slot> {
+        for l in 0..LANES {
+            self.store(l);
+        }
         self.slots.iter().flatten()
+    }
+
+    /// The runs whose goal ended in the last step (up to date: a goal's end
+    /// takes a run out of the lanes).
+    pub fn ended(&self) -> impl Iterator<Item = &Slot> {
+        self.slots
+            .iter()
+            .zip(self.ended)
+            .filter_map(|(s, ended)| s.as_ref().filter(|_| ended))
     }
 
     /// Take out every run for which `done` holds, freeing its lane.
     pub fn take(&mut self, done: impl Fn(&Run) -> bool) -> Vec<Slot> {
-        self.slots
-            .iter_mut()
-            .filter(|s| s.as_ref().is_some_and(|s| done(&s.run)))
-            .filter_map(Option::take)
-            .collect()
+        let mut taken = Vec::new();
+        for l in 0..LANES {
+            if self.slots[l].as_ref().is_some_and(|s| done(&s.run)) {
+                self.release(l);
+                taken.extend(self.slots[l].take());
+            }
+        }
+        taken
+    }
+
+    /// Lane `l`'s state back into its run, if the lanes hold it.
+    fn store(&mut self, l: usize) {
+        let Some(slot) = self.slots[l].as_mut().filter(|_| self.loaded[l]) else {
+            return;
+        };
+        if self.plain.on[l] {
+            self.plain.store(l, &mut slot.run);
+            let v = &self.values;
+            slot.run.arm = Arm {
+                theta: lane(&v.theta, l),
+                x: lane(&v.x, l),
+            };
+        }
+    }
+
+    /// Lane `l`'s state back into its run, which holds it from now on.
+    fn release(&mut self, l: usize) {
+        self.store(l);
+        self.loaded[l] = false;
+        self.plain.on[l] = false;
+    }
+
+    /// Lane `l` takes its run's θ and X, and a plain run's units.
+    fn load(&mut self, l: usize) {
+        let Some(Slot { run, .. }) = &self.slots[l] else { return };
+        put(&mut self.values.theta, l, &run.arm.theta);
+        put(&mut self.values.x, l, &run.arm.x);
+        if is_plain(run) {
+            self.plain.load(l, run);
+        }
+        self.loaded[l] = true;
     }
 
     /// One iteration of every run; returns how many goals ended.
     pub fn step(&mut self) -> u32 {
+        self.ended = [false; LANES];
         if self.slots.iter().flatten().count() <= SCALAR_BELOW {
-            let runs = self.slots.iter_mut().flatten().map(|s| &mut s.run);
-            return runs.map(|run| u32::from(run.step() != Event::Searching)).sum();
-        }
-        let (theta, winners) = self.next_angles();
-        let x = self.positions(&theta);
-        let mut ended = 0;
-        for (l, slot) in self.slots.iter_mut().enumerate() {
-            let (Some(slot), Some(theta)) = (slot, theta[l]) else {
-                continue;
-            };
-            let event = slot.run.settle(winners[l], Arm { theta, x: lane(&x, l) });
-            ended += u32::from(event != Event::Searching);
-        }
-        ended
-    }
-
-    /// Steps 2 and 3, each lane alone, in the lanes that go through the
-    /// network's error channel: the winners, and θ and e(X) side by side.
-    /// (Gathering every lane's units into lanes cost more than the
-    /// competition it would vectorise: measured 20% slower overall.)
-    fn search(&self) -> ([Option<usize>; LANES], [Wide; JOINTS], [Wide; COORDS]) {
-        let mut theta = [splat(0.0); JOINTS];
-        let mut error = [splat(0.0); COORDS];
-        let mut winners = [None; LANES];
-        for (l, slot) in self.slots.iter().enumerate() {
-            if let Some(Slot { run, .. }) = slot.as_ref().filter(|s| through_network(&s.run)) {
-                let (winner, e) = run.search();
-                winners[l] = Some(winner);
-                put(&mut theta, l, &run.arm.theta);
-                put(&mut error, l, &e);
+            for l in 0..LANES {
+                self.release(l);
             }
-        }
-        (winners, theta, error)
-    }
-
-    /// Phase one: θ' of every lane, and the don't-be that won in ALVIS lanes.
-    fn next_angles(&mut self) -> ([Option<Angles>; LANES], [Option<usize>; LANES]) {
-        let (winners, theta, error) = self.search();
-        let mut winners = winners;
-        // An error of zeros (of either sign) comes back through the channel
-        // as +0 exactly: every product is a zero, and nalgebra's sums start
-        // from +0, to which adding a zero of either sign gives +0. Runs
-        // without don't-bes, and stalled literal runs, spend most iterations
-        // there.
-        let silent = error.iter().flatten().all(|&e| e == 0.0);
-        let e_theta = if winners.iter().any(Option::is_some) && !silent {
-            self.arch.dispatch(JointError {
-                net: self.net,
-                theta: &theta,
-                error: &error,
-            })
-        } else {
-            [splat(0.0); JOINTS]
-        };
-        let mut next = [None; LANES];
-        for (l, slot) in self.slots.iter_mut().enumerate() {
-            let Some(Slot { run, .. }) = slot else { continue };
-            next[l] = Some(match run.policy {
-                Policy::Random => run.random_angles(),
-                Policy::Alvis if winners[l].is_some() => run.next_angles(&lane(&e_theta, l)),
-                Policy::Alvis => {
-                    let (winner, e) = run.search();
-                    winners[l] = Some(winner);
-                    let body = body(&run.preset, &run.net);
-                    run.next_angles(&Alvis::joint_error(
-                        &body,
-                        &run.arm.theta,
-                        &e,
-                        run.preset.alvis.ablation,
-                    ))
+            let mut ended = 0;
+            for (slot, flag) in self.slots.iter_mut().zip(&mut self.ended) {
+                if let Some(slot) = slot {
+                    *flag = slot.run.step() != Event::Searching;
+                    ended += u32::from(*flag);
                 }
-            });
+            }
+            return ended;
         }
-        (next, winners)
-    }
-
-    /// Phase two: X' of every lane at its θ', from the trunk's kinematics
-    /// or the network in lanes, or alone for a body the lanes do not cover.
-    fn positions(&self, next: &[Option<Angles>; LANES]) -> [Wide; COORDS] {
-        let theta = gather_angles(next);
-        let runs = self.slots.each_ref().map(|s| s.as_ref().map(|s| &s.run));
-        // A run whose angles did not change keeps its X: X is always the
-        // sensing of θ (a run in a batch starts from Run::new and every step
-        // senses its new θ), and sensing is a function of θ's bits. Runs
-        // without don't-bes, and stalled literal runs, stand still so.
-        let still: [bool; LANES] = std::array::from_fn(|l| match (runs[l], next[l]) {
-            (Some(run), Some(t)) => t
-                .iter()
-                .zip(run.arm.theta.iter())
-                .all(|(a, b)| a.to_bits() == b.to_bits()),
-            _ => true,
-        });
-        let sensed = |r: &Run| (r.preset.position_source, r.preset.robot.kind);
-        let moving = |source: PositionSource| {
-            runs.iter()
-                .zip(&still)
-                .any(|(r, still)| !still && r.is_some_and(|r| r.preset.position_source == source))
-        };
-        let mut x = [splat(0.0); COORDS];
-        if moving(PositionSource::Arm) {
-            x = self.arch.dispatch(TrunkForward {
-                trunks: &self.trunks,
-                theta: &theta,
-            });
-        }
-        let predicted = moving(PositionSource::Network).then(|| {
-            self.arch.dispatch(Predict {
-                net: self.net,
-                theta: &theta,
-            })
-        });
-        for (l, (run, next)) in runs.iter().zip(next).enumerate() {
-            let (Some(run), Some(t)) = (run, next) else { continue };
-            match (still[l], sensed(run), &predicted) {
-                (true, _, _) => put(&mut x, l, &run.arm.x),
-                (false, (PositionSource::Arm, Kind::Trunk), _) => {}
-                (false, (PositionSource::Network, _), Some(p)) => put(&mut x, l, &lane(p, l)),
-                _ => put(&mut x, l, &body(&run.preset, &run.net).sense(t)),
+        for l in 0..LANES {
+            if self.slots[l].is_some() && !self.loaded[l] {
+                self.load(l);
             }
         }
-        x
+        let mut winners = self.search();
+        self.channel(&winners);
+        self.next_angles(&mut winners);
+        self.positions();
+        self.settle(&winners)
     }
 }
 
@@ -234,6 +233,7 @@ mod tests {
     use proptest::prelude::*;
 
     use super::*;
+    use crate::sim::model::agent::arm::PositionSource;
     use crate::sim::model::agent::recording::Recording;
     use crate::sim::model::preset::Preset;
 
@@ -288,8 +288,8 @@ mod tests {
                 run.step();
             }
             if step % 97 == 0 || step == steps {
-                for (l, slot) in batch.slots.iter().enumerate() {
-                    let lane = &slot.as_ref().unwrap().run;
+                for (l, slot) in batch.slots().enumerate() {
+                    let lane = &slot.run;
                     prop_assert_eq!(
                         ron::to_string(lane).unwrap(),
                         ron::to_string(&alone[l]).unwrap(),

@@ -6,8 +6,8 @@
 use std::f64::consts::PI;
 
 use super::trig::sin_cos;
-use super::{LANES, Wide, splat, wide, zip};
-use crate::sim::model::body::robot::{Angles, COORDS, JOINTS, Kind, POINTS, Robot};
+use super::{Wide, splat, wide, zip};
+use crate::sim::model::body::robot::{COORDS, JOINTS, Kind, POINTS, Robot};
 
 /// The trunks of the lanes: limb lengths from the anchor out, and anchors.
 #[derive(Clone, Copy, Debug, Default)]
@@ -29,12 +29,11 @@ impl Trunks {
     }
 }
 
-/// [`Robot::forward`]'s trunk branch in every lane, operation for operation:
-/// headings accumulated as `h += π − θ` from zero, then each point as the
-/// previous one plus `length · (cos h, sin h)`.
+/// [`Robot::forward`]'s trunk branch in every lane, operation for operation,
+/// into `x`: headings accumulated as `h += π − θ` from zero, then each point
+/// as the previous one plus `length · (cos h, sin h)`.
 #[inline(always)]
-fn forward(trunks: &Trunks, theta: &[Wide; JOINTS]) -> [Wide; COORDS] {
-    let mut x = [splat(0.0); COORDS];
+fn forward(trunks: &Trunks, theta: &[Wide; JOINTS], x: &mut [Wide; COORDS]) {
     let (mut px, mut py) = (trunks.anchor[0], trunks.anchor[1]);
     x[2 * (POINTS - 1)] = px;
     x[2 * (POINTS - 1) + 1] = py;
@@ -49,37 +48,26 @@ fn forward(trunks: &Trunks, theta: &[Wide; JOINTS]) -> [Wide; COORDS] {
         x[2 * point] = px;
         x[2 * point + 1] = py;
     }
-    x
 }
 
-/// `forward` compiled for the CPU's widest vectors.
+/// `forward` compiled for the CPU's widest vectors, into a buffer the caller
+/// owns.
 pub struct TrunkForward<'a> {
     /// The lanes' trunks.
     pub trunks: &'a Trunks,
     /// θ per lane.
     pub theta: &'a [Wide; JOINTS],
+    /// X' per lane, written.
+    pub out: &'a mut [Wide; COORDS],
 }
 
 impl pulp::WithSimd for TrunkForward<'_> {
-    type Output = [Wide; COORDS];
+    type Output = ();
 
     #[inline(always)]
-    fn with_simd<S: pulp::Simd>(self, _: S) -> Self::Output {
-        forward(self.trunks, self.theta)
+    fn with_simd<S: pulp::Simd>(self, _: S) {
+        forward(self.trunks, self.theta, self.out);
     }
-}
-
-/// θ of every lane from per-lane angles (unused lanes stay at zero).
-pub fn gather_angles(angles: &[Option<Angles>; LANES]) -> [Wide; JOINTS] {
-    let mut theta = [splat(0.0); JOINTS];
-    for (l, angles) in angles.iter().enumerate() {
-        if let Some(a) = angles {
-            for (j, theta) in theta.iter_mut().enumerate() {
-                theta[l] = a[j];
-            }
-        }
-    }
-    theta
 }
 
 #[cfg(test)]
@@ -87,6 +75,8 @@ mod tests {
     use proptest::prelude::*;
 
     use super::*;
+    use crate::sim::lab::lanes::LANES;
+    use crate::sim::model::body::robot::Angles;
     use crate::sim::model::preset::Preset;
 
     proptest! {
@@ -104,9 +94,9 @@ mod tests {
                 trunks.set(l, &robot);
                 robot
             }).collect();
-            let per_lane = angles.map(|a| Some(Angles::from(a)));
-            let theta = gather_angles(&per_lane);
-            let x = pulp::Arch::new().dispatch(TrunkForward { trunks: &trunks, theta: &theta });
+            let theta: [Wide; JOINTS] = std::array::from_fn(|j| std::array::from_fn(|l| angles[l][j]));
+            let mut x = [splat(f64::NAN); COORDS];
+            pulp::Arch::new().dispatch(TrunkForward { trunks: &trunks, theta: &theta, out: &mut x });
             for (l, robot) in robots.iter().enumerate() {
                 let expected = robot.forward(&Angles::from(angles[l]));
                 for i in 0..COORDS {

@@ -38,7 +38,10 @@
 pub(crate) mod batch;
 pub mod kinematics;
 pub mod net;
+pub(crate) mod plain;
+pub(crate) mod rng;
 pub(crate) mod trig;
+pub(crate) mod units;
 
 /// Repetitions advanced together: one AVX-512 register of `f64`, two AVX2
 /// registers.
@@ -74,4 +77,24 @@ pub(crate) fn map(a: &Wide, f: impl Fn(f64) -> f64) -> Wide {
 #[inline(always)]
 pub(crate) fn zip(a: &Wide, b: &Wide, f: impl Fn(f64, f64) -> f64) -> Wide {
     wide(|l| f(a[l], b[l]))
+}
+
+/// A lane-wise choice as whole-word masks (all ones: take the first), which
+/// the vectoriser turns into bitwise blends where a `bool` would branch.
+pub(crate) type Bits = [u64; LANES];
+
+/// The masks of `take`.
+#[inline(always)]
+pub(crate) fn bits(take: &[bool; LANES]) -> Bits {
+    let mut out = [0; LANES];
+    for (out, take) in out.iter_mut().zip(take) {
+        *out = 0u64.wrapping_sub(u64::from(*take));
+    }
+    out
+}
+
+/// Lane-wise `if take { a } else { b }`, bit for bit either operand.
+#[inline(always)]
+pub(crate) fn select(take: &Bits, a: &Wide, b: &Wide) -> Wide {
+    wide(|l| f64::from_bits((a[l].to_bits() & take[l]) | (b[l].to_bits() & !take[l])))
 }

@@ -104,23 +104,27 @@ pub(crate) fn predict(net: &FkNet, theta: &[Wide; JOINTS]) -> [Wide; COORDS] {
     out
 }
 
-/// [`FkNet::input_gradient`] at θ for the output error e(X), in every lane.
+/// [`FkNet::input_gradient`] at θ for the output error e(X), in every lane,
+/// into `grad`; `delta` holds the hidden layer's δ between the two passes.
 #[inline(always)]
-pub(crate) fn input_gradient(net: &FkNet, theta: &[Wide; JOINTS], error: &[Wide; COORDS]) -> [Wide; JOINTS] {
-    let mut delta = [splat(0.0); HIDDEN];
+pub(crate) fn input_gradient(
+    net: &FkNet,
+    (theta, error): (&[Wide; JOINTS], &[Wide; COORDS]),
+    delta: &mut [Wide; HIDDEN],
+    grad: &mut [Wide; JOINTS],
+) {
     for (i, delta) in delta.iter_mut().enumerate() {
         let s = slope_root(&net_input(net, theta, i));
         let back = dot::<COORDS>(|k| scale(net.w2[(k, i)], &error[k]));
         *delta = zip(&back, &s, |b, s| b * s * s * s);
     }
-    let mut grad = [splat(0.0); JOINTS];
     for (j, grad) in grad.iter_mut().enumerate() {
         *grad = dot::<HIDDEN>(|i| scale(net.w1[(i, j)], &delta[i]));
     }
-    grad
 }
 
-/// `input_gradient` compiled for the CPU's widest vectors.
+/// `input_gradient` compiled for the CPU's widest vectors, into buffers the
+/// caller owns (nothing zeroed, nothing returned by value).
 pub struct JointError<'a> {
     /// The shared network.
     pub net: &'a FkNet,
@@ -128,14 +132,18 @@ pub struct JointError<'a> {
     pub theta: &'a [Wide; JOINTS],
     /// e(X) per lane.
     pub error: &'a [Wide; COORDS],
+    /// The hidden layer's δ, scratch.
+    pub delta: &'a mut [Wide; HIDDEN],
+    /// e(θ) per lane, written.
+    pub out: &'a mut [Wide; JOINTS],
 }
 
 impl pulp::WithSimd for JointError<'_> {
-    type Output = [Wide; JOINTS];
+    type Output = ();
 
     #[inline(always)]
-    fn with_simd<S: pulp::Simd>(self, _: S) -> Self::Output {
-        input_gradient(self.net, self.theta, self.error)
+    fn with_simd<S: pulp::Simd>(self, _: S) {
+        input_gradient(self.net, (self.theta, self.error), self.delta, self.out);
     }
 }
 
@@ -145,14 +153,16 @@ pub struct Predict<'a> {
     pub net: &'a FkNet,
     /// θ per lane.
     pub theta: &'a [Wide; JOINTS],
+    /// X' per lane, written.
+    pub out: &'a mut [Wide; COORDS],
 }
 
 impl pulp::WithSimd for Predict<'_> {
-    type Output = [Wide; COORDS];
+    type Output = ();
 
     #[inline(always)]
-    fn with_simd<S: pulp::Simd>(self, _: S) -> Self::Output {
-        predict(self.net, self.theta)
+    fn with_simd<S: pulp::Simd>(self, _: S) {
+        *self.out = predict(self.net, self.theta);
     }
 }
 
@@ -228,8 +238,10 @@ mod tests {
             let net = FkNet::random(&mut rng);
             let theta: [Wide; JOINTS] = std::array::from_fn(|_| std::array::from_fn(|_| rng.uniform(0.0, 3.1)));
             let error = wide::<COORDS>(&mut rng, 2.0, 0.1);
-            let grad = pulp::Arch::new().dispatch(JointError { net: &net, theta: &theta, error: &error });
-            let out = pulp::Arch::new().dispatch(Predict { net: &net, theta: &theta });
+            let (mut grad, mut out, mut delta) = ([splat(0.0); JOINTS], [splat(0.0); COORDS], [splat(0.0); HIDDEN]);
+            let arch = pulp::Arch::new();
+            arch.dispatch(JointError { net: &net, theta: &theta, error: &error, delta: &mut delta, out: &mut grad });
+            arch.dispatch(Predict { net: &net, theta: &theta, out: &mut out });
             for l in 0..LANES {
                 let (t, e): (Angles, Config) = (lane(&theta, l), lane(&error, l));
                 let fwd = net.forward(&t);

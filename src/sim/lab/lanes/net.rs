@@ -113,10 +113,20 @@ pub(crate) fn input_gradient(
     delta: &mut [Wide; HIDDEN],
     grad: &mut [Wide; JOINTS],
 ) {
-    for (i, delta) in delta.iter_mut().enumerate() {
-        let s = slope_root(&net_input(net, theta, i));
+    // The net inputs first, then each unit's square root and division one
+    // unit ahead of its products: the divider's work for unit i + 1 waits on
+    // nothing the products of unit i compute, so the two overlap (issue 21).
+    for (i, z) in delta.iter_mut().enumerate() {
+        *z = net_input(net, theta, i);
+    }
+    let mut ahead = slope_root(&delta[0]);
+    for i in 0..HIDDEN {
+        let s = ahead;
+        if i + 1 < HIDDEN {
+            ahead = slope_root(&delta[i + 1]);
+        }
         let back = dot::<COORDS>(|k| scale(net.w2[(k, i)], &error[k]));
-        *delta = zip(&back, &s, |b, s| b * s * s * s);
+        delta[i] = zip(&back, &s, |b, s| b * s * s * s);
     }
     for (j, grad) in grad.iter_mut().enumerate() {
         *grad = dot::<HIDDEN>(|i| scale(net.w1[(i, j)], &delta[i]));

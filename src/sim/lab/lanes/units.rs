@@ -63,15 +63,14 @@ impl Unit {
         unit.radius = self.radius[l];
     }
 
-    /// `from` in the lanes of `take`.
+    /// `from`'s weights and strength in lane `l`.
     #[inline(always)]
-    fn blend(&mut self, take: &Bits, from: &Unit) {
+    fn copy_lane(&mut self, l: usize, from: &Unit) {
         for i in 0..COORDS {
-            self.w_in[i] = select(take, &from.w_in[i], &self.w_in[i]);
-            self.w_out[i] = select(take, &from.w_out[i], &self.w_out[i]);
+            self.w_in[i][l] = from.w_in[i][l];
+            self.w_out[i][l] = from.w_out[i][l];
         }
-        self.strength = select(take, &from.strength, &self.strength);
-        self.radius = select(take, &from.radius, &self.radius);
+        self.strength[l] = from.strength[l];
     }
 
     /// [`SphericalUnit::activation`] at `x` in every lane.
@@ -166,9 +165,10 @@ impl GoalUnits {
             }
         }
         self.winners = index;
-        for (u, unit) in self.dont_be.iter().enumerate().take(self.m_max()) {
-            let take = wins(&index, u, &[u64::MAX; LANES]);
-            self.won.blend(&take, unit);
+        // Copied lane by lane: blending every unit into place costs more.
+        // (The winner's radius is not copied: step 6 sets it anew.)
+        for (l, &u) in index.iter().enumerate() {
+            self.won.copy_lane(l, &self.dont_be[u as usize]);
         }
         index.map(|u| u as usize)
     }
@@ -209,21 +209,12 @@ impl GoalUnits {
         let radius = wide(|l| radius_for(rules.k_s[l], strength[l]));
         do_be.strength = select(&failed, &strength, &do_be.strength);
         do_be.radius = select(&failed, &radius, &do_be.radius);
-        let m = self.m_max();
-        for (u, unit) in self.dont_be.iter_mut().enumerate().take(m) {
-            unit.blend(&wins(&self.winners, u, &failed), &self.won);
+        for (l, &u) in self.winners.iter().enumerate().filter(|&(l, _)| failed[l] != 0) {
+            let unit = &mut self.dont_be[u as usize];
+            unit.copy_lane(l, &self.won);
+            unit.radius[l] = self.won.radius[l];
         }
     }
-}
-
-/// The lanes of `among` whose winner is unit `u`.
-#[inline(always)]
-fn wins(winners: &[u64; LANES], u: usize, among: &Bits) -> Bits {
-    let mut out = [0; LANES];
-    for l in 0..LANES {
-        out[l] = 0u64.wrapping_sub(u64::from(winners[l] == u as u64)) & among[l];
-    }
-    out
 }
 
 /// Lane `l`'s mask is `f(l)`.

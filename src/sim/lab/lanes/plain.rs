@@ -95,12 +95,20 @@ impl Plain {
     /// max(−q, k_r e(θ)))).
     ///
     /// [`Alvis::next_angles`]: crate::sim::model::agent::alvis::Alvis::next_angles
+    /// Every lane is computed (the others' are overwritten by their own
+    /// step), with `f64::clamp`'s two comparisons written out: its check of
+    /// the bounds would keep the loop from being vectorised.
+    #[inline(always)]
     pub fn next_angles(&self, theta: &[Wide; JOINTS], e_theta: &[Wide; JOINTS], out: &mut [Wide; JOINTS]) {
         let r = &self.reach;
+        let clamp = |v: f64, lo: f64, hi: f64| {
+            let v = if v < lo { lo } else { v };
+            if v > hi { hi } else { v }
+        };
         for j in 0..JOINTS {
-            for l in (0..LANES).filter(|&l| self.on[l]) {
-                let step = (r.k_r[l] * e_theta[j][l]).clamp(-r.q[l], r.q[l]);
-                out[j][l] = (theta[j][l] + step).clamp(r.lo[l], r.hi[l]);
+            for l in 0..LANES {
+                let step = clamp(r.k_r[l] * e_theta[j][l], -r.q[l], r.q[l]);
+                out[j][l] = clamp(theta[j][l] + step, r.lo[l], r.hi[l]);
             }
         }
     }

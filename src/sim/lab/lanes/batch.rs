@@ -252,7 +252,7 @@ mod tests {
             5 => preset.position_source = PositionSource::Network,
             6 => preset.robot.segment_lengths[4] *= 1.5,
             // Fewer don't-bes, or more than the lanes hold (that run searches alone).
-            7 => preset.alvis.m = if seed % 2 == 0 { 3 } else { 9 },
+            7 => preset.alvis.m = if seed.is_multiple_of(2) { 3 } else { 9 },
             // The remedies for the edge of the target change step 5.1 only.
             8 => preset.alvis.recording = Recording::InsideMargin,
             _ => {

@@ -16,9 +16,15 @@
 //!   sine and cosine of the kinematics are the `libm` crate's own algorithm
 //!   run lane-wise (`trig`), with the scalar function for any lane outside
 //!   the range that port covers;
-//! - everything branchy or rare (the reinforcement rules, the goal test, the
-//!   random draws, the bookkeeping) runs per lane through the scalar code
-//!   itself, on the lane's own [`Run`](crate::sim::model::run::Run) and generator.
+//! - steps 2, 3 and 6 of a plain lane ([`plain`]: do-be units, X from a
+//!   trunk, e(θ) from the network) run in lanes on its current goal's units
+//!   ([`units`]), with the scalar rules' own operations and order, the winner
+//!   the first on a tie, and the draws from the lane's own generator in the
+//!   scalar order ([`rng`]: a lane that does not draw keeps its state);
+//! - everything rare or branchy (a goal's end with its step 5 and next goal,
+//!   the goal network, the exact Jacobian, the pincer, the random policy)
+//!   runs per lane through the scalar code itself, on the lane's own
+//!   [`Run`](crate::sim::model::run::Run), written back from the lanes first.
 //!
 //! The batched and the scalar path are compared bit for bit over seeds,
 //! presets, policies and ablations (`tests` in `batch`).

@@ -152,7 +152,7 @@ pub(crate) struct Reinforce<'a> {
     /// The lanes.
     pub plain: &'a mut Plain,
     /// The lanes whose goal was not achieved.
-    pub failed: &'a Mask,
+    pub failed: Mask,
     /// X' per lane.
     pub x: &'a [Wide; COORDS],
 }

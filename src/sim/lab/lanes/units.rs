@@ -192,8 +192,8 @@ impl GoalUnits {
     /// for the don't-bes step 2 chose: ξ drawn from each lane's generator,
     /// the winner tracks X' and grows, the do-be shrinks.
     #[inline(always)]
-    pub fn reinforce_negative(&mut self, failed: &Mask, x: &[Wide; COORDS], rules: &Rules, rng: &mut LaneRng) {
-        let failed = bits(failed);
+    pub fn reinforce_negative(&mut self, failed: Mask, x: &[Wide; COORDS], rules: &Rules, rng: &mut LaneRng) {
+        let failed = bits(&failed);
         let mut xi = [splat(0.0); COORDS];
         for xi in &mut xi {
             *xi = rng.symmetric(&failed, &rules.xi);

@@ -170,7 +170,7 @@ impl Batch<'_> {
         if failed.iter().any(|&f| f) {
             self.arch.dispatch(Reinforce {
                 plain: &mut self.plain,
-                failed: &failed,
+                failed,
                 x: &self.values.x_next,
             });
         }

@@ -317,6 +317,27 @@ mod tests {
     }
 
     #[test]
+    fn plain_runs_are_held_in_the_lanes_and_the_others_are_not() {
+        // The lock-step tests above pass whichever path a lane takes: this
+        // one says which it takes. 0: paper; 1: random; 4: exact Jacobian;
+        // 5: X from the network; 8: the goal network; 2, 3: ablations and
+        // 18: a remedy of step 5.1 (all three still plain).
+        let choices = [0, 1, 2, 3, 4, 5, 18, 8];
+        let net = variant("paper", 0, 1).1;
+        let mut batch = Batch::new(&net);
+        for (l, &choice) in choices.iter().enumerate() {
+            let (preset, net) = variant("paper", choice, 3 + l as u64);
+            batch.insert(l, l, Run::new(preset, net));
+        }
+        for _ in 0..50 {
+            batch.step();
+        }
+        let expected = choices.map(|c| matches!(c, 0 | 2 | 3 | 18));
+        assert_eq!(batch.plain.on, expected);
+        assert_eq!(batch.loaded, [true; LANES]);
+    }
+
+    #[test]
     fn runs_without_dont_bes_skip_the_channel_as_alone() {
         // Every strength starts at zero: the error is zero until a first success.
         lock_step_equals_alone("paper", [2; LANES], 5, 800).unwrap();

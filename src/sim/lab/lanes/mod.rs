@@ -16,9 +16,15 @@
 //!   sine and cosine of the kinematics are the `libm` crate's own algorithm
 //!   run lane-wise (`trig`), with the scalar function for any lane outside
 //!   the range that port covers;
-//! - everything branchy or rare (the reinforcement rules, the goal test, the
-//!   random draws, the bookkeeping) runs per lane through the scalar code
-//!   itself, on the lane's own [`Run`](crate::sim::model::run::Run) and generator.
+//! - steps 2, 3 and 6 of a plain lane ([`plain`]: do-be units, X from a
+//!   trunk, e(θ) from the network) run in lanes on its current goal's units
+//!   ([`units`]), with the scalar rules' own operations and order, the winner
+//!   the first on a tie, and the draws from the lane's own generator in the
+//!   scalar order ([`rng`]: a lane that does not draw keeps its state);
+//! - everything rare or branchy (a goal's end with its step 5 and next goal,
+//!   the goal network, the exact Jacobian, the pincer, the random policy)
+//!   runs per lane through the scalar code itself, on the lane's own
+//!   [`Run`](crate::sim::model::run::Run), written back from the lanes first.
 //!
 //! The batched and the scalar path are compared bit for bit over seeds,
 //! presets, policies and ablations (`tests` in `batch`).
@@ -38,7 +44,10 @@
 pub(crate) mod batch;
 pub mod kinematics;
 pub mod net;
+pub(crate) mod plain;
+pub(crate) mod rng;
 pub(crate) mod trig;
+pub(crate) mod units;
 
 /// Repetitions advanced together: one AVX-512 register of `f64`, two AVX2
 /// registers.
@@ -74,4 +83,24 @@ pub(crate) fn map(a: &Wide, f: impl Fn(f64) -> f64) -> Wide {
 #[inline(always)]
 pub(crate) fn zip(a: &Wide, b: &Wide, f: impl Fn(f64, f64) -> f64) -> Wide {
     wide(|l| f(a[l], b[l]))
+}
+
+/// A lane-wise choice as whole-word masks (all ones: take the first), which
+/// the vectoriser turns into bitwise blends where a `bool` would branch.
+pub(crate) type Bits = [u64; LANES];
+
+/// The masks of `take`.
+#[inline(always)]
+pub(crate) fn bits(take: &[bool; LANES]) -> Bits {
+    let mut out = [0; LANES];
+    for (out, take) in out.iter_mut().zip(take) {
+        *out = 0u64.wrapping_sub(u64::from(*take));
+    }
+    out
+}
+
+/// Lane-wise `if take { a } else { b }`, bit for bit either operand.
+#[inline(always)]
+pub(crate) fn select(take: &Bits, a: &Wide, b: &Wide) -> Wide {
+    wide(|l| f64::from_bits((a[l].to_bits() & take[l]) | (b[l].to_bits() & !take[l])))
 }

@@ -240,6 +240,11 @@ pub struct SensitivityArgs {
     /// Leave out the grid over the two parameters that move the first base's ratio most.
     #[arg(long)]
     pub no_grid: bool,
+    /// Run the study once per base seed A..B (both included) and pool each
+    /// parameter's swing over seeds with a 95% interval (needs --no-grid:
+    /// the grid's two parameters are one seed's choice).
+    #[arg(long, value_name = "A..B")]
+    pub seeds: Option<crate::sim::lab::seeds::Seeds>,
     /// Write the tables as Markdown (they are printed in any case).
     #[arg(long, value_name = "FILE.md")]
     pub out: Option<PathBuf>,

@@ -98,3 +98,69 @@ fn a_bad_range_or_a_command_without_seeds_is_refused_in_one_line() {
         assert!(stdout(&out).is_empty(), "{args:?}");
     }
 }
+
+/// The "highest / lowest" column of a single run's ranking, per parameter.
+fn own_factors(table: &str) -> Vec<(String, String)> {
+    table
+        .lines()
+        .filter(|l| l.starts_with("| `alvis."))
+        .map(|l| {
+            let cells: Vec<&str> = l.split('|').map(str::trim).collect();
+            (cells[1].to_string(), cells[4].to_string())
+        })
+        .collect()
+}
+
+#[test]
+fn the_pooled_sensitivity_per_seed_swings_are_each_seeds_own_study() {
+    let dir = temp_dir("seeds-sensitivity");
+    let study = [
+        "--around",
+        "paper",
+        "--vary",
+        "alvis.k_r=x0.5,x2",
+        "--vary",
+        "alvis.m=1,8",
+        "--reps",
+        "2",
+        "--goals",
+        "20",
+        "--threads",
+        "1",
+        "--no-grid",
+    ];
+    let pooled = ok(&[&["sensitivity", "--seeds", "1..2"], &study[..]].concat(), &dir);
+    let per_seed = pooled.split("highest / lowest per seed").nth(1).unwrap();
+    let mut means = Vec::new();
+    for (column, seed) in ["1", "2"].iter().enumerate() {
+        let own = ok(&[&["sensitivity", "--seed", seed], &study[..]].concat(), &dir);
+        for (name, factor) in own_factors(&own) {
+            let row = per_seed
+                .lines()
+                .find(|l| l.starts_with(&format!("| {name} |")))
+                .unwrap();
+            assert_eq!(
+                row.split(" | ").nth(1 + column).unwrap().trim_end_matches(" |"),
+                factor,
+                "seed {seed} {name}:\n{pooled}"
+            );
+            means.push((name, factor.parse::<f64>().unwrap()));
+        }
+    }
+    // The pooled factor is the mean of the two seeds' own.
+    let k_r: Vec<f64> = means
+        .iter()
+        .filter(|(n, _)| n == "`alvis.k_r`")
+        .map(|(_, f)| *f)
+        .collect();
+    let mean = format!("**{:.2} ± ", f64::midpoint(k_r[0], k_r[1]));
+    assert!(pooled.contains(&mean), "{mean} in\n{pooled}");
+    for refused in [
+        &["sensitivity", "--seeds", "1..2"][..],
+        &["sensitivity", "--seeds", "1..2", "--no-grid", "--seed", "3"],
+    ] {
+        let out = alvis(refused, &dir);
+        assert_eq!(out.status.code(), Some(2), "{refused:?}");
+        assert_eq!(stderr(&out).lines().count(), 1, "{refused:?}: {}", stderr(&out));
+    }
+}

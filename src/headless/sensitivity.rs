@@ -5,14 +5,17 @@ use super::{bar, plan};
 use crate::cli::{SensitivityArgs, SetupArgs};
 use crate::error::{Error, Result};
 use crate::report::outputs::Outputs;
+use crate::report::sensitivity::pooled::{self, Pooled};
 use crate::report::sensitivity::table::{self, Around, Grid};
 use crate::report::sensitivity::tornado::{Panel, tornado};
 use crate::report::sensitivity::{self as study, DEFAULT_VARY, Measured, Point};
 use crate::report::sweep::Axis;
 use crate::setup::Setup;
+use crate::sim::lab::seeds::Seeds;
 
 /// `sensitivity`: one-at-a-time around each base, the grid over the top
-/// two around the first, then the table and the chart.
+/// two around the first, then the table and the chart; with `--seeds`, the
+/// one-at-a-time study on each seed, pooled.
 pub(crate) fn sensitivity(setup: &SetupArgs, request: &SensitivityArgs, threads: Option<u32>) -> Result<()> {
     let outputs = Outputs::check(&[request.out.as_deref(), request.plot.as_deref()])?;
     let vary: Vec<Axis> = if request.vary.is_empty() {
@@ -23,24 +26,20 @@ pub(crate) fn sensitivity(setup: &SetupArgs, request: &SensitivityArgs, threads:
     } else {
         request.vary.clone()
     };
-    let bases = request
-        .around
-        .iter()
-        .map(|name| base(setup, name))
-        .collect::<Result<Vec<Setup>>>()?;
-    // Every point is checked before any runs.
-    let mut plans = Vec::new();
-    for (name, setup) in request.around.iter().zip(&bases) {
-        let mut points = vec![study::base_point(&setup.preset)];
-        for axis in &vary {
-            points.extend(study::one_at_a_time(&setup.preset, axis).map_err(Error::Set)?);
+    if let Some(seeds) = request.seeds {
+        if !request.no_grid {
+            return Err(Error::Options(format!(
+                "--seeds {seeds} needs --no-grid: the grid's two parameters are one seed's choice"
+            )));
         }
-        plans.push((name.clone(), setup, points));
+        if setup.seed.is_some() {
+            return Err(Error::Options(format!(
+                "--seed does nothing to `sensitivity --seeds {seeds}`, which runs each base seed of the range"
+            )));
+        }
+        return pooled(setup, request, (&vary, threads), seeds, &outputs);
     }
-    let arounds: Vec<Around> = plans
-        .into_iter()
-        .map(|(name, setup, points)| around(name, setup, points, request, threads))
-        .collect();
+    let (arounds, bases) = study(setup, request, &vary, threads)?;
     let grid = match (request.no_grid, arounds.first(), bases.first()) {
         (false, Some(first), Some(setup)) => Some(top_two(first, setup, &vary, request, threads)?),
         _ => None,
@@ -56,11 +55,93 @@ pub(crate) fn sensitivity(setup: &SetupArgs, request: &SensitivityArgs, threads:
             swings: s,
         })
         .collect();
-    let title = format!(
-        "What moves the steady ratio ({} x {} per point)",
+    let chart = outputs.wanted(1).then(|| tornado(&title(request, ""), &panels));
+    Ok(outputs.finish(
+        &markdown,
+        &[Some(markdown.as_bytes()), chart.as_deref().map(str::as_bytes)],
+    )?)
+}
+
+/// The chart's title; `over` says what was pooled, if anything.
+fn title(request: &SensitivityArgs, over: &str) -> String {
+    format!(
+        "What moves the steady ratio ({} x {} per point{over})",
         request.reps, request.goals
-    );
-    let chart = outputs.wanted(1).then(|| tornado(&title, &panels));
+    )
+}
+
+/// The one-at-a-time study around every base on `setup`'s seed, and the
+/// bases. Every point is checked before any runs.
+fn study(
+    setup: &SetupArgs,
+    request: &SensitivityArgs,
+    vary: &[Axis],
+    threads: Option<u32>,
+) -> Result<(Vec<Around>, Vec<Setup>)> {
+    let bases = request
+        .around
+        .iter()
+        .map(|name| base(setup, name))
+        .collect::<Result<Vec<Setup>>>()?;
+    let mut plans = Vec::new();
+    for (name, setup) in request.around.iter().zip(&bases) {
+        let mut points = vec![study::base_point(&setup.preset)];
+        for axis in vary {
+            points.extend(study::one_at_a_time(&setup.preset, axis).map_err(Error::Set)?);
+        }
+        plans.push((name.clone(), setup, points));
+    }
+    let arounds = plans
+        .into_iter()
+        .map(|(name, setup, points)| around(name, setup, points, request, threads))
+        .collect();
+    Ok((arounds, bases))
+}
+
+/// `sensitivity --seeds`: the study on each base seed, its swings pooled.
+fn pooled(
+    setup: &SetupArgs,
+    request: &SensitivityArgs,
+    (vary, threads): (&[Axis], Option<u32>),
+    seeds: Seeds,
+    outputs: &Outputs,
+) -> Result<()> {
+    let mut per_seed = Vec::new();
+    for seed in seeds.iter() {
+        let on_seed = SetupArgs {
+            preset: setup.preset.clone(),
+            seed: Some(seed),
+            policy: setup.policy,
+            mode: setup.mode,
+            set: setup.set.clone(),
+        };
+        per_seed.push(study(&on_seed, request, vary, threads)?.0);
+    }
+    let bases: Vec<Pooled<'_>> = request
+        .around
+        .iter()
+        .enumerate()
+        .map(|(i, name)| Pooled {
+            name,
+            per_seed: per_seed.iter().map(|arounds| &arounds[i]).collect(),
+        })
+        .collect();
+    let markdown = pooled::markdown(&bases, seeds, (request.reps, request.goals));
+    let swings: Vec<Vec<_>> = bases
+        .iter()
+        .map(|b| b.swings().into_iter().map(|s| s.of_means).collect())
+        .collect();
+    let panels: Vec<Panel<'_>> = bases
+        .iter()
+        .zip(&swings)
+        .map(|(b, s)| Panel {
+            name: b.name,
+            base: b.base().mean,
+            swings: s,
+        })
+        .collect();
+    let over = format!(", mean over seeds {seeds}");
+    let chart = outputs.wanted(1).then(|| tornado(&title(request, &over), &panels));
     Ok(outputs.finish(
         &markdown,
         &[Some(markdown.as_bytes()), chart.as_deref().map(str::as_bytes)],

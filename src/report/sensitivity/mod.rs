@@ -8,6 +8,7 @@
 //! point on the same seeds: `q` and the segment lengths change the random
 //! walk too, and for every other parameter the re-run costs little.
 
+pub mod pooled;
 pub mod table;
 pub mod tornado;
 pub mod vary;

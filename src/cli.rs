@@ -128,9 +128,10 @@ pub struct HeadlessArgs {
     /// Run the experiment (or --generalise, --compare) once per base seed A..B (both
     /// included) and print each seed's headline figures and their mean with
     /// a 95% interval over seeds; ratios are to a random baseline run on the
-    /// same seeds.
+    /// same seeds. --json gives the pooled and per-seed figures, --out and
+    /// --plot the pooled curve (or table) and its plot, bands over seeds.
     #[arg(long, value_name = "A..B", requires = "headless",
-          conflicts_with_all = ["seed", "steps", "load", "render", "per_key", "shard", "out", "plot", "json"])]
+          conflicts_with_all = ["seed", "steps", "load", "render", "per_key", "shard"])]
     pub seeds: Option<crate::sim::lab::seeds::Seeds>,
     /// Write the time-per-goal curve (goal, mean, 95% band) as CSV; with --compare, the table (.md or .csv).
     #[arg(long, value_name = "FILE.csv", requires = "headless", conflicts_with_all = ["steps", "load", "render"])]

@@ -75,6 +75,7 @@ mod tests {
             "replay" => Some("j"),
             "snapshot-dir" => Some("d"),
             "shard" => Some("1/2"),
+            "seeds" => Some("1..2"),
             _ => None,
         }
     }
@@ -91,52 +92,83 @@ mod tests {
         Ok(Context::of(&cli, mode))
     }
 
-    /// Every pair of a context and a top-level option either works (the
-    /// option is in the table of the context it ends in) or is refused: by
-    /// clap, or in one line naming the option.
-    #[test]
-    fn every_option_in_every_context_takes_effect_or_is_refused() {
-        let options: Vec<String> = Cli::command_with_help()
+    /// The pooled commands (`--seeds`), each a context of its own single-seed
+    /// command's: every option beside `--seeds` is checked as with the base.
+    const POOLED: &[(Context, &[&str])] = &[
+        (Context::Experiment, &["--headless", "--seeds", "1..2"]),
+        (Context::Compare, &["--headless", "--compare", "--seeds", "1..2"]),
+        (Context::Generalise, &["--headless", "--generalise", "--seeds", "1..2"]),
+    ];
+
+    /// Every top-level long option but help and version.
+    fn options() -> Vec<String> {
+        Cli::command_with_help()
             .get_arguments()
             .filter_map(|a| a.get_long().map(str::to_string))
             .filter(|o| !matches!(o.as_str(), "help" | "version"))
-            .collect();
-        assert!(options.len() > 25, "{options:?}");
-        assert_eq!(BASES.len(), Context::all().count(), "a base command line per context");
+            .collect()
+    }
+
+    /// Each option given before `base` either works (the option is in the
+    /// table of the context it ends in) or is refused: by clap, or in one
+    /// line naming the option. Returns how many were accepted.
+    fn every_option_with(context: Context, base: &[&str], options: &[String]) -> usize {
+        assert_eq!(outcome(base), Ok(context), "{base:?}");
         let mut accepted = 0;
-        for (context, base) in BASES {
-            assert_eq!(outcome(base), Ok(*context), "{base:?}");
-            for option in &options {
-                if base.contains(&format!("--{option}").as_str()) {
-                    assert!(context.takes(option), "{context:?} is made with --{option}");
-                    continue;
+        for option in options {
+            if base.contains(&format!("--{option}").as_str()) {
+                assert!(context.takes(option), "{context:?} is made with --{option}");
+                continue;
+            }
+            // Before a subcommand, so it is the top level's option.
+            let long = format!("--{option}");
+            let mut args: Vec<&str> = vec![&long];
+            args.extend(value(option));
+            args.extend(base.iter().copied());
+            match outcome(&args) {
+                Ok(ended) => {
+                    assert!(
+                        ended.takes(option),
+                        "{args:?} accepted but {ended:?} ignores --{option}"
+                    );
+                    accepted += 1;
                 }
-                // Before a subcommand, so it is the top level's option.
-                let long = format!("--{option}");
-                let mut args: Vec<&str> = vec![&long];
-                args.extend(value(option));
-                args.extend(base.iter().copied());
-                match outcome(&args) {
-                    Ok(ended) => {
-                        assert!(
-                            ended.takes(option),
-                            "{args:?} accepted but {ended:?} ignores --{option}"
-                        );
-                        accepted += 1;
-                    }
-                    Err(message) if message.starts_with("error:") => {}
-                    Err(message) => {
-                        let line = message.trim_end();
-                        assert!(!line.contains('\n'), "{args:?}: {message}");
-                        let named = args
-                            .iter()
-                            .any(|a| a.starts_with("--") && line.starts_with(&format!("{a} ")));
-                        assert!(named, "{args:?}: {message}");
-                    }
+                Err(message) if message.starts_with("error:") => {}
+                Err(message) => {
+                    let line = message.trim_end();
+                    assert!(!line.contains('\n'), "{args:?}: {message}");
+                    let named = args
+                        .iter()
+                        .any(|a| a.starts_with("--") && line.starts_with(&format!("{a} ")));
+                    assert!(named, "{args:?}: {message}");
                 }
             }
         }
+        accepted
+    }
+
+    /// Every pair of a context and a top-level option, and of a pooled
+    /// command and one, either works or is refused.
+    #[test]
+    fn every_option_in_every_context_takes_effect_or_is_refused() {
+        let options = options();
+        assert!(options.len() > 25, "{options:?}");
+        assert_eq!(BASES.len(), Context::all().count(), "a base command line per context");
+        let accepted: usize = BASES
+            .iter()
+            .chain(POOLED)
+            .map(|(context, base)| every_option_with(*context, base, &options))
+            .sum();
         assert!(accepted > 60, "{accepted} pairs accepted");
+        for (context, base) in POOLED {
+            for option in ["json", "out", "plot"] {
+                let mut args = vec![format!("--{option}")];
+                args.extend(value(option).map(str::to_string));
+                args.extend(base.iter().map(|a| a.to_string()));
+                let args: Vec<&str> = args.iter().map(String::as_str).collect();
+                assert_eq!(outcome(&args), Ok(*context), "{args:?}");
+            }
+        }
     }
 
     /// The combinations found ignored (issues 20 and 22), each refused in

@@ -164,3 +164,141 @@ fn the_pooled_sensitivity_per_seed_swings_are_each_seeds_own_study() {
         assert_eq!(stderr(&out).lines().count(), 1, "{refused:?}: {}", stderr(&out));
     }
 }
+
+/// The timing and machine fields of one summary, for a redaction.
+fn redacted(value: &mut serde_json::Value) {
+    for field in ["wall_seconds", "iterations_per_second", "simd"] {
+        value[field] = serde_json::Value::Null;
+    }
+}
+
+#[test]
+fn the_pooled_json_has_the_pooled_figures_and_each_seeds_own_summaries() {
+    let dir = temp_dir("seeds-json");
+    let value = json(
+        &[&["--headless", "--seeds", "2..3", "--json"], &SMALL[..]].concat(),
+        &dir,
+    );
+    for (i, seed) in ["2", "3"].iter().enumerate() {
+        for policy in ["alvis", "random"] {
+            let args = [
+                &["--headless", "--json", "--seed", seed, "--policy", policy],
+                &SMALL[..],
+            ]
+            .concat();
+            let (mut own, mut pooled) = (json(&args, &dir), value["per_seed"][i][policy].clone());
+            redacted(&mut own);
+            redacted(&mut pooled);
+            assert_eq!(pooled, own, "seed {seed} {policy}");
+        }
+    }
+    insta::assert_json_snapshot!(value, {
+        ".per_seed[].*.wall_seconds" => "[wall time]",
+        ".per_seed[].*.iterations_per_second" => "[rate]",
+        ".per_seed[].*.simd" => "[simd]",
+    });
+}
+
+/// The `mean` column of a curve CSV.
+fn means(csv: &str) -> Vec<f64> {
+    csv.lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(1).unwrap().parse().unwrap())
+        .collect()
+}
+
+#[test]
+fn the_pooled_curve_is_the_mean_of_the_seeds_curves_and_is_drawn_with_its_band() {
+    let dir = temp_dir("seeds-curve");
+    let run = |extra: &[&str]| ok(&[&["--headless"], extra, &SMALL[..]].concat(), &dir);
+    let text = run(&["--seeds", "2..3", "--out", "pooled.csv", "--plot", "pooled.svg"]);
+    assert!(text.contains("| pooled |"), "{text}");
+    run(&["--seed", "2", "--out", "2.csv"]);
+    run(&["--seed", "3", "--out", "3.csv"]);
+    let read = |name: &str| std::fs::read_to_string(dir.join(name)).unwrap();
+    let (pooled, a, b) = (means(&read("pooled.csv")), means(&read("2.csv")), means(&read("3.csv")));
+    assert_eq!(pooled.len(), 8);
+    for (g, p) in pooled.iter().enumerate() {
+        assert!(
+            (p - f64::midpoint(a[g], b[g])).abs() < 0.0011,
+            "goal {}: {p} against {} and {}",
+            g + 1,
+            a[g],
+            b[g]
+        );
+    }
+    let low: Vec<f64> = read("pooled.csv")
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(2).unwrap().parse().unwrap())
+        .collect();
+    assert!(low.iter().zip(&pooled).any(|(l, m)| l < m), "a band over seeds");
+    let svg = read("pooled.svg");
+    assert!(
+        svg.contains("band: 95% over seeds") && svg.contains("random joint changes on the same seeds"),
+        "{svg}"
+    );
+}
+
+#[test]
+fn the_pooled_comparison_and_generalisation_write_their_tables_json_and_plots() {
+    let dir = temp_dir("seeds-outputs");
+    let text = ok(
+        &[
+            &[
+                "--headless",
+                "--compare",
+                "--seeds",
+                "1..2",
+                "--out",
+                "c.md",
+                "--plot",
+                "c.svg",
+            ],
+            &SMALL[..],
+        ]
+        .concat(),
+        &dir,
+    );
+    let read = |name: &str| std::fs::read_to_string(dir.join(name)).unwrap();
+    assert!(
+        text.contains(&read("c.md")),
+        "the written table is the printed one:\n{text}"
+    );
+    assert!(read("c.svg").contains("2 seeds x 3 runs: ALVIS and its ablations"));
+    ok(
+        &[
+            &["--headless", "--compare", "--seeds", "1..2", "--out", "c.csv"],
+            &SMALL[..],
+        ]
+        .concat(),
+        &dir,
+    );
+    assert_eq!(read("c.csv").lines().count(), 1 + 6, "{}", read("c.csv"));
+    let all = json(
+        &[&["--headless", "--compare", "--seeds", "1..2", "--json"], &SMALL[..]].concat(),
+        &dir,
+    );
+    let all = all.as_array().unwrap();
+    assert_eq!(all.len(), 6);
+    let alvis = all.iter().find(|c| c["run"] == "ALVIS").unwrap();
+    assert_eq!(alvis["per_seed"].as_array().unwrap().len(), 2);
+    assert_eq!(alvis["steady_minus_alvis"]["mean"], 0.0);
+    let small = ["--reps", "3", "--goals", "20", "--threads", "1"];
+    let generalise = |extra: &[&str]| {
+        ok(
+            &[&["--headless", "--generalise", "--seeds", "1..2"], extra, &small[..]].concat(),
+            &dir,
+        )
+    };
+    let text = generalise(&["--out", "g.md", "--plot", "g.svg"]);
+    assert!(
+        text.contains(&read("g.md")) && read("g.md").starts_with("| targets |"),
+        "{text}"
+    );
+    assert!(read("g.svg").contains("95% intervals over seeds"));
+    let value: serde_json::Value = serde_json::from_str(&generalise(&["--json"])).unwrap();
+    let rows = value["pooled"].as_array().unwrap();
+    assert_eq!(rows[0]["network_over_local_per_seed"].as_array().unwrap().len(), 2);
+    assert_eq!(value["per_seed"][1]["seed"], 2);
+}

@@ -56,6 +56,16 @@ impl Contenders {
         }
     }
 
+    /// Local ALVIS's outcome.
+    pub(super) fn local(&self) -> &Outcome {
+        &self.local
+    }
+
+    /// The goal network's outcome.
+    pub(super) fn network(&self) -> &Outcome {
+        &self.network
+    }
+
     /// The two outcomes as the report reads them.
     pub(super) fn pair(&self) -> Pair<'_> {
         Pair {

@@ -2,12 +2,17 @@
 
 use std::fmt::Write;
 
-use crate::sim::lab::experiment::Outcome;
+use crate::sim::lab::experiment::{Estimate, Outcome};
 
 /// `goal,mean,ci95_low,ci95_high` rows, goal numbers one-based.
 pub fn curve(outcome: &Outcome) -> String {
+    estimates(&outcome.curve())
+}
+
+/// [`curve`]'s rows for any per-goal estimates (a curve pooled over seeds).
+pub fn estimates(curve: &[Estimate]) -> String {
     let mut out = String::from("goal,mean,ci95_low,ci95_high\n");
-    for (i, e) in outcome.curve().iter().enumerate() {
+    for (i, e) in curve.iter().enumerate() {
         let _ = writeln!(
             out,
             "{},{:.3},{:.3},{:.3}",

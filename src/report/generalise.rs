@@ -202,45 +202,57 @@ pub fn csv(rows: &[Row]) -> String {
 /// The curves (log axis) beside the first-visit bars, one SVG.
 pub fn plot(pair: &Pair<'_>, rows: &[Row]) -> String {
     let binned = [pair.local.binned(10), pair.network.binned(10)];
-    let series = [
-        svg::Series {
-            label: "local ALVIS (do-be units)",
-            points: &binned[0],
-        },
-        svg::Series {
-            label: "goal network (goals as inputs)",
-            points: &binned[1],
-        },
-    ];
     let reps = pair.local.plan.reps;
     let title = format!(
         "Time per goal, {reps} runs; training ends at goal {} (log scale)",
         pair.training
     );
-    let curves = svg::figure7_log(&title, pair.local.plan.goals, &series, &[]);
+    let bars: Vec<[Estimate; 2]> = rows
+        .iter()
+        .map(|r| [estimate(&r.local), estimate(&r.network)])
+        .collect();
+    let held = held(rows);
+    figure(
+        (&title, pair.local.plan.goals),
+        [&binned[0], &binned[1]],
+        (&bars, held),
+        "First presentation of a target (95% intervals)",
+    )
+}
+
+/// The curves of both contenders, `(title, goals)`, beside the first-visit
+/// bars: `bars` per row of the table, `held` its rows of single held-out
+/// keys. [`plot`] for one run, and for runs pooled over seeds.
+pub fn figure(
+    (title, goals): (&str, u32),
+    binned: [&[(u32, Estimate)]; 2],
+    (bars, held): (&[[Estimate; 2]], usize),
+    bars_title: &str,
+) -> String {
+    let series = [
+        svg::Series {
+            label: "local ALVIS (do-be units)",
+            points: binned[0],
+        },
+        svg::Series {
+            label: "goal network (goals as inputs)",
+            points: binned[1],
+        },
+    ];
+    let curves = svg::figure7_log(title, goals, &series, &[]);
     let pick = [
         (0, "trained keys\nduring training"),
         (1, "held-out\nkeys"),
-        (2 + held(rows), "between\nkeys"),
-        (3 + held(rows), "trained keys\nafter training"),
+        (2 + held, "between\nkeys"),
+        (3 + held, "trained keys\nafter training"),
     ];
-    let groups: Vec<Group<'_>> = pick
-        .iter()
-        .map(|&(i, label)| Group {
-            label,
-            bars: [estimate(&rows[i].local), estimate(&rows[i].network)],
-        })
-        .collect();
-    let chart = bars::chart(
-        "First presentation of a target (95% intervals)",
-        ["local ALVIS", "goal network"],
-        &groups,
-    );
+    let groups: Vec<Group<'_>> = pick.iter().map(|&(i, label)| Group { label, bars: bars[i] }).collect();
+    let chart = bars::chart(bars_title, ["local ALVIS", "goal network"], &groups);
     side_by_side(&curves, &chart)
 }
 
 /// The rows of single held-out keys.
-fn held(rows: &[Row]) -> usize {
+pub fn held(rows: &[Row]) -> usize {
     rows.iter().filter(|r| r.targets.starts_with("  key")).count()
 }
 

@@ -12,6 +12,7 @@ pub mod merge;
 pub mod outputs;
 pub mod per_key;
 pub mod per_key_table;
+pub mod pooled;
 pub mod printable;
 pub mod progress;
 pub mod sensitivity;

@@ -200,7 +200,7 @@ pub fn run(preset: &Preset, net: &FkNet, plan: Plan, tick: &mut dyn FnMut(u64, u
 }
 
 /// Mean and 95% confidence half-width of a sample.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct Estimate {
     /// Sample mean.
     pub mean: f64,

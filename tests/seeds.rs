@@ -302,3 +302,45 @@ fn the_pooled_comparison_and_generalisation_write_their_tables_json_and_plots() 
     assert_eq!(rows[0]["network_over_local_per_seed"].as_array().unwrap().len(), 2);
     assert_eq!(value["per_seed"][1]["seed"], 2);
 }
+
+#[test]
+fn the_pooled_edge_tables_are_the_mean_of_each_seeds_per_key_report() {
+    let dir = temp_dir("seeds-edge");
+    let small = ["--reps", "3", "--goals", "30", "--threads", "1"];
+    let pooled = ok(
+        &[
+            &["--headless", "--compare", "--contenders", "edge", "--seeds", "1..2"],
+            &small[..],
+        ]
+        .concat(),
+        &dir,
+    );
+    let reports: Vec<serde_json::Value> = ["1", "2"]
+        .iter()
+        .map(|seed| {
+            json(
+                &[&["--headless", "--per-key", "--json", "--seed", seed], &small[..]].concat(),
+                &dir,
+            )
+        })
+        .collect();
+    let mean = |f: &dyn Fn(&serde_json::Value) -> f64| f64::midpoint(f(&reports[0]), f(&reports[1]));
+    let all = |field: &'static str| move |r: &serde_json::Value| r["all"][field].as_f64().unwrap();
+    let row = pooled
+        .lines()
+        .find(|l| l.starts_with("| ALVIS | ") && l.contains('%'))
+        .unwrap();
+    let cells: Vec<&str> = row.split(" | ").collect();
+    assert!(
+        cells[4].starts_with(&format!("{:.2} ± ", mean(&all("depth_when_posed")))),
+        "{row}"
+    );
+    assert!(
+        cells[5].starts_with(&format!("{:.1}% ± ", 100.0 * mean(&all("posed_on_edge")))),
+        "{row}"
+    );
+    // Key "5", ALVIS's column: steady time per goal pooled.
+    let key = |r: &serde_json::Value| r["keys"][4]["steady_iterations_per_goal"].as_f64().unwrap();
+    let five = pooled.lines().find(|l| l.starts_with("| 5 | ")).unwrap();
+    assert!(five.starts_with(&format!("| 5 | {:.1} ± ", mean(&key))), "{five}");
+}

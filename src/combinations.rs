@@ -164,7 +164,7 @@ mod tests {
             for option in ["json", "out", "plot"] {
                 let mut args = vec![format!("--{option}")];
                 args.extend(value(option).map(str::to_string));
-                args.extend(base.iter().map(|a| a.to_string()));
+                args.extend(base.iter().map(ToString::to_string));
                 let args: Vec<&str> = args.iter().map(String::as_str).collect();
                 assert_eq!(outcome(&args), Ok(*context), "{args:?}");
             }

@@ -207,3 +207,61 @@ fn the_journal_example_names_the_shipped_network() {
         "{digest}"
     );
 }
+
+/// The commands in inline code of `text` (fenced blocks left out) that
+/// pool over seeds.
+fn pooled_commands(text: &str) -> Vec<String> {
+    let mut fenced = false;
+    let mut commands = Vec::new();
+    for line in text.lines() {
+        if line.starts_with("```") {
+            fenced = !fenced;
+            continue;
+        }
+        if fenced {
+            continue;
+        }
+        let code = line.split('`').skip(1).step_by(2);
+        commands.extend(
+            code.filter(|c| c.starts_with("alvis-tui ") && c.contains("--seeds "))
+                .map(str::to_string),
+        );
+    }
+    commands
+}
+
+/// docs/regenerate.sh runs every pooled command the results pages quote, as
+/// they spell it, and none they do not.
+#[test]
+fn regenerate_runs_the_pooled_commands_the_pages_quote() {
+    let script = fs::read_to_string(root().join("docs/regenerate.sh")).unwrap();
+    let run: Vec<String> = script
+        .lines()
+        .filter_map(|l| l.strip_prefix("pooled "))
+        .map(|l| {
+            l.split_once(' ')
+                .unwrap()
+                .1
+                .split(" #")
+                .next()
+                .unwrap()
+                .trim()
+                .to_string()
+        })
+        .collect();
+    assert!(run.len() >= 7, "{run:?}");
+    let seeds_page = fs::read_to_string(root().join("docs/results-seeds.md")).unwrap();
+    for command in pooled_commands(&seeds_page) {
+        assert!(run.contains(&command), "regenerate.sh does not run `{command}`");
+    }
+    let quoted: Vec<String> = pages()
+        .iter()
+        .flat_map(|p| pooled_commands(&fs::read_to_string(p).unwrap()))
+        .collect();
+    for command in &run {
+        assert!(
+            quoted.contains(command),
+            "regenerate.sh runs `{command}`, which no page quotes"
+        );
+    }
+}

@@ -235,7 +235,7 @@ fn the_pooled_curve_is_the_mean_of_the_seeds_curves_and_is_drawn_with_its_band()
     assert!(low.iter().zip(&pooled).any(|(l, m)| l < m), "a band over seeds");
     let svg = read("pooled.svg");
     assert!(
-        svg.contains("band: 95% over seeds") && svg.contains("random joint changes on the same seeds"),
+        svg.contains("band: 95% over seeds") && svg.contains("random, same seeds: "),
         "{svg}"
     );
 }

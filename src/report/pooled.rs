@@ -37,8 +37,8 @@ fn pool<T>(per_seed: &[Vec<T>], estimate: impl Fn(&T) -> Estimate) -> Vec<Estima
 pub fn figure7(what: &str, seeds: Seeds, per_seed: &[&Outcome], random: Estimate) -> String {
     let (reps, goals) = per_seed.first().map_or((0, 0), |o| (o.plan.reps, o.plan.goals));
     let points = binned(per_seed, 10);
-    let label = format!("{what}, mean over seeds {seeds} of {reps} runs each");
-    let level_label = format!("random joint changes on the same seeds: {:.0}", random.mean);
+    let label = format!("{what}, seeds {seeds}");
+    let level_label = format!("random, same seeds: {:.0}", random.mean);
     let title = format!(
         "Average time per goal, {} seeds x {reps} runs (band: 95% over seeds)",
         seeds.count()

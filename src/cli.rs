@@ -125,13 +125,13 @@ pub struct HeadlessArgs {
     /// (alvis.goals_as=inputs), as a table (--out FILE.md or FILE.csv; --plot draws it).
     #[arg(long, requires = "headless", conflicts_with_all = ["compare", "load", "steps", "render", "replay", "per_key", "shard"])]
     pub generalise: bool,
-    /// Run the experiment (or --generalise, --compare) once per base seed A..B (both
+    /// Run the experiment (or --generalise, --compare, --per-key) once per base seed A..B (both
     /// included) and print each seed's headline figures and their mean with
     /// a 95% interval over seeds; ratios are to a random baseline run on the
     /// same seeds. --json gives the pooled and per-seed figures, --out and
     /// --plot the pooled curve (or table) and its plot, bands over seeds.
     #[arg(long, value_name = "A..B", requires = "headless",
-          conflicts_with_all = ["seed", "steps", "load", "render", "per_key", "shard"])]
+          conflicts_with_all = ["seed", "steps", "load", "render", "plot_keys", "shard"])]
     pub seeds: Option<crate::sim::lab::seeds::Seeds>,
     /// Write the time-per-goal curve (goal, mean, 95% band) as CSV; with --compare, the table (.md or .csv).
     #[arg(long, value_name = "FILE.csv", requires = "headless", conflicts_with_all = ["steps", "load", "render"])]

@@ -98,6 +98,7 @@ mod tests {
         (Context::Experiment, &["--headless", "--seeds", "1..2"]),
         (Context::Compare, &["--headless", "--compare", "--seeds", "1..2"]),
         (Context::Generalise, &["--headless", "--generalise", "--seeds", "1..2"]),
+        (Context::PerKey, &["--headless", "--per-key", "--seeds", "1..2"]),
     ];
 
     /// Every top-level long option but help and version.
@@ -161,7 +162,12 @@ mod tests {
             .sum();
         assert!(accepted > 60, "{accepted} pairs accepted");
         for (context, base) in POOLED {
-            for option in ["json", "out", "plot"] {
+            let outputs: &[&str] = if *context == Context::PerKey {
+                &["json", "out"]
+            } else {
+                &["json", "out", "plot"]
+            };
+            for option in outputs {
                 let mut args = vec![format!("--{option}")];
                 args.extend(value(option).map(str::to_string));
                 args.extend(base.iter().map(ToString::to_string));

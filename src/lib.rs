@@ -98,6 +98,9 @@ pub fn run(cli: &Cli) -> Result<(), Error> {
                     headless::pooled_generalise(&setup, h, seeds)
                 }
                 RunMode::Alvis if h.generalise => headless::generalise(&setup, h),
+                RunMode::Alvis if let (true, Some(seeds)) = (h.per_key, h.seeds) => {
+                    headless::pooled_per_key(&setup, h, seeds)
+                }
                 RunMode::Alvis if h.per_key => headless::per_key(&setup, h),
                 RunMode::Alvis if let (true, Some(seeds)) = (h.compare, h.seeds) => {
                     headless::pooled_compare(&setup, h, seeds)

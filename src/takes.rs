@@ -104,6 +104,7 @@ const TABLE: &[(Context, &str, bool, &[&str])] = &[
             "json",
             "out",
             "plot-keys",
+            "seeds",
         ],
     ),
     (

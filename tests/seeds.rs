@@ -90,7 +90,7 @@ fn a_bad_range_or_a_command_without_seeds_is_refused_in_one_line() {
     for args in [
         &["--headless", "--seeds", "3..1"][..],
         &["--headless", "--seeds", "1..8", "--seed", "2"],
-        &["--headless", "--per-key", "--seeds", "1..8"],
+        &["--headless", "--per-key", "--seeds", "1..8", "--plot-keys", "k.svg"],
         &["sweep", "--grid", "alvis.k_r=1", "--seeds", "1..8"],
     ] {
         let out = alvis(args, &dir);
@@ -343,4 +343,49 @@ fn the_pooled_edge_tables_are_the_mean_of_each_seeds_per_key_report() {
     let key = |r: &serde_json::Value| r["keys"][4]["steady_iterations_per_goal"].as_f64().unwrap();
     let five = pooled.lines().find(|l| l.starts_with("| 5 | ")).unwrap();
     assert!(five.starts_with(&format!("| 5 | {:.1} ± ", mean(&key))), "{five}");
+}
+
+#[test]
+fn the_pooled_per_key_report_is_the_mean_of_each_seeds_own() {
+    let dir = temp_dir("seeds-per-key");
+    let small = ["--reps", "3", "--goals", "30", "--threads", "1"];
+    let base = ["--headless", "--per-key", "--seeds", "1..2"];
+    let pooled = json(&[&base[..], &["--json", "--out", "k.csv"], &small[..]].concat(), &dir);
+    let own: Vec<serde_json::Value> = ["1", "2"]
+        .iter()
+        .map(|seed| {
+            json(
+                &[&["--headless", "--per-key", "--json", "--seed", seed], &small[..]].concat(),
+                &dir,
+            )
+        })
+        .collect();
+    for (i, report) in own.iter().enumerate() {
+        assert_eq!(&pooled["per_seed"][i]["keys"], &report["keys"], "seed {}", i + 1);
+    }
+    let keys = pooled["pooled"].as_array().unwrap();
+    assert_eq!(keys.len(), 13);
+    assert_eq!(keys[12]["label"], "all");
+    for (field, key) in [
+        ("depth_when_posed", 12),
+        ("steady_iterations_per_goal", 4),
+        ("median", 0),
+    ] {
+        let of = |r: &serde_json::Value| {
+            if key == 12 {
+                r["all"][field].as_f64()
+            } else {
+                r["keys"][key][field].as_f64()
+            }
+        };
+        let mean = f64::midpoint(of(&own[0]).unwrap(), of(&own[1]).unwrap());
+        assert_eq!(keys[key][field]["mean"].as_f64().unwrap(), mean, "{field} of key {key}");
+    }
+    let csv = std::fs::read_to_string(dir.join("k.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 13, "{csv}");
+    let text = ok(&[&base[..], &small[..]].concat(), &dir);
+    assert!(
+        text.contains("| all | ") && text.contains("(Student's t, 1 degree of freedom)"),
+        "{text}"
+    );
 }

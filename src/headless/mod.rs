@@ -19,7 +19,10 @@ pub(crate) use experiment::{compare, experiment};
 pub(crate) use generalise::generalise;
 pub(crate) use merge::merge;
 pub(crate) use per_key::per_key;
-pub(crate) use seeds::{compare as pooled_compare, experiment as pooled_experiment, generalise as pooled_generalise};
+pub(crate) use seeds::{
+    compare as pooled_compare, experiment as pooled_experiment, generalise as pooled_generalise,
+    per_key as pooled_per_key,
+};
 pub(crate) use sensitivity::sensitivity;
 pub(crate) use shard::experiment as shard_experiment;
 pub(crate) use steps::{reach, steps};

@@ -11,6 +11,7 @@ pub mod keypad_svg;
 pub mod merge;
 pub mod outputs;
 pub mod per_key;
+pub mod per_key_pooled;
 pub mod per_key_table;
 pub mod pooled;
 pub mod printable;

@@ -6,13 +6,11 @@ use std::fmt::Write;
 
 use super::per_key::{EDGE_DEPTH, KeyStats, PerKey, RELAPSE_FACTOR};
 use super::summary::counted;
-use crate::sim::lab::experiment::Estimate;
-use crate::sim::lab::seeds::across;
 
 /// A share as a percentage; a dash where there is nothing to share (no
 /// do-be recorded under the random policy). No "-0.0%": a share is never
 /// below nothing.
-fn percent(v: f64) -> String {
+pub(super) fn percent(v: f64) -> String {
     if v.is_nan() {
         "-".to_string()
     } else {
@@ -22,7 +20,7 @@ fn percent(v: f64) -> String {
 
 /// `v` to `places` places, or a dash where there is none (a key never
 /// posed has no time per goal, a do-be never recorded no depth).
-fn decimal(v: f64, places: usize) -> String {
+pub(super) fn decimal(v: f64, places: usize) -> String {
     if v.is_nan() {
         "-".to_string()
     } else {
@@ -150,66 +148,6 @@ pub fn comparison(rows: &[(&str, &PerKey)]) -> String {
                 " {:.1} ({}) |",
                 s.steady_iterations_per_goal,
                 percent(s.relapse_rate)
-            );
-        }
-        out.push('\n');
-    }
-    out
-}
-
-/// An estimate of a share as `mean% ± half-width`, a dash for none.
-fn percent_across(e: Estimate) -> String {
-    if e.mean.is_nan() {
-        "-".to_string()
-    } else {
-        format!("{} ± {:.1}", percent(e.mean), 100.0 * e.ci95)
-    }
-}
-
-/// An estimate as `mean ± half-width` to `places` places, a dash for none.
-fn decimal_across(e: Estimate, places: usize) -> String {
-    if e.mean.is_nan() {
-        "-".to_string()
-    } else {
-        format!("{} ± {:.places$}", decimal(e.mean, places), e.ci95)
-    }
-}
-
-/// [`comparison`] pooled over base seeds: each contender's reports, one a
-/// seed, and every figure the mean of the seeds' own with its 95% interval
-/// over seeds ([`crate::sim::lab::seeds`]).
-pub fn pooled_comparison(rows: &[(&str, Vec<&PerKey>)]) -> String {
-    let mut out = String::from(
-        "| run | relapses | relapse rate | time in relapses | depth when posed | posed on the edge | final depth |\n|---|---|---|---|---|---|---|\n",
-    );
-    for (name, seeds) in rows {
-        let of = |f: &dyn Fn(&KeyStats) -> f64| across(&seeds.iter().map(|r| f(&r.all)).collect::<Vec<_>>());
-        let _ = writeln!(
-            out,
-            "| {name} | {} | {} | {} | {} | {} | {} |",
-            decimal_across(of(&|a| a.relapses as f64), 0),
-            percent_across(of(&|a| a.relapse_rate)),
-            percent_across(of(&|a| a.relapse_share_of_time)),
-            decimal_across(of(&|a| a.depth_when_posed), 2),
-            percent_across(of(&|a| a.posed_on_edge)),
-            decimal_across(of(&|a| a.final_depth), 2)
-        );
-    }
-    out.push_str("\nSteady time per goal (relapse rate) per key, each pooled over seeds:\n\n| key |");
-    for (name, _) in rows {
-        let _ = write!(out, " {name} |");
-    }
-    let _ = writeln!(out, "\n|---|{}", "---|".repeat(rows.len()));
-    let keys = rows.first().and_then(|(_, s)| s.first()).map_or(0, |r| r.keys.len());
-    for k in 0..keys {
-        let _ = write!(out, "| {} |", rows[0].1[0].keys[k].label);
-        for (_, seeds) in rows {
-            let of = |f: &dyn Fn(&KeyStats) -> f64| across(&seeds.iter().map(|r| f(&r.keys[k])).collect::<Vec<_>>());
-            let _ = write!(
-                out,
-                " {} ({}) |",
-                decimal_across(of(&|s| s.steady_iterations_per_goal), 1),
-                percent_across(of(&|s| s.relapse_rate))
             );
         }
         out.push('\n');

@@ -17,7 +17,7 @@ use crate::report::outputs::Outputs;
 use crate::report::per_key::PerKey;
 use crate::report::pooled::{self, PerSeed};
 use crate::report::summary::{Summary, counted};
-use crate::report::{per_key_table, svg};
+use crate::report::{per_key_pooled, per_key_table, svg};
 use crate::setup::Setup;
 use crate::sim::lab::experiment::{Estimate, Outcome, Plan};
 use crate::sim::lab::seeds::{Seeds, across};
@@ -164,7 +164,7 @@ fn per_key_tables(pooled: &[Contender]) -> String {
     }
     format!(
         "\n{}\n{}",
-        per_key_table::pooled_comparison(&reports),
+        per_key_pooled::comparison(&reports),
         per_key_table::definitions()
     )
 }

@@ -1,15 +1,17 @@
-//! `--seeds A..B` on `--headless`, `--headless --generalise` and
-//! `--headless --compare`: the experiment once per base seed, each seed's
+//! `--seeds A..B` on `--headless`, `--headless --generalise`,
+//! `--headless --compare` and `--headless --per-key`: the experiment once per base seed, each seed's
 //! headline figures as one run gives them, and their mean with a 95%
 //! interval over seeds (see [`crate::sim::lab::seeds`] for why over seeds).
 
 mod compare;
 mod experiment;
 mod generalise;
+mod per_key;
 
 pub(crate) use compare::compare;
 pub(crate) use experiment::experiment;
 pub(crate) use generalise::generalise;
+pub(crate) use per_key::per_key;
 
 use std::path::Path;
 

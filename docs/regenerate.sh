@@ -56,5 +56,5 @@ pooled goals-as-inputs alvis-tui --headless --set alvis.goals_as=inputs --seeds 
 pooled generalise alvis-tui --headless --generalise --seeds 1..8                # not timed here
 pooled per-key alvis-tui --headless --per-key --seeds 1..8                      # 34 s
 pooled edge alvis-tui --headless --compare --contenders edge --seeds 1..8       # about 3 minutes
-pooled sensitivity alvis-tui sensitivity --seeds 1..4 --no-grid                 # TIME_SENS
+pooled sensitivity alvis-tui sensitivity --seeds 1..4 --no-grid --out docs/sensitivity-seeds.md --plot docs/sensitivity-seeds.svg  # 7.5 minutes
 pooled ablations alvis-tui --headless --compare --seeds 1..4                    # 24 minutes (wall, one shared core)

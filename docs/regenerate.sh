@@ -28,7 +28,7 @@ if [ "$mode" != --only-seeds ]; then
         --set alvis.record_margin=0.25 --plot-keys docs/keys-p-minus-0.01-inside-margin.svg > /dev/null
     alvis-tui --headless --generalise --out docs/generalise.md --plot docs/generalise.svg
     alvis-tui --headless --preset pincer --plot docs/pincer-figure7.svg
-    alvis-tui sensitivity --out docs/sensitivity.md --plot docs/sensitivity.svg
+    alvis-tui sensitivity --out docs/sensitivity.md --plot docs/sensitivity.svg  # 232 s of CPU on one core
     git status --short docs
 fi
 [ "$mode" = --seeds ] || [ "$mode" = --only-seeds ] || exit 0

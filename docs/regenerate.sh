@@ -34,10 +34,12 @@ fi
 [ "$mode" = --seeds ] || [ "$mode" = --only-seeds ] || exit 0
 
 # The runs pooled over base seeds that docs/results-seeds.md and the results pages
-# quote (their figures are in the pages' text, not in files here): each command
+# quote (their figures are in the pages' text; the sensitivity study's also in
+# docs/sensitivity-seeds.md and .svg): each command
 # exactly as the pages show it, its output written to target/pooled/NAME.md to
 # compare with the page. Times: one core of the AMD EPYC (Zen 3), `nice -n 10
-# --threads 1`, CPU time (wall time is longer on a shared machine).
+# --threads 1`, CPU time (wall time is longer on a shared machine); the
+# ablations over seeds dominate.
 mkdir -p target/pooled
 # `pooled NAME alvis-tui ARGS...`: the page's command, spelled as the page spells it.
 pooled() {
@@ -57,4 +59,4 @@ pooled generalise alvis-tui --headless --generalise --seeds 1..8                
 pooled per-key alvis-tui --headless --per-key --seeds 1..8                      # 34 s
 pooled edge alvis-tui --headless --compare --contenders edge --seeds 1..8       # about 3 minutes
 pooled sensitivity alvis-tui sensitivity --seeds 1..4 --no-grid --out docs/sensitivity-seeds.md --plot docs/sensitivity-seeds.svg  # 7.5 minutes
-pooled ablations alvis-tui --headless --compare --seeds 1..4                    # 24 minutes (wall, one shared core)
+pooled ablations alvis-tui --headless --compare --seeds 1..8                    # 13.5 minutes

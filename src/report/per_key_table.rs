@@ -10,7 +10,7 @@ use super::summary::counted;
 /// A share as a percentage; a dash where there is nothing to share (no
 /// do-be recorded under the random policy). No "-0.0%": a share is never
 /// below nothing.
-fn percent(v: f64) -> String {
+pub(super) fn percent(v: f64) -> String {
     if v.is_nan() {
         "-".to_string()
     } else {
@@ -20,7 +20,7 @@ fn percent(v: f64) -> String {
 
 /// `v` to `places` places, or a dash where there is none (a key never
 /// posed has no time per goal, a do-be never recorded no depth).
-fn decimal(v: f64, places: usize) -> String {
+pub(super) fn decimal(v: f64, places: usize) -> String {
     if v.is_nan() {
         "-".to_string()
     } else {

@@ -1,9 +1,10 @@
 //! The explorer's worker, unthrottled, against the bare simulation on one
 //! core: how much of the headless speed survives the view publishing, the
 //! history checkpoints and the trail. Prints both rates and their ratio in
-//! each of [`ROUNDS`] rounds, the two measured back to back so that a
-//! neighbour's load on a shared machine falls on both alike, and the median
-//! ratio.
+//! each of [`ROUNDS`] rounds, the two measured back to back, and the median
+//! ratios: by wall clock, and by the process's CPU time (which a
+//! neighbour's load on a shared machine leaves alone: the worker's own cost
+//! is what this measures).
 
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
@@ -23,18 +24,35 @@ fn fresh() -> Run {
     Run::new(preset, net)
 }
 
-fn headless_rate() -> f64 {
+/// The process's CPU time so far, in seconds.
+fn cpu_seconds() -> f64 {
+    let t = rustix::time::clock_gettime(rustix::time::ClockId::ProcessCPUTime);
+    t.tv_sec as f64 + t.tv_nsec as f64 * 1e-9
+}
+
+/// Iterations per second of wall clock and per second of CPU time.
+#[derive(Clone, Copy)]
+struct Rates {
+    wall: f64,
+    cpu: f64,
+}
+
+fn headless_rate() -> Rates {
     let mut run = fresh();
-    let start = Instant::now();
+    let (start, cpu) = (Instant::now(), cpu_seconds());
     while start.elapsed().as_secs_f64() < SECONDS {
         for _ in 0..4096 {
             run.step();
         }
     }
-    run.total_iterations as f64 / start.elapsed().as_secs_f64()
+    let n = run.total_iterations as f64;
+    Rates {
+        wall: n / start.elapsed().as_secs_f64(),
+        cpu: n / (cpu_seconds() - cpu),
+    }
 }
 
-fn worker_rate() -> f64 {
+fn worker_rate() -> Rates {
     let worker = Worker::new(
         fresh(),
         Options {
@@ -53,38 +71,49 @@ fn worker_rate() -> f64 {
     let start = Instant::now();
     // The rate between the first view and the last, each stamped as it
     // arrives: a view is up to a frame old when read, and that lag cancels.
-    let mut first: Option<(Instant, u64)> = None;
-    let mut last: Option<(Instant, u64)> = None;
+    let mut first: Option<(Instant, f64, u64)> = None;
+    let mut last: Option<(Instant, f64, u64)> = None;
     while start.elapsed().as_secs_f64() < SECONDS {
         if let Ok(Update::View(view)) = updates.recv_timeout(Duration::from_millis(100)) {
-            let seen = (Instant::now(), view.alvis().map_or(0, |a| a.total_iterations));
+            let seen = (
+                Instant::now(),
+                cpu_seconds(),
+                view.alvis().map_or(0, |a| a.total_iterations),
+            );
             first.get_or_insert(seen);
             last = Some(seen);
         }
     }
     commands.send(Command::Quit).unwrap();
     handle.join().unwrap();
-    let ((t0, i0), (t1, i1)) = (first.expect("views came"), last.expect("views came"));
-    (i1 - i0) as f64 / (t1 - t0).as_secs_f64()
+    let ((t0, c0, i0), (t1, c1, i1)) = (first.expect("views came"), last.expect("views came"));
+    let n = (i1 - i0) as f64;
+    Rates {
+        wall: n / (t1 - t0).as_secs_f64(),
+        cpu: n / (c1 - c0),
+    }
 }
 
 fn main() {
     // `cargo bench` passes harness flags; this benchmark takes none.
-    let mut ratios = Vec::new();
+    let (mut wall, mut cpu) = (Vec::new(), Vec::new());
     for round in 1..=ROUNDS {
-        let headless = headless_rate();
-        let worker = worker_rate();
-        ratios.push(worker / headless);
+        let (headless, worker) = (headless_rate(), worker_rate());
+        wall.push(worker.wall / headless.wall);
+        cpu.push(worker.cpu / headless.cpu);
         println!(
-            "round {round}: headless {:.3} M/s, worker {:.3} M/s, {:.1}%",
-            headless / 1e6,
-            worker / 1e6,
-            100.0 * worker / headless
+            "round {round}: headless {:.3} M/s ({:.3} per CPU-s), worker {:.3} M/s ({:.3} per CPU-s)",
+            headless.wall / 1e6,
+            headless.cpu / 1e6,
+            worker.wall / 1e6,
+            worker.cpu / 1e6,
         );
     }
-    ratios.sort_by(f64::total_cmp);
-    println!(
-        "worker / headless, median of {ROUNDS}: {:.1}%",
-        100.0 * ratios[ROUNDS / 2]
-    );
+    for (name, ratios) in [("wall clock", &mut wall), ("CPU time", &mut cpu)] {
+        ratios.sort_by(f64::total_cmp);
+        println!(
+            "worker / headless by {name}, median of {ROUNDS}: {:.1}%",
+            100.0 * ratios[ROUNDS / 2]
+        );
+    }
 }

@@ -265,3 +265,32 @@ fn regenerate_runs_the_pooled_commands_the_pages_quote() {
         );
     }
 }
+
+/// Every sweep docs/regenerate.sh checks is quoted on the page it checks, as
+/// the page spells it, and every sweep command docs/calibration.md quotes is
+/// checked.
+#[test]
+fn regenerate_checks_the_sweeps_the_pages_print() {
+    let script = fs::read_to_string(root().join("docs/regenerate.sh")).unwrap();
+    let checked: Vec<(String, String)> = script
+        .lines()
+        .filter_map(|l| l.trim().strip_prefix("sweep docs/"))
+        .map(|l| {
+            let (page, rest) = l.split_once(' ').unwrap();
+            let args = rest.split_once(' ').unwrap().1.split(" #").next().unwrap().trim();
+            (format!("docs/{page}"), format!("alvis-tui sweep {args}"))
+        })
+        .collect();
+    assert!(checked.len() >= 5, "{checked:?}");
+    for (page, command) in &checked {
+        let text = fs::read_to_string(root().join(page)).unwrap();
+        assert!(text.contains(command), "{page} does not quote `{command}`");
+    }
+    let calibration = fs::read_to_string(root().join("docs/calibration.md")).unwrap();
+    for quoted in calibration.lines().filter(|l| l.starts_with("alvis-tui sweep ")) {
+        assert!(
+            checked.iter().any(|(_, c)| c == quoted.trim()),
+            "regenerate.sh does not check `{quoted}`"
+        );
+    }
+}

@@ -51,18 +51,22 @@ fn anchors(text: &str) -> Vec<String> {
     out
 }
 
-/// Every `[text](target)` outside code blocks and inline code.
-fn links(text: &str) -> Vec<String> {
+/// The lines of `text` outside fenced code blocks.
+fn unfenced(text: &str) -> impl Iterator<Item = &str> {
     let mut fenced = false;
-    let mut out = Vec::new();
-    for line in text.lines() {
+    text.lines().filter(move |line| {
         if line.starts_with("```") {
             fenced = !fenced;
-            continue;
+            return false;
         }
-        if fenced {
-            continue;
-        }
+        !fenced
+    })
+}
+
+/// Every `[text](target)` outside code blocks and inline code.
+fn links(text: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    for line in unfenced(text) {
         let prose: String = line.split('`').step_by(2).collect::<Vec<_>>().join(" ");
         let mut rest = prose.as_str();
         while let Some(i) = rest.find("](") {
@@ -211,16 +215,8 @@ fn the_journal_example_names_the_shipped_network() {
 /// The commands in inline code of `text` (fenced blocks left out) that
 /// pool over seeds.
 fn pooled_commands(text: &str) -> Vec<String> {
-    let mut fenced = false;
     let mut commands = Vec::new();
-    for line in text.lines() {
-        if line.starts_with("```") {
-            fenced = !fenced;
-            continue;
-        }
-        if fenced {
-            continue;
-        }
+    for line in unfenced(text) {
         let code = line.split('`').skip(1).step_by(2);
         commands.extend(
             code.filter(|c| c.starts_with("alvis-tui ") && c.contains("--seeds "))

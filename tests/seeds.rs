@@ -315,15 +315,7 @@ fn the_pooled_edge_tables_are_the_mean_of_each_seeds_per_key_report() {
         .concat(),
         &dir,
     );
-    let reports: Vec<serde_json::Value> = ["1", "2"]
-        .iter()
-        .map(|seed| {
-            json(
-                &[&["--headless", "--per-key", "--json", "--seed", seed], &small[..]].concat(),
-                &dir,
-            )
-        })
-        .collect();
+    let reports = per_key_reports(&small, &dir);
     let mean = |f: &dyn Fn(&serde_json::Value) -> f64| f64::midpoint(f(&reports[0]), f(&reports[1]));
     let all = |field: &'static str| move |r: &serde_json::Value| r["all"][field].as_f64().unwrap();
     let row = pooled
@@ -345,21 +337,26 @@ fn the_pooled_edge_tables_are_the_mean_of_each_seeds_per_key_report() {
     assert!(five.starts_with(&format!("| 5 | {:.1} ± ", mean(&key))), "{five}");
 }
 
+/// `--per-key --json` on seeds 1 and 2 alone, each with `small`'s size.
+fn per_key_reports(small: &[&str], dir: &std::path::Path) -> Vec<serde_json::Value> {
+    ["1", "2"]
+        .iter()
+        .map(|seed| {
+            json(
+                &[&["--headless", "--per-key", "--json", "--seed", seed], small].concat(),
+                dir,
+            )
+        })
+        .collect()
+}
+
 #[test]
 fn the_pooled_per_key_report_is_the_mean_of_each_seeds_own() {
     let dir = temp_dir("seeds-per-key");
     let small = ["--reps", "3", "--goals", "30", "--threads", "1"];
     let base = ["--headless", "--per-key", "--seeds", "1..2"];
     let pooled = json(&[&base[..], &["--json", "--out", "k.csv"], &small[..]].concat(), &dir);
-    let own: Vec<serde_json::Value> = ["1", "2"]
-        .iter()
-        .map(|seed| {
-            json(
-                &[&["--headless", "--per-key", "--json", "--seed", seed], &small[..]].concat(),
-                &dir,
-            )
-        })
-        .collect();
+    let own = per_key_reports(&small, &dir);
     for (i, report) in own.iter().enumerate() {
         assert_eq!(&pooled["per_seed"][i]["keys"], &report["keys"], "seed {}", i + 1);
     }

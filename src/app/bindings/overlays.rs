@@ -153,7 +153,7 @@ pub static OVERLAY_KEYS: &[(Overlay, &[OverlayRow])] = &[
 ];
 
 /// The rows of `overlay`.
-pub fn overlay_rows(overlay: Overlay) -> &'static [OverlayRow] {
+fn overlay_rows(overlay: Overlay) -> &'static [OverlayRow] {
     OVERLAY_KEYS
         .iter()
         .find(|(o, _)| *o == overlay)

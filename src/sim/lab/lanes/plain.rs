@@ -146,6 +146,26 @@ impl pulp::WithSimd for Search<'_> {
     }
 }
 
+/// Step 4 of the plain lanes compiled for the CPU's widest vectors.
+pub(crate) struct NextAngles<'a> {
+    /// The lanes.
+    pub plain: &'a Plain,
+    /// θ and e(θ) per lane.
+    pub theta: &'a [Wide; JOINTS],
+    pub e_theta: &'a [Wide; JOINTS],
+    /// θ' per lane, written.
+    pub out: &'a mut [Wide; JOINTS],
+}
+
+impl pulp::WithSimd for NextAngles<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _: S) {
+        self.plain.next_angles(self.theta, self.e_theta, self.out);
+    }
+}
+
 /// Step 6 in the plain lanes of `failed`, compiled for the CPU's widest
 /// vectors.
 pub(crate) struct Reinforce<'a> {

@@ -5,9 +5,9 @@
 use super::{Batch, Slot, lane, put, through_network};
 use crate::sim::lab::lanes::kinematics::TrunkForward;
 use crate::sim::lab::lanes::net::{JointError, Predict};
-use crate::sim::lab::lanes::plain::{Reinforce, Search};
+use crate::sim::lab::lanes::plain::{NextAngles, Reinforce, Search};
 use crate::sim::lab::lanes::rng::Mask;
-use crate::sim::lab::lanes::{LANES, splat};
+use crate::sim::lab::lanes::{LANES, bits, select, splat};
 use crate::sim::model::agent::alvis::Alvis;
 use crate::sim::model::agent::arm::{Arm, PositionSource};
 use crate::sim::model::agent::policy::Policy;
@@ -53,7 +53,10 @@ impl Batch<'_> {
         // from +0, to which adding a zero of either sign gives +0. Runs
         // without don't-bes, and stalled literal runs, spend most iterations
         // there.
-        let silent = v.error.iter().flatten().all(|&e| e == 0.0);
+        // (Folded without a branch: an early exit per element cost 15% of
+        // such a run's bookkeeping. A zero of either sign is the one value
+        // whose bits shifted left by one are all zero.)
+        let silent = v.error.iter().flatten().fold(0u64, |any, e| any | e.to_bits() << 1) == 0;
         if winners.iter().any(Option::is_some) && !silent {
             self.arch.dispatch(JointError {
                 net: self.net,
@@ -71,7 +74,12 @@ impl Batch<'_> {
     /// alone (an ALVIS run off the network also finds its winner here).
     pub(super) fn next_angles(&mut self, winners: &mut [Option<usize>; LANES]) {
         let v = &mut *self.values;
-        self.plain.next_angles(&v.theta, &v.e_theta, &mut v.next);
+        self.arch.dispatch(NextAngles {
+            plain: &self.plain,
+            theta: &v.theta,
+            e_theta: &v.e_theta,
+            out: &mut v.next,
+        });
         for (l, slot) in self.slots.iter_mut().enumerate() {
             let Some(Slot { run, .. }) = slot.as_mut().filter(|_| !self.plain.on[l]) else {
                 continue;
@@ -103,12 +111,13 @@ impl Batch<'_> {
         // sensing of θ (a run in a batch starts from Run::new and every step
         // senses its new θ), and sensing is a function of θ's bits. Runs
         // without don't-bes, and stalled literal runs, stand still so.
-        let mut still: Mask = [true; LANES];
+        let mut moved = [0u64; LANES];
         for (next, theta) in v.next.iter().zip(&v.theta) {
             for l in 0..LANES {
-                still[l] &= next[l].to_bits() == theta[l].to_bits();
+                moved[l] |= next[l].to_bits() ^ theta[l].to_bits();
             }
         }
+        let still: Mask = moved.map(|m| m == 0);
         let runs = self.slots.each_ref().map(|s| s.as_ref().map(|s| &s.run));
         let moving = |source: PositionSource| {
             (0..LANES).any(|l| !still[l] && runs[l].is_some_and(|r| r.preset.position_source == source))
@@ -128,16 +137,19 @@ impl Batch<'_> {
                 out: &mut v.predicted,
             });
         }
+        // Every lane that stands still keeps its X in one blend (an empty
+        // lane's values are never read).
+        if still.iter().any(|&s| s) {
+            let keep = bits(&still);
+            for (next, x) in v.x_next.iter_mut().zip(&v.x) {
+                *next = select(&keep, x, next);
+            }
+        }
         for (l, run) in runs.iter().enumerate() {
             let Some(run) = run else { continue };
             let sensed = (run.preset.position_source, run.preset.robot.kind);
             match (still[l], sensed) {
-                (true, _) => {
-                    for (next, x) in v.x_next.iter_mut().zip(&v.x) {
-                        next[l] = x[l];
-                    }
-                }
-                (false, (PositionSource::Arm, Kind::Trunk)) => {}
+                (true, _) | (false, (PositionSource::Arm, Kind::Trunk)) => {}
                 (false, (PositionSource::Network, _)) if predicted => {
                     for (next, p) in v.x_next.iter_mut().zip(&v.predicted) {
                         next[l] = p[l];
@@ -174,9 +186,11 @@ impl Batch<'_> {
                 x: &self.values.x_next,
             });
         }
+        // Copied, not swapped: every step writes θ' and X' of every lane
+        // that has a run before reading them, and a copy moves half the bytes.
         let v = &mut *self.values;
-        std::mem::swap(&mut v.theta, &mut v.next);
-        std::mem::swap(&mut v.x, &mut v.x_next);
+        v.theta = v.next;
+        v.x = v.x_next;
         ended
     }
 

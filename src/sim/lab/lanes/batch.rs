@@ -23,9 +23,11 @@ use crate::sim::model::net::fk_net::{FkNet, HIDDEN};
 use crate::sim::model::run::{Event, Run};
 
 /// With this few runs or fewer, stepping each alone is cheaper than the
-/// eight-lane kernels (`cargo bench --bench lanes`: eight lanes of the error
-/// channel cost about three scalar passes).
-const SCALAR_BELOW: usize = 2;
+/// eight lanes: since the single run's own error channel (issue 21) a batch
+/// step costs about as much as four runs stepped alone (`alvis-tui
+/// --headless --threads 1 --goals 300`, by CPU time: three runs 0.13 s alone
+/// against 0.16 s in lanes; four, over 1,500 goals, 1.02 s against 0.94 s).
+const SCALAR_BELOW: usize = 3;
 
 /// A run in a lane, with the caller's name for it.
 pub(crate) struct Slot {

@@ -198,15 +198,20 @@ impl Robot {
     /// The trunk's analytic Jacobian. Raising θⱼ turns every limb from j
     /// outwards clockwise, so a point beyond joint j moves by
     /// Σ Lₖ (sin hₖ, −cos hₖ) over the limbs k ≥ j that lead to it.
+    ///
+    /// Each heading's sine and cosine are taken once (five of each, not the
+    /// thirty-five the sums use: they were 61% of a run with the exact
+    /// Jacobian); the sums and their order are unchanged.
     fn trunk_jacobian(&self, theta: &Angles) -> Jacobian {
         let headings = Self::headings(theta);
+        let (sin, cos) = (headings.map(libm::sin), headings.map(libm::cos));
         let mut jac = Jacobian::zeros();
         for point in 0..POINTS - 1 {
             let limbs = POINTS - 1 - point;
             for j in 0..limbs {
-                for (k, h) in headings.iter().enumerate().take(limbs).skip(j) {
-                    jac[(2 * point, j)] += self.segment_lengths[k] * libm::sin(*h);
-                    jac[(2 * point + 1, j)] -= self.segment_lengths[k] * libm::cos(*h);
+                for k in j..limbs {
+                    jac[(2 * point, j)] += self.segment_lengths[k] * sin[k];
+                    jac[(2 * point + 1, j)] -= self.segment_lengths[k] * cos[k];
                 }
             }
         }

@@ -11,7 +11,8 @@ use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::{Mutex, PoisonError};
 use std::time::{Duration, Instant};
 
-use crate::sim::lab::lanes::batch::Batch;
+use crate::sim::lab::handoff::Handoff;
+use crate::sim::lab::lanes::batch::{Batch, Slot};
 use crate::sim::lab::pool::{self, Stop};
 use crate::sim::model::net::fk_net::FkNet;
 use crate::sim::model::preset::Preset;
@@ -92,15 +93,22 @@ pub type Watch<'a, T> = &'a (dyn Fn(&Run) -> T + Sync);
 /// One repetition's result and what was watched of it.
 type Watched<T> = (RepResult, Vec<T>);
 
-/// What the workers share: the next job, progress, and the results by job.
+/// A run passed between workers, with its job and what was watched of it.
+type Passed<T> = (Slot, Vec<T>);
+
+/// What the workers share: the next job, progress, the results by job, and
+/// the runs passed on at the end.
 struct Shared<T> {
     next: AtomicUsize,
     goals_done: AtomicU64,
     results: Mutex<Vec<Option<Watched<T>>>>,
+    handoff: Handoff<Passed<T>>,
 }
 
 /// One worker: repetitions in lock-step, a finished lane taking the next
-/// repetition, until none is left (or another worker has panicked).
+/// repetition, until none is left (or another worker has panicked); then
+/// half its runs to a worker left without any, or runs from one
+/// ([`Handoff`]).
 fn lock_step<T: Send>(
     jobs: &[Preset],
     net: &FkNet,
@@ -111,6 +119,7 @@ fn lock_step<T: Send>(
     let mut batch = Batch::new(net);
     let mut watched: BTreeMap<usize, Vec<T>> = BTreeMap::new();
     let mut more = true;
+    shared.handoff.join();
     loop {
         while let (true, Some(lane)) = (more, batch.free_lane()) {
             let job = shared.next.fetch_add(1, Ordering::Relaxed);
@@ -119,7 +128,17 @@ fn lock_step<T: Send>(
                 None => more = false,
             }
         }
-        if batch.is_empty() || stop.requested() {
+        if batch.is_empty() && !stop.requested() {
+            let Some(passed) = shared.handoff.wait(stop) else {
+                return;
+            };
+            for (slot, kept) in passed {
+                let lane = batch.free_lane().expect("at most half a batch is passed");
+                watched.insert(slot.job, kept);
+                batch.insert(lane, slot.job, slot.run);
+            }
+        }
+        if stop.requested() {
             return;
         }
         let ended = batch.step();
@@ -136,6 +155,30 @@ fn lock_step<T: Send>(
             let kept = watched.remove(&slot.job).unwrap_or_default();
             let mut results = shared.results.lock().unwrap_or_else(PoisonError::into_inner);
             results[slot.job] = Some(((slot.run.history, slot.run.total_iterations), kept));
+        }
+        if !more && shared.handoff.wanted() {
+            pass_half(&mut batch, &mut watched, &shared.handoff);
+        }
+    }
+}
+
+/// Half the runs of `batch` (rounded down) offered to a waiting worker,
+/// taken back if none waits any more.
+fn pass_half<T>(batch: &mut Batch, watched: &mut BTreeMap<usize, Vec<T>>, handoff: &Handoff<Passed<T>>) {
+    let left = std::cell::Cell::new(batch.len() / 2);
+    if left.get() == 0 {
+        return;
+    }
+    let taken = batch.take(|_| left.replace(left.get().saturating_sub(1)) > 0);
+    let passed = taken.into_iter().map(|slot| {
+        let kept = watched.remove(&slot.job).unwrap_or_default();
+        (slot, kept)
+    });
+    if let Some(back) = handoff.offer(passed.collect()) {
+        for (slot, kept) in back {
+            let lane = batch.free_lane().expect("the lanes just freed");
+            watched.insert(slot.job, kept);
+            batch.insert(lane, slot.job, slot.run);
         }
     }
 }
@@ -162,6 +205,7 @@ pub fn run_jobs_watching<T: Send>(
         next: AtomicUsize::new(0),
         goals_done: AtomicU64::new(0),
         results: Mutex::new((0..jobs.len()).map(|_| None).collect()),
+        handoff: Handoff::default(),
     };
     let total = jobs.len() as u64 * u64::from(goals);
     let threads = pool::run(
@@ -295,6 +339,7 @@ impl Outcome {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sim::lab::pool::Stop;
     use crate::sim::model::preset::DEFAULT_PRESET;
 
     fn paper() -> (Preset, FkNet) {
@@ -346,6 +391,61 @@ mod tests {
                 total += alone.total_iterations;
             }
             assert_eq!(outcome.total_iterations, total);
+        }
+    }
+
+    /// Step `batch` until every run has `goals` goals; their histories by job.
+    fn finish(mut batch: Batch, goals: usize) -> BTreeMap<usize, Vec<GoalRecord>> {
+        let mut done = BTreeMap::new();
+        while !batch.is_empty() {
+            batch.step();
+            for slot in batch.take(|run| run.history.len() >= goals) {
+                done.insert(slot.job, slot.run.history);
+            }
+        }
+        done
+    }
+
+    #[test]
+    fn runs_passed_to_an_idle_worker_end_as_alone() {
+        let (preset, net) = paper();
+        let plan = Plan {
+            reps: 7,
+            goals: 6,
+            seed: 3,
+            threads: 2,
+        };
+        let mut batch = Batch::new(&net);
+        let mut watched = BTreeMap::new();
+        for (job, preset) in jobs(&preset, &plan).into_iter().enumerate() {
+            batch.insert(job, job, Run::new(preset, net.clone()));
+            watched.insert(job, vec![job]);
+        }
+        for _ in 0..700 {
+            batch.step();
+        }
+        let (handoff, stop) = (Handoff::default(), Stop::default());
+        handoff.join();
+        handoff.join();
+        let passed = std::thread::scope(|scope| {
+            let waiter = scope.spawn(|| handoff.wait(&stop));
+            while !handoff.wanted() {
+                std::thread::yield_now();
+            }
+            pass_half(&mut batch, &mut watched, &handoff);
+            waiter.join().unwrap().expect("an offer")
+        });
+        assert_eq!((passed.len(), batch.len(), watched.len()), (3, 4, 4));
+        let mut other = Batch::new(&net);
+        for (slot, kept) in passed {
+            assert_eq!(kept, vec![slot.job], "a run's watch goes with it");
+            other.insert(other.free_lane().unwrap(), slot.job, slot.run);
+        }
+        let mut ended = finish(batch, plan.goals as usize);
+        ended.append(&mut finish(other, plan.goals as usize));
+        assert_eq!(ended.len(), plan.reps as usize);
+        for (job, history) in ended {
+            assert_eq!(history, run_rep(&preset, &net, &plan, job as u32).history, "job {job}");
         }
     }
 

@@ -8,6 +8,7 @@
 
 pub mod experiment;
 pub mod generalise;
+pub(crate) mod handoff;
 pub mod lanes;
 pub(crate) mod pool;
 pub(crate) mod recorded;

@@ -117,6 +117,11 @@ impl<'n> Batch<'n> {
         self.slots.iter().position(Option::is_none)
     }
 
+    /// How many lanes have a run.
+    pub fn len(&self) -> usize {
+        self.slots.iter().flatten().count()
+    }
+
     /// True when no lane has a run.
     pub fn is_empty(&self) -> bool {
         self.slots.iter().all(Option::is_none)
@@ -204,7 +209,7 @@ impl<'n> Batch<'n> {
     /// One iteration of every run; returns how many goals ended.
     pub fn step(&mut self) -> u32 {
         self.ended = [false; LANES];
-        if self.slots.iter().flatten().count() <= SCALAR_BELOW {
+        if self.len() <= SCALAR_BELOW {
             for l in 0..LANES {
                 self.release(l);
             }

@@ -48,6 +48,9 @@ struct Values {
     e_theta: [Wide; JOINTS],
     delta: [Wide; HIDDEN],
     predicted: [Wide; COORDS],
+    /// The real tip at θ', step 5's judge (X' itself, but where X' is the
+    /// network's estimate).
+    tip: [Wide; 2],
 }
 
 impl Default for Values {
@@ -61,6 +64,7 @@ impl Default for Values {
             e_theta: [splat(0.0); JOINTS],
             delta: [splat(0.0); HIDDEN],
             predicted: [splat(0.0); COORDS],
+            tip: [splat(0.0); 2],
         }
     }
 }
@@ -327,8 +331,8 @@ mod tests {
     fn plain_runs_are_held_in_the_lanes_and_the_others_are_not() {
         // The lock-step tests above pass whichever path a lane takes: this
         // one says which it takes. 0: paper; 1: random; 4: exact Jacobian;
-        // 5: X from the network; 8: the goal network; 2, 3: ablations and
-        // 18: a remedy of step 5.1 (all three still plain).
+        // 8: the goal network; 2, 3: ablations, 5: X from the network and
+        // 18: a remedy of step 5.1 (all four still plain).
         let choices = [0, 1, 2, 3, 4, 5, 18, 8];
         let net = variant("paper", 0, 1).1;
         let mut batch = Batch::new(&net);
@@ -339,9 +343,17 @@ mod tests {
         for _ in 0..50 {
             batch.step();
         }
-        let expected = choices.map(|c| matches!(c, 0 | 2 | 3 | 18));
+        let expected = choices.map(|c| matches!(c, 0 | 2 | 3 | 5 | 18));
         assert_eq!(batch.plain.on, expected);
         assert_eq!(batch.loaded, [true; LANES]);
+    }
+
+    #[test]
+    fn runs_with_x_from_the_network_are_judged_at_the_real_tip_as_alone() {
+        // Long enough for goals to be achieved, the network's X' and the real
+        // tip differing (and mixed with runs whose X is the real one).
+        lock_step_equals_alone("fast", [5; LANES], 4, 1500).unwrap();
+        lock_step_equals_alone("paper", [5, 0, 5, 5, 0, 5, 5, 5], 6, 3000).unwrap();
     }
 
     #[test]

@@ -1,5 +1,6 @@
 //! Plain lanes: ALVIS runs whose whole iteration the lanes cover (do-be
-//! units, X read from a trunk, e(θ) through the network's error channel), so
+//! units, a trunk, X read from it or from the network's forward pass, e(θ)
+//! through the network's error channel), so
 //! that steps 2 to 6 run in lanes and a run's state stays in them between
 //! the ends of its goals. A goal's end (achieved or capped), and anything
 //! else, takes the scalar code on the run itself, written back first.
@@ -7,14 +8,14 @@
 use super::rng::{LaneRng, Mask};
 use super::units::{GoalUnits, M_MAX, Rules};
 use super::{LANES, Wide};
-use crate::sim::model::agent::arm::PositionSource;
 use crate::sim::model::agent::params::{GoalsAs, Variant};
 use crate::sim::model::agent::policy::Policy;
 use crate::sim::model::body::robot::{COORDS, JOINTS, Kind};
 use crate::sim::model::run::Run;
 
 /// True when every step of `run` has a lane-wise form: ALVIS with do-be
-/// units and at most [`M_MAX`] don't-bes, X from a trunk's kinematics, e(θ)
+/// units and at most [`M_MAX`] don't-bes, a trunk (X from its kinematics or
+/// from the network's forward pass, the goal judged at the real tip), e(θ)
 /// from the network, and one hand.
 pub(crate) fn is_plain(run: &Run) -> bool {
     let (preset, alvis) = (&run.preset, &run.preset.alvis);
@@ -23,7 +24,6 @@ pub(crate) fn is_plain(run: &Run) -> bool {
         && alvis.goals_as == GoalsAs::Units
         && !alvis.ablation.exact_jacobian
         && (1..=M_MAX).contains(&(alvis.m as usize))
-        && preset.position_source == PositionSource::Arm
         && preset.robot.kind == Kind::Trunk
         && !preset.goals.both_hands
 }
@@ -114,14 +114,15 @@ impl Plain {
     }
 
     /// Step 5's test in every lane, [`Keypad::satisfied`] for one hand: the
-    /// tip in the current goal's key, edges included.
+    /// real tip in the current goal's key, edges included.
     ///
     /// [`Keypad::satisfied`]: crate::sim::model::goals::keypad::Keypad::satisfied
-    pub fn satisfied(&self, x: &[Wide; COORDS]) -> Mask {
+    pub fn satisfied(&self, tip: &[Wide; 2]) -> Mask {
         let r = &self.reach;
         let mut inside = [false; LANES];
         for (l, inside) in inside.iter_mut().enumerate() {
-            *inside = (x[0][l] - r.center[0][l]).abs() <= r.half[l] && (x[1][l] - r.center[1][l]).abs() <= r.half[l];
+            *inside =
+                (tip[0][l] - r.center[0][l]).abs() <= r.half[l] && (tip[1][l] - r.center[1][l]).abs() <= r.half[l];
         }
         inside
     }

@@ -122,13 +122,20 @@ impl Batch<'_> {
         let moving = |source: PositionSource| {
             (0..LANES).any(|l| !still[l] && runs[l].is_some_and(|r| r.preset.position_source == source))
         };
-        if moving(PositionSource::Arm) {
+        // A plain lane whose X comes from the network is judged at its real
+        // tip, the trunk's at θ' (standing still or not).
+        let estimated: Mask = std::array::from_fn(|l| {
+            self.plain.on[l] && runs[l].is_some_and(|r| r.preset.position_source == PositionSource::Network)
+        });
+        let judged = estimated.iter().any(|&e| e);
+        if moving(PositionSource::Arm) || judged {
             self.arch.dispatch(TrunkForward {
                 trunks: &self.trunks,
                 theta: &v.next,
                 out: &mut v.x_next,
             });
         }
+        let real = [v.x_next[0], v.x_next[1]];
         let predicted = moving(PositionSource::Network);
         if predicted {
             self.arch.dispatch(Predict {
@@ -158,13 +165,18 @@ impl Batch<'_> {
                 _ => put(&mut v.x_next, l, &body(&run.preset, &run.net).sense(&lane(&v.next, l))),
             }
         }
+        v.tip = [v.x_next[0], v.x_next[1]];
+        if judged {
+            let keep = bits(&estimated);
+            v.tip = [select(&keep, &real[0], &v.tip[0]), select(&keep, &real[1], &v.tip[1])];
+        }
     }
 
     /// Steps 5 and 6 and the bookkeeping: a plain lane whose goal goes on
     /// reinforces in lanes; a goal's end, and every other lane, takes the
     /// scalar code on the run. θ' and X' become θ and X.
     pub(super) fn settle(&mut self, winners: &[Option<usize>; LANES]) -> u32 {
-        let satisfied = self.plain.satisfied(&self.values.x_next);
+        let satisfied = self.plain.satisfied(&self.values.tip);
         let mut failed = [false; LANES];
         let mut ended = 0;
         for l in 0..LANES {

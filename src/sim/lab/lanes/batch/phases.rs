@@ -7,12 +7,34 @@ use crate::sim::lab::lanes::kinematics::TrunkForward;
 use crate::sim::lab::lanes::net::{JointError, Predict};
 use crate::sim::lab::lanes::plain::{NextAngles, Reinforce, Search};
 use crate::sim::lab::lanes::rng::Mask;
-use crate::sim::lab::lanes::{LANES, bits, select, splat};
+use crate::sim::lab::lanes::{LANES, Wide, bits, select, splat};
 use crate::sim::model::agent::alvis::Alvis;
 use crate::sim::model::agent::arm::{Arm, PositionSource};
 use crate::sim::model::agent::policy::Policy;
-use crate::sim::model::body::robot::{Config, Kind};
+use crate::sim::model::body::robot::{COORDS, Config, JOINTS, Kind};
 use crate::sim::model::run::{Event, body};
+
+/// The lanes whose angles did not change, bit for bit.
+fn standing(next: &[Wide; JOINTS], theta: &[Wide; JOINTS]) -> Mask {
+    let mut moved = [0u64; LANES];
+    for (next, theta) in next.iter().zip(theta) {
+        for l in 0..LANES {
+            moved[l] |= next[l].to_bits() ^ theta[l].to_bits();
+        }
+    }
+    moved.map(|m| m == 0)
+}
+
+/// Every lane that stands still keeps its X, in one blend (an empty lane's
+/// values are never read).
+fn keep_standing(x_next: &mut [Wide; COORDS], x: &[Wide; COORDS], still: Mask) {
+    if still.iter().any(|&s| s) {
+        let keep = bits(&still);
+        for (next, x) in x_next.iter_mut().zip(x) {
+            *next = select(&keep, x, next);
+        }
+    }
+}
 
 impl Batch<'_> {
     /// Steps 2 and 3 in the lanes that go through the network's error
@@ -106,27 +128,19 @@ impl Batch<'_> {
     /// X' of every lane at its θ', from the trunk's kinematics or the network
     /// in lanes, or alone for a body the lanes do not cover.
     pub(super) fn positions(&mut self) {
+        let estimated = self.estimated();
         let v = &mut *self.values;
         // A run whose angles did not change keeps its X: X is always the
         // sensing of θ (a run in a batch starts from Run::new and every step
         // senses its new θ), and sensing is a function of θ's bits. Runs
         // without don't-bes, and stalled literal runs, stand still so.
-        let mut moved = [0u64; LANES];
-        for (next, theta) in v.next.iter().zip(&v.theta) {
-            for l in 0..LANES {
-                moved[l] |= next[l].to_bits() ^ theta[l].to_bits();
-            }
-        }
-        let still: Mask = moved.map(|m| m == 0);
+        let still = standing(&v.next, &v.theta);
         let runs = self.slots.each_ref().map(|s| s.as_ref().map(|s| &s.run));
         let moving = |source: PositionSource| {
             (0..LANES).any(|l| !still[l] && runs[l].is_some_and(|r| r.preset.position_source == source))
         };
         // A plain lane whose X comes from the network is judged at its real
         // tip, the trunk's at θ' (standing still or not).
-        let estimated: Mask = std::array::from_fn(|l| {
-            self.plain.on[l] && runs[l].is_some_and(|r| r.preset.position_source == PositionSource::Network)
-        });
         let judged = estimated.iter().any(|&e| e);
         if moving(PositionSource::Arm) || judged {
             self.arch.dispatch(TrunkForward {
@@ -144,14 +158,7 @@ impl Batch<'_> {
                 out: &mut v.predicted,
             });
         }
-        // Every lane that stands still keeps its X in one blend (an empty
-        // lane's values are never read).
-        if still.iter().any(|&s| s) {
-            let keep = bits(&still);
-            for (next, x) in v.x_next.iter_mut().zip(&v.x) {
-                *next = select(&keep, x, next);
-            }
-        }
+        keep_standing(&mut v.x_next, &v.x, still);
         for (l, run) in runs.iter().enumerate() {
             let Some(run) = run else { continue };
             let sensed = (run.preset.position_source, run.preset.robot.kind);
@@ -165,11 +172,24 @@ impl Batch<'_> {
                 _ => put(&mut v.x_next, l, &body(&run.preset, &run.net).sense(&lane(&v.next, l))),
             }
         }
-        v.tip = [v.x_next[0], v.x_next[1]];
-        if judged {
-            let keep = bits(&estimated);
-            v.tip = [select(&keep, &real[0], &v.tip[0]), select(&keep, &real[1], &v.tip[1])];
-        }
+        let keep = bits(&estimated);
+        v.tip = [0, 1].map(|i| {
+            if judged {
+                select(&keep, &real[i], &v.x_next[i])
+            } else {
+                v.x_next[i]
+            }
+        });
+    }
+
+    /// The plain lanes whose X is the network's estimate.
+    fn estimated(&self) -> Mask {
+        std::array::from_fn(|l| {
+            self.plain.on[l]
+                && self.slots[l]
+                    .as_ref()
+                    .is_some_and(|s| s.run.preset.position_source == PositionSource::Network)
+        })
     }
 
     /// Steps 5 and 6 and the bookkeeping: a plain lane whose goal goes on

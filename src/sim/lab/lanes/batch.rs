@@ -48,9 +48,10 @@ struct Values {
     e_theta: [Wide; JOINTS],
     delta: [Wide; HIDDEN],
     predicted: [Wide; COORDS],
-    /// The real tip at θ', step 5's judge (X' itself, but where X' is the
-    /// network's estimate).
+    /// With a plain lane whose X' is the network's estimate (`judged`), the
+    /// real tip at θ' of every lane, step 5's judge; else X' itself judges.
     tip: [Wide; 2],
+    judged: bool,
 }
 
 impl Default for Values {
@@ -65,6 +66,7 @@ impl Default for Values {
             delta: [splat(0.0); HIDDEN],
             predicted: [splat(0.0); COORDS],
             tip: [splat(0.0); 2],
+            judged: false,
         }
     }
 }

@@ -8,6 +8,7 @@
 use super::rng::{LaneRng, Mask};
 use super::units::{GoalUnits, M_MAX, Rules};
 use super::{LANES, Wide};
+use crate::sim::model::agent::arm::PositionSource;
 use crate::sim::model::agent::params::{GoalsAs, Variant};
 use crate::sim::model::agent::policy::Policy;
 use crate::sim::model::body::robot::{COORDS, JOINTS, Kind};
@@ -48,6 +49,8 @@ struct Reach {
 pub(crate) struct Plain {
     /// The lanes whose runs are plain and held here.
     pub on: Mask,
+    /// Of those, the lanes whose X is the network's estimate.
+    estimated: Mask,
     units: GoalUnits,
     rules: Rules,
     reach: Reach,
@@ -71,9 +74,16 @@ impl Plain {
         (reach.lo[l], reach.hi[l]) = (run.preset.robot.min_angle(), run.preset.robot.max_angle());
         let key = run.preset.goals.region(t);
         (reach.center[0][l], reach.center[1][l], reach.half[l]) = (key.center.0, key.center.1, key.half);
+        self.estimated[l] = run.preset.position_source == PositionSource::Network;
         self.units.load(l, &run.alvis, t);
         self.rng.load(l, &run.rng);
         self.on[l] = true;
+    }
+
+    /// The plain lanes whose X is the network's estimate, judged at the
+    /// real tip.
+    pub fn estimated(&self) -> Mask {
+        std::array::from_fn(|l| self.on[l] && self.estimated[l])
     }
 
     /// Lane `l`'s units and generator back into `run`.

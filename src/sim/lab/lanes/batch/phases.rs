@@ -128,7 +128,7 @@ impl Batch<'_> {
     /// X' of every lane at its θ', from the trunk's kinematics or the network
     /// in lanes, or alone for a body the lanes do not cover.
     pub(super) fn positions(&mut self) {
-        let estimated = self.estimated();
+        let estimated = self.plain.estimated();
         let v = &mut *self.values;
         // A run whose angles did not change keeps its X: X is always the
         // sensing of θ (a run in a batch starts from Run::new and every step
@@ -149,7 +149,10 @@ impl Batch<'_> {
                 out: &mut v.x_next,
             });
         }
-        let real = [v.x_next[0], v.x_next[1]];
+        if judged {
+            v.tip = [v.x_next[0], v.x_next[1]];
+        }
+        v.judged = judged;
         let predicted = moving(PositionSource::Network);
         if predicted {
             self.arch.dispatch(Predict {
@@ -172,31 +175,19 @@ impl Batch<'_> {
                 _ => put(&mut v.x_next, l, &body(&run.preset, &run.net).sense(&lane(&v.next, l))),
             }
         }
-        let keep = bits(&estimated);
-        v.tip = [0, 1].map(|i| {
-            if judged {
-                select(&keep, &real[i], &v.x_next[i])
-            } else {
-                v.x_next[i]
-            }
-        });
-    }
-
-    /// The plain lanes whose X is the network's estimate.
-    fn estimated(&self) -> Mask {
-        std::array::from_fn(|l| {
-            self.plain.on[l]
-                && self.slots[l]
-                    .as_ref()
-                    .is_some_and(|s| s.run.preset.position_source == PositionSource::Network)
-        })
+        if judged {
+            let keep = bits(&estimated);
+            v.tip = [0, 1].map(|i| select(&keep, &v.tip[i], &v.x_next[i]));
+        }
     }
 
     /// Steps 5 and 6 and the bookkeeping: a plain lane whose goal goes on
     /// reinforces in lanes; a goal's end, and every other lane, takes the
     /// scalar code on the run. θ' and X' become θ and X.
     pub(super) fn settle(&mut self, winners: &[Option<usize>; LANES]) -> u32 {
-        let satisfied = self.plain.satisfied(&self.values.tip);
+        let v = &self.values;
+        let tip = if v.judged { &v.tip } else { &[v.x_next[0], v.x_next[1]] };
+        let satisfied = self.plain.satisfied(tip);
         let mut failed = [false; LANES];
         let mut ended = 0;
         for l in 0..LANES {

@@ -37,7 +37,7 @@ const MARGIN: f64 = 0.08;
 /// How far beyond what is needed the box grows, as a share of the larger side.
 /// Small: at the default pace a view comes every 33 iterations and the arm
 /// is somewhere else in each, so room kept "for the next step" is room the
-/// arm has already left (tests/arm_pane.rs measures the running pane).
+/// arm has already left (tests/it/arm_pane.rs measures the running pane).
 const SLACK: f64 = 0.03;
 /// The share of the way back it eases in one view: a box grown for a far
 /// swing is back within a third of a second at 30 views a second, in steps

@@ -26,7 +26,7 @@ pub const SPEEDS: [Speed; 7] = [
 
 /// The explorer's starting speed: fast enough that within its first minute
 /// the time-per-goal chart shows the run's mean clearly below the random
-/// baseline (tests/learning.rs runs that minute headless), slow enough that
+/// baseline (tests/it/learning.rs runs that minute headless), slow enough that
 /// `-` twice reaches single moves a person can follow (10/s).
 pub const DEFAULT_SPEED: Speed = Speed::PerSecond(1_000);
 

@@ -3,7 +3,7 @@
 //! click on them lands; ghost arms numbered as their table rows; every shape
 //! told apart without colour.
 
-mod common;
+use crate::common;
 
 use alvis_tui::app::{AlvisView, App, Command, Pane, Pointer, TRAIL, Trail};
 use alvis_tui::sim::model::agent::forces::Forces;

@@ -1,7 +1,7 @@
 //! `--cast`: an asciinema v2 file whose frames are the `--render` screens,
 //! and `--record`/`--replay` through the binary.
 
-mod common;
+use crate::common;
 
 use common::{alvis, stderr, stdout, temp_dir};
 

@@ -1,7 +1,7 @@
 //! The binary as users run it: help, headless output, resume across
 //! processes, and refusals of bad input.
 
-mod common;
+use crate::common;
 
 use std::fmt::Write;
 use std::fs;
@@ -43,13 +43,10 @@ fn json_summary_of_a_small_fixed_run() {
         &dir,
     );
     assert!(out.status.success(), "{}", stderr(&out));
-    let value: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
-    insta::assert_json_snapshot!(value, {
-        ".wall_seconds" => "[wall time]",
-        ".iterations_per_second" => "[rate]",
-        ".simd" => "[simd]",
-    });
+    let mut value: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
     names_a_known_simd_level(&value);
+    common::placeholders(&mut value);
+    insta::assert_json_snapshot!(value);
 }
 
 #[test]
@@ -331,10 +328,8 @@ fn bad_input_is_refused_in_one_line() {
         let _ = write!(report, "{name}:\n  {err}");
     }
     assert_eq!(fs::read_to_string(dir.join("keep.csv")).unwrap(), "precious");
-    let tmp = dir.display().to_string();
-    insta::with_settings!({ filters => vec![(tmp.as_str(), "[dir]")] }, {
-        insta::assert_snapshot!(report);
-    });
+    let report = report.replace(&dir.display().to_string(), "[dir]");
+    insta::assert_snapshot!(report);
 }
 
 /// The binary refuses damaged snapshots with exit code 2 and one line.

@@ -3,7 +3,7 @@
 //! grown-up run's screen, the reaches of Figures 2 and 3) is made again and
 //! compared. The key tables are compared by `app::bindings`'s own test.
 
-mod common;
+use crate::common;
 
 use std::fs;
 use std::path::{Path, PathBuf};

@@ -2,7 +2,7 @@
 //! heat map, `--compare --contenders edge`, and the do-be pane under a
 //! recording remedy.
 
-mod common;
+use crate::common;
 
 use std::fs;
 

@@ -3,7 +3,7 @@
 //! stall said in words, and single steps that narrate Figure 4, at the
 //! sizes users run (rendered without colour, as under `NO_COLOR`).
 
-mod common;
+use crate::common;
 
 use alvis_tui::app::{App, Command, Mode, Options, Speed, Update, View, Worker};
 use alvis_tui::sim::model::agent::policy::Policy;

@@ -2,7 +2,7 @@
 //! the help's explanation page, the whole-run and per-key curves, side by
 //! side aligned by goal, at the sizes users run, without colour.
 
-mod common;
+use crate::common;
 
 use alvis_tui::app::{AlvisView, App, ChartMode, View};
 use alvis_tui::sim::model::agent::forces::Forces;

@@ -2,7 +2,7 @@
 //! through the app's key table, commands to a real worker thread, and the
 //! screen after each step.
 
-mod common;
+use crate::common;
 
 use std::time::Duration;
 

@@ -2,7 +2,7 @@
 //! goal network's pane (its desired configuration as a ghost arm), its live
 //! rows, and the generalisation experiment's outputs.
 
-mod common;
+use crate::common;
 
 use alvis_tui::app::{AlvisView, App, Panel};
 use std::path::Path;

@@ -4,7 +4,7 @@
 //! real worker thread); and any iteration sought equals a straight replay
 //! to it.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 use std::time::Duration;

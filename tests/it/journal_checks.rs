@@ -3,7 +3,7 @@
 //! torn last line (the crash case) reported while the complete records
 //! before it replay.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 use std::time::Duration;

@@ -2,7 +2,7 @@
 //! [`RULES`]; this file is where they live): which layer may name which, no
 //! import circle between files, and the size of files and functions.
 
-mod house;
+use crate::house;
 
 use std::fmt::Write;
 use std::path::{Path, PathBuf};

@@ -1,6 +1,6 @@
 //! The paper's claims, checked on the shipped presets.
 
-mod common;
+use crate::common;
 
 use alvis_tui::sim::lab::experiment::{self, Plan};
 use alvis_tui::sim::model::agent::policy::Policy;

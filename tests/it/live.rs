@@ -1,7 +1,7 @@
 //! The live parameter panel, the timeline bar and a branch notice, as
 //! users see them at two sizes, driven through the key table.
 
-mod common;
+use crate::common;
 
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 

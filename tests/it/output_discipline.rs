@@ -4,7 +4,7 @@
 //! through a temporary and a rename (complete or absent), devices as for
 //! `--out`; a journal never overwrites a file.
 
-mod common;
+use crate::common;
 
 use common::{alvis, stderr, stdout, temp_dir};
 

@@ -2,7 +2,7 @@
 //! long names, and what is kept when a write fails. (The refusals are in
 //! `cli.rs`.)
 
-mod common;
+use crate::common;
 
 use std::fs;
 use std::os::unix::fs::{FileTypeExt, PermissionsExt};

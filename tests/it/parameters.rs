@@ -4,7 +4,7 @@
 //! with exit 2 naming the problem. Never a NaN written, never a success with
 //! a state the program would refuse to load.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 

@@ -1,6 +1,6 @@
 //! Figures 2 and 3: the network used in reverse as a controller.
 
-mod common;
+use crate::common;
 
 use alvis_tui::app::{App, ArrowEnd, Command, Options, Pane, ReachScene, ReachView, Speed, Spot, Worker};
 use alvis_tui::sim::model::reaching::{Errors, Reacher};

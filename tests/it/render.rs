@@ -1,7 +1,7 @@
 //! The explorer's screens, drawn by the same render functions into a
 //! `TestBackend`, at the sizes users run.
 
-mod common;
+use crate::common;
 
 use alvis_tui::app::{AlvisView, App, Notice, Screen, TRAIL, Trail, Update};
 use alvis_tui::sim::model::run::{Event, Run};

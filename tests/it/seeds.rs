@@ -1,7 +1,7 @@
 //! `--seeds A..B`: each seed's row is that seed's own run, the pooled row
 //! their mean, and ratios are to the random baseline run on the same seed.
 
-mod common;
+use crate::common;
 
 use common::{alvis, stderr, stdout, temp_dir};
 
@@ -192,11 +192,11 @@ fn the_pooled_json_has_the_pooled_figures_and_each_seeds_own_summaries() {
             assert_eq!(pooled, own, "seed {seed} {policy}");
         }
     }
-    insta::assert_json_snapshot!(value, {
-        ".per_seed[].*.wall_seconds" => "[wall time]",
-        ".per_seed[].*.iterations_per_second" => "[rate]",
-        ".per_seed[].*.simd" => "[simd]",
-    });
+    let mut value = value;
+    for seed in value["per_seed"].as_array_mut().expect("a list of seeds") {
+        seed.as_object_mut().expect("a seed's runs").values_mut().for_each(common::placeholders);
+    }
+    insta::assert_json_snapshot!(value);
 }
 
 /// The `mean` column of a curve CSV.

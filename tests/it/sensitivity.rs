@@ -1,7 +1,7 @@
 //! `alvis-tui sensitivity`: the study's table and chart from the binary, on a
 //! plan small enough to run in a second.
 
-mod common;
+use crate::common;
 
 use std::fs;
 

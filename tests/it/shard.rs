@@ -2,7 +2,7 @@
 //! one unsharded run gives, byte for byte (the wall time and thread count
 //! aside), and broken shard sets are refused in one line.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 

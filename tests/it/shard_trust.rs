@@ -5,7 +5,7 @@
 //! anything, never writes over an input, escapes text from the files, and
 //! a closed standard output is one line and exit 2.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 use std::time::Duration;

@@ -6,7 +6,7 @@
 //! replaced, after checking the document says them), and the Kubernetes
 //! volume's mount point is a temporary directory.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};

@@ -11,6 +11,10 @@ use alvis_tui::sim::store::temporaries::Temporary;
 /// Set in the child copy of this test binary: the directory to write in.
 const CHILD_DIR: &str = "ALVIS_SIGNAL_CHILD_DIR";
 
+/// This test as libtest names it (its module in the test crate, then its
+/// own name), which the child copy runs alone.
+const THIS_TEST: &str = "signals::a_signal_removes_the_temporary_of_a_write_in_progress";
+
 /// The child: handle signals, open a temporary as a write in progress does,
 /// and wait to be killed.
 fn child(dir: &Path) -> ! {
@@ -40,7 +44,7 @@ fn a_signal_removes_the_temporary_of_a_write_in_progress() {
     for (signal, name) in [(2, "INT"), (15, "TERM"), (1, "HUP")] {
         let dir = tempfile::tempdir().unwrap();
         let mut process = Command::new(std::env::current_exe().unwrap())
-            .args(["--exact", "a_signal_removes_the_temporary_of_a_write_in_progress"])
+            .args(["--exact", THIS_TEST])
             .env(CHILD_DIR, dir.path())
             .stdout(Stdio::null())
             .spawn()

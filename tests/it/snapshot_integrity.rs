@@ -1,7 +1,7 @@
 //! Snapshots that never lose a run: bit-identical resume at any split point,
 //! and a loader that refuses every damaged file without panicking.
 
-mod common;
+use crate::common;
 
 use std::fmt::Write;
 use std::path::Path;

@@ -2,7 +2,7 @@
 //! over `seed` or `network` would print rows labelled with values it never
 //! ran (every point runs the base seed's repetitions with the one network).
 
-mod common;
+use crate::common;
 
 use common::{stderr, temp_dir};
 

@@ -4,7 +4,7 @@
 //! FIFO is refused at once and `q` still ends the program; a stop (SIGTSTP or
 //! `^Z`) gives the terminal back and a continue takes it again.
 
-mod common;
+use crate::common;
 
 use std::fs;
 use std::path::{Path, PathBuf};

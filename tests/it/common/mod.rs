@@ -1,5 +1,4 @@
 //! Helpers shared by the integration tests.
-#![allow(dead_code)]
 
 use std::path::PathBuf;
 use std::process::{Command, Output};
@@ -119,4 +118,19 @@ pub fn refused(args: &[&str], dir: &std::path::Path) -> Output {
     assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
     assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
     out
+}
+
+/// A `--json` summary's machine-dependent fields (its wall time, rate and
+/// SIMD level) shown as placeholders, so that its snapshot is the same on
+/// every machine; a field the summary lacks stays absent.
+pub fn placeholders(summary: &mut serde_json::Value) {
+    for (field, shown) in [
+        ("wall_seconds", "[wall time]"),
+        ("iterations_per_second", "[rate]"),
+        ("simd", "[simd]"),
+    ] {
+        if let Some(value) = summary.get_mut(field) {
+            *value = shown.into();
+        }
+    }
 }

@@ -1,3 +1,3 @@
-//! The house read from its source: what `tests/layers.rs` checks.
+//! The house read from its source: what `tests/it/layers.rs` checks.
 pub mod imports;
 pub mod source;

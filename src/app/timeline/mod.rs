@@ -194,26 +194,29 @@ impl Timeline {
     /// changes at its iteration) when one is due.
     fn keep_checkpoints(&mut self) {
         let at = self.run.total_iterations;
-        if at.is_multiple_of(INTERVAL) {
-            let checkpoint = self.checkpoint();
-            self.dense.insert(at, checkpoint);
-            if self.dense.len() > DENSE {
-                let farthest = *self
-                    .dense
-                    .keys()
-                    .max_by_key(|k| k.abs_diff(at))
-                    .expect("more than DENSE are held");
-                self.dense.remove(&farthest);
-            }
+        // Every sparse spacing is INTERVAL doubled, so a test against the
+        // constant (a mask) is all most iterations pay, not a division by
+        // the spacing.
+        if !at.is_multiple_of(INTERVAL) {
+            return;
         }
+        let checkpoint = self.checkpoint();
         if at.is_multiple_of(self.spacing) && !self.sparse.contains_key(&at) {
-            let checkpoint = self.checkpoint();
-            self.sparse.insert(at, checkpoint);
+            self.sparse.insert(at, checkpoint.clone());
             if self.sparse.len() > SPARSE + 1 {
                 self.spacing *= 2;
                 let (base, spacing) = (self.base, self.spacing);
                 self.sparse.retain(|k, _| *k == base || k.is_multiple_of(spacing));
             }
+        }
+        self.dense.insert(at, checkpoint);
+        if self.dense.len() > DENSE {
+            let farthest = *self
+                .dense
+                .keys()
+                .max_by_key(|k| k.abs_diff(at))
+                .expect("more than DENSE are held");
+            self.dense.remove(&farthest);
         }
     }
 

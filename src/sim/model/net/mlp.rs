@@ -12,8 +12,14 @@ use crate::sim::model::error::FieldError;
 use crate::sim::model::rng::SimRng;
 
 /// An I-H-O network's weights and biases.
+///
+/// Aligned to a cache line, so that wherever a run lives (on the stack in
+/// the headless loop, on the heap in the explorer's worker) every matrix
+/// starts on a 32-byte boundary (the FK network's columns are 480 and 96
+/// bytes) and the error channel's vector loads never straddle two lines.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[repr(align(64))]
 pub struct Mlp<const I: usize, const H: usize, const O: usize> {
     /// Input-to-hidden weights (column-major).
     pub w1: SMatrix<f64, H, I>,

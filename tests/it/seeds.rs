@@ -175,7 +175,7 @@ fn redacted(value: &mut serde_json::Value) {
 #[test]
 fn the_pooled_json_has_the_pooled_figures_and_each_seeds_own_summaries() {
     let dir = temp_dir("seeds-json");
-    let value = json(
+    let mut value = json(
         &[&["--headless", "--seeds", "2..3", "--json"], &SMALL[..]].concat(),
         &dir,
     );
@@ -192,9 +192,11 @@ fn the_pooled_json_has_the_pooled_figures_and_each_seeds_own_summaries() {
             assert_eq!(pooled, own, "seed {seed} {policy}");
         }
     }
-    let mut value = value;
     for seed in value["per_seed"].as_array_mut().expect("a list of seeds") {
-        seed.as_object_mut().expect("a seed's runs").values_mut().for_each(common::placeholders);
+        seed.as_object_mut()
+            .expect("a seed's runs")
+            .values_mut()
+            .for_each(common::placeholders);
     }
     insta::assert_json_snapshot!(value);
 }

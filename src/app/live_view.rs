@@ -38,9 +38,11 @@ impl TimelineView {
                 *column = column.saturating_add(u32::try_from(mine).unwrap_or(u32::MAX));
             }
         }
+        let mut walk = Walk::new(now);
         for (at, goal) in timeline.ends() {
+            let column = walk.bin(at);
             if !goal.capped && !goal.interrupted {
-                achieved[bin(at, now)] += 1;
+                achieved[column] += 1;
             }
         }
         Self {
@@ -60,6 +62,40 @@ impl TimelineView {
 /// The bin of iteration `at` in `0..=now`.
 pub fn bin(at: u64, now: u64) -> usize {
     ((u128::from(at) * BINS as u128) / (u128::from(now) + 1)) as usize
+}
+
+/// The first iteration of bin `b` in `0..=now`: the least `at` with
+/// `at · BINS ≥ b · (now + 1)`.
+fn first_of(b: usize, now: u64) -> u64 {
+    (b as u128 * (u128::from(now) + 1)).div_ceil(BINS as u128) as u64
+}
+
+/// [`bin`] of each of a nondecreasing sequence of iterations, found by
+/// walking the bins' boundaries rather than by a division each: a view bins
+/// every goal end kept (up to 100,999 of them), thirty times a second.
+struct Walk {
+    now: u64,
+    bin: usize,
+    /// The first iteration of the next bin.
+    next: u64,
+}
+
+impl Walk {
+    fn new(now: u64) -> Self {
+        Self {
+            now,
+            bin: 0,
+            next: first_of(1, now),
+        }
+    }
+
+    fn bin(&mut self, at: u64) -> usize {
+        while self.bin + 1 < BINS && at >= self.next {
+            self.bin += 1;
+            self.next = first_of(self.bin + 1, self.now);
+        }
+        self.bin
+    }
 }
 
 /// One row of the parameter panel.
@@ -98,5 +134,30 @@ impl ParamView {
                 named: l.value(named),
             })
             .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::model::rng::SimRng;
+
+    #[test]
+    fn walking_the_bins_gives_each_iteration_its_bin() {
+        let mut rng = SimRng::seed_from(5);
+        for now in [0, 1, 7, 239, 240, 241, 1_000, 123_457, 10_000_000, u64::MAX / 2] {
+            let mut walk = Walk::new(now);
+            let mut at = 0;
+            while at <= now {
+                assert_eq!(walk.bin(at), bin(at, now), "{at} of {now}");
+                // Steps of every size, zero included: goals can end together.
+                let step = (rng.unit() * rng.unit() * (now as f64 / 50.0 + 3.0)) as u64;
+                match at.checked_add(step) {
+                    Some(next) => at = next,
+                    None => break,
+                }
+            }
+            assert_eq!(walk.bin(now), bin(now, now), "the last of {now}");
+        }
     }
 }

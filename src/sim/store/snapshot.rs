@@ -52,8 +52,8 @@ pub struct Saved {
     pub journal: Option<Journal>,
 }
 
-/// Only the version, read first so that a newer format is named as such
-/// rather than as a parse error somewhere inside it.
+/// Only the version, read when a file does not parse, so that a newer
+/// format is named as such rather than as a parse error somewhere inside it.
 #[derive(Deserialize)]
 #[serde(rename = "Snapshot")]
 struct VersionProbe {
@@ -138,11 +138,27 @@ pub fn parse(text: &str, path: &Path, allow_edited: bool) -> Result<Run, LoadErr
     read(text, path, allow_edited).map(|saved| saved.run)
 }
 
+/// The snapshot in `text`, its version one this build reads. A file that
+/// parses is read once; only one that does not is read again for its
+/// version alone, and the error is then the one reading the version first
+/// would give (the version's parse error, then the version, then the
+/// whole file's parse error).
+fn parse_snapshot(text: &str, path: &Path) -> Result<Snapshot, LoadError> {
+    let supported =
+        |version| format_version_in(version, PLAIN_FORMAT, SNAPSHOT_FORMAT).map_err(|e| LoadError::invalid(path, e));
+    match ron::from_str::<Snapshot>(text) {
+        Ok(snapshot) => supported(snapshot.format_version).map(|()| snapshot),
+        Err(whole) => {
+            let probe: VersionProbe = ron::from_str(text).map_err(|e| LoadError::parse(path, &e))?;
+            supported(probe.format_version)?;
+            Err(LoadError::parse(path, &whole))
+        }
+    }
+}
+
 /// Parse and validate snapshot text with its journal.
 pub fn read(text: &str, path: &Path, allow_edited: bool) -> Result<Saved, LoadError> {
-    let probe: VersionProbe = ron::from_str(text).map_err(|e| LoadError::parse(path, &e))?;
-    format_version_in(probe.format_version, PLAIN_FORMAT, SNAPSHOT_FORMAT).map_err(|e| LoadError::invalid(path, e))?;
-    let snapshot: Snapshot = ron::from_str(text).map_err(|e| LoadError::parse(path, &e))?;
+    let snapshot = parse_snapshot(text, path)?;
     snapshot
         .run
         .validate()
@@ -246,6 +262,14 @@ mod tests {
         let newer = to_ron(&original).replacen("format_version: 1", "format_version: 9", 1);
         let err = parse(&newer, Path::new("s.ron"), false).unwrap_err().to_string();
         assert!(err.contains("format_version: version 9 is not supported"), "{err}");
+        // Read once when it parses, the version still comes first when it
+        // does not: a newer format is named, not a field it added.
+        let changed = newer.replacen("checksum:", "signature:", 1);
+        let err = parse(&changed, Path::new("s.ron"), false).unwrap_err().to_string();
+        assert!(err.contains("format_version: version 9 is not supported"), "{err}");
+        let old = to_ron(&original).replacen("checksum:", "signature:", 1);
+        let err = parse(&old, Path::new("s.ron"), false).unwrap_err().to_string();
+        assert!(err.contains("signature"), "a known version's parse error: {err}");
         let mut bad = original.clone();
         bad.goal = 99;
         assert_eq!(bad.validate().unwrap_err().field, "goal");

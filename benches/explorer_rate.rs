@@ -1,17 +1,20 @@
-//! The explorer's worker, unthrottled, against the bare simulation on one
+//! The explorer's worker, unthrottled, against the headless loop on one
 //! core: how much of the headless speed survives the view publishing, the
-//! history checkpoints and the trail. Prints both rates and their ratio in
-//! each of [`ROUNDS`] rounds, the two measured back to back, and the median
-//! ratios: by wall clock, and by the process's CPU time (which a
+//! history checkpoints and the tally. The headless loop is the one
+//! `--headless --steps` runs (`Journal::play`, the trail pushed after every
+//! iteration); the bare `Run::step` loop is measured too. Prints the rates
+//! in each of [`ROUNDS`] rounds, the three measured back to back, and the
+//! median ratios: by wall clock, and by the process's CPU time (which a
 //! neighbour's load on a shared machine leaves alone: the worker's own cost
 //! is what this measures).
 
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
-use alvis_tui::app::{Command, Options, Speed, Update, Worker};
+use alvis_tui::app::{Command, Options, Speed, Trail, Update, Worker};
 use alvis_tui::sim::model::preset::Preset;
 use alvis_tui::sim::model::run::Run;
+use alvis_tui::sim::model::run::journal::Journal;
 
 const SECONDS: f64 = 2.0;
 
@@ -37,19 +40,44 @@ struct Rates {
     cpu: f64,
 }
 
-fn headless_rate() -> Rates {
-    let mut run = fresh();
+/// The rates of `step`, called for 4,096 iterations at a time, over
+/// [`SECONDS`].
+fn loop_rate(mut step: impl FnMut(&mut Run), mut run: Run) -> Rates {
     let (start, cpu) = (Instant::now(), cpu_seconds());
     while start.elapsed().as_secs_f64() < SECONDS {
-        for _ in 0..4096 {
-            run.step();
-        }
+        step(&mut run);
     }
     let n = run.total_iterations as f64;
     Rates {
         wall: n / start.elapsed().as_secs_f64(),
         cpu: n / (cpu_seconds() - cpu),
     }
+}
+
+/// `--headless --steps`'s loop.
+fn steps_rate() -> Rates {
+    let run = fresh();
+    let journal = Journal::of(&run);
+    let (mut next, mut trail) = (0, Trail::default());
+    loop_rate(
+        move |run| {
+            let until = run.total_iterations + 4096;
+            next = journal.play(run, next, until, &mut |run| trail.push(run.tip()));
+        },
+        run,
+    )
+}
+
+/// The bare simulation.
+fn bare_rate() -> Rates {
+    loop_rate(
+        |run| {
+            for _ in 0..4096 {
+                run.step();
+            }
+        },
+        fresh(),
+    )
 }
 
 fn worker_rate() -> Rates {
@@ -96,23 +124,37 @@ fn worker_rate() -> Rates {
 
 fn main() {
     // `cargo bench` passes harness flags; this benchmark takes none.
-    let (mut wall, mut cpu) = (Vec::new(), Vec::new());
+    let mut ratios: [Vec<f64>; 4] = Default::default();
     for round in 1..=ROUNDS {
-        let (headless, worker) = (headless_rate(), worker_rate());
-        wall.push(worker.wall / headless.wall);
-        cpu.push(worker.cpu / headless.cpu);
+        let (steps, bare, worker) = (steps_rate(), bare_rate(), worker_rate());
+        for (ratios, ratio) in ratios.iter_mut().zip([
+            worker.wall / steps.wall,
+            worker.cpu / steps.cpu,
+            worker.wall / bare.wall,
+            worker.cpu / bare.cpu,
+        ]) {
+            ratios.push(ratio);
+        }
         println!(
-            "round {round}: headless {:.3} M/s ({:.3} per CPU-s), worker {:.3} M/s ({:.3} per CPU-s)",
-            headless.wall / 1e6,
-            headless.cpu / 1e6,
+            "round {round}: --steps loop {:.3} M/s ({:.3} per CPU-s), bare loop {:.3} M/s ({:.3}), worker {:.3} M/s ({:.3})",
+            steps.wall / 1e6,
+            steps.cpu / 1e6,
+            bare.wall / 1e6,
+            bare.cpu / 1e6,
             worker.wall / 1e6,
             worker.cpu / 1e6,
         );
     }
-    for (name, ratios) in [("wall clock", &mut wall), ("CPU time", &mut cpu)] {
+    let names = [
+        "--steps loop by wall clock",
+        "--steps loop by CPU time",
+        "bare loop by wall clock",
+        "bare loop by CPU time",
+    ];
+    for (name, ratios) in names.iter().zip(&mut ratios) {
         ratios.sort_by(f64::total_cmp);
         println!(
-            "worker / headless by {name}, median of {ROUNDS}: {:.1}%",
+            "worker / {name}, median of {ROUNDS}: {:.1}%",
             100.0 * ratios[ROUNDS / 2]
         );
     }

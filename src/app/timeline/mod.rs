@@ -9,7 +9,7 @@
 //!   than [`SPARSE`] are held the spacing doubles and every other one goes,
 //!   so a run of n iterations keeps between [`SPARSE`]/2 and [`SPARSE`] of
 //!   them (plus the first), and a seek re-simulates fewer than
-//!   max(256, 2n/[`SPARSE`]) iterations;
+//!   max([`INTERVAL`], 2n/[`SPARSE`]) iterations;
 //! - up to [`DENSE`] dense ones every [`INTERVAL`] iterations, those nearest
 //!   the state on screen, so that stepping back and forth near it is cheap.
 //!
@@ -48,7 +48,11 @@ pub enum Seek {
 }
 
 /// Iterations between dense checkpoints, and the first sparse spacing.
-pub const INTERVAL: u64 = 256;
+/// A checkpoint copies the run (some 20 KB and a dozen allocations); every
+/// 256 iterations that cost the unthrottled worker about 4% of its rate,
+/// every 1,024 about 1% (`cargo bench --bench explorer_rate`), while a step
+/// back re-simulates at most 1,023 iterations, under a millisecond.
+pub const INTERVAL: u64 = 1024;
 /// Dense checkpoints kept.
 pub const DENSE: usize = 10;
 /// Sparse checkpoints kept, at most.

@@ -1,25 +1,36 @@
 //! The explorer's worker, unthrottled, against the headless loop on one
-//! core: how much of the headless speed survives the view publishing, the
-//! history checkpoints and the tally. The headless loop is the one
+//! core: how much of the headless speed survives the history checkpoints,
+//! the tally, the state checks and the views. The headless loop is the one
 //! `--headless --steps` runs (`Journal::play`, the trail pushed after every
-//! iteration); the bare `Run::step` loop is measured too. Prints the rates
-//! in each of [`ROUNDS`] rounds, the three measured back to back, and the
-//! median ratios: by wall clock, and by the process's CPU time (which a
-//! neighbour's load on a shared machine leaves alone: the worker's own cost
-//! is what this measures).
+//! iteration); the bare `Run::step` loop is measured too.
+//!
+//! The three take turns of [`CHUNK`] iterations each, within one process,
+//! so that a shared machine's speed, which drifts by tens of percent over
+//! seconds, moves all three alike; each is timed over its own turns, by
+//! wall clock and by the process's CPU time. The worker is driven as its
+//! thread drives it when unthrottled: [`BATCH`] iterations at a time, and a
+//! view built whenever a frame's worth of its own time has passed (its
+//! channel, one look per batch, is left out). Prints each round's rates and
+//! the median ratios over [`ROUNDS`] rounds.
 
-use std::sync::mpsc;
+use std::hint::black_box;
 use std::time::{Duration, Instant};
 
-use alvis_tui::app::{Command, Options, Speed, Trail, Update, Worker};
+use alvis_tui::app::{Options, Speed, Trail, Worker};
 use alvis_tui::sim::model::preset::Preset;
 use alvis_tui::sim::model::run::Run;
 use alvis_tui::sim::model::run::journal::Journal;
 
-const SECONDS: f64 = 2.0;
-
-/// Rounds of the two measurements.
-const ROUNDS: usize = 7;
+/// Iterations of one loop's turn.
+const CHUNK: u64 = 20_480;
+/// Turns each loop takes in a round (about a second of each).
+const TURNS: u64 = 60;
+/// Rounds.
+const ROUNDS: usize = 9;
+/// The worker's iterations between two looks at its commands, unthrottled.
+const BATCH: u32 = 2048;
+/// The worker's frame: a view at most this often.
+const FRAME: Duration = Duration::from_millis(33);
 
 fn fresh() -> Run {
     let preset = Preset::builtin("paper").unwrap();
@@ -33,57 +44,38 @@ fn cpu_seconds() -> f64 {
     t.tv_sec as f64 + t.tv_nsec as f64 * 1e-9
 }
 
-/// Iterations per second of wall clock and per second of CPU time.
-#[derive(Clone, Copy)]
-struct Rates {
+/// Time spent in one loop's turns, by wall clock and CPU.
+#[derive(Clone, Copy, Default)]
+struct Spent {
     wall: f64,
     cpu: f64,
 }
 
-/// The rates of `step`, called for 4,096 iterations at a time, over
-/// [`SECONDS`].
-fn loop_rate(mut step: impl FnMut(&mut Run), mut run: Run) -> Rates {
-    let (start, cpu) = (Instant::now(), cpu_seconds());
-    while start.elapsed().as_secs_f64() < SECONDS {
-        step(&mut run);
+impl Spent {
+    /// Run one turn of `turn`, adding its time.
+    fn time(&mut self, turn: impl FnOnce()) {
+        let (start, cpu) = (Instant::now(), cpu_seconds());
+        turn();
+        self.wall += start.elapsed().as_secs_f64();
+        self.cpu += cpu_seconds() - cpu;
     }
-    let n = run.total_iterations as f64;
-    Rates {
-        wall: n / start.elapsed().as_secs_f64(),
-        cpu: n / (cpu_seconds() - cpu),
+
+    /// Millions of iterations a second.
+    fn rate(self) -> (f64, f64) {
+        let n = (CHUNK * TURNS) as f64 / 1e6;
+        (n / self.wall, n / self.cpu)
     }
 }
 
-/// `--headless --steps`'s loop.
-fn steps_rate() -> Rates {
-    let run = fresh();
-    let journal = Journal::of(&run);
-    let (mut next, mut trail) = (0, Trail::default());
-    loop_rate(
-        move |run| {
-            let until = run.total_iterations + 4096;
-            next = journal.play(run, next, until, &mut |run| trail.push(run.tip()));
-        },
-        run,
-    )
+/// The unthrottled worker, as its thread steps it.
+struct Explorer {
+    worker: Worker,
+    since_view: Duration,
 }
 
-/// The bare simulation.
-fn bare_rate() -> Rates {
-    loop_rate(
-        |run| {
-            for _ in 0..4096 {
-                run.step();
-            }
-        },
-        fresh(),
-    )
-}
-
-fn worker_rate() -> Rates {
-    let worker = Worker::new(
-        fresh(),
-        Options {
+impl Explorer {
+    fn new() -> Self {
+        let options = Options {
             snapshot_dir: std::env::temp_dir(),
             paused: false,
             speed: Speed::Unthrottled,
@@ -91,59 +83,67 @@ fn worker_rate() -> Rates {
             journal: None,
             record: None,
             named: None,
-        },
-    );
-    let (commands, command_rx) = mpsc::channel();
-    let (update_tx, updates) = mpsc::channel();
-    let handle = std::thread::spawn(move || worker.serve(&command_rx, &update_tx));
-    let start = Instant::now();
-    // The rate between the first view and the last, each stamped as it
-    // arrives: a view is up to a frame old when read, and that lag cancels.
-    let mut first: Option<(Instant, f64, u64)> = None;
-    let mut last: Option<(Instant, f64, u64)> = None;
-    while start.elapsed().as_secs_f64() < SECONDS {
-        if let Ok(Update::View(view)) = updates.recv_timeout(Duration::from_millis(100)) {
-            let seen = (
-                Instant::now(),
-                cpu_seconds(),
-                view.alvis().map_or(0, |a| a.total_iterations),
-            );
-            first.get_or_insert(seen);
-            last = Some(seen);
+        };
+        Self {
+            worker: Worker::new(fresh(), options),
+            since_view: FRAME,
         }
     }
-    commands.send(Command::Quit).unwrap();
-    handle.join().unwrap();
-    let ((t0, c0, i0), (t1, c1, i1)) = (first.expect("views came"), last.expect("views came"));
-    let n = (i1 - i0) as f64;
-    Rates {
-        wall: n / (t1 - t0).as_secs_f64(),
-        cpu: n / (c1 - c0),
+
+    fn turn(&mut self) {
+        for _ in 0..CHUNK / u64::from(BATCH) {
+            let start = Instant::now();
+            self.worker.advance(BATCH);
+            self.since_view += start.elapsed();
+            if self.since_view >= FRAME {
+                black_box(self.worker.view());
+                self.since_view = Duration::ZERO;
+            }
+        }
     }
+}
+
+/// One round: the medians' inputs, worker / `--steps` loop and worker /
+/// bare loop, by wall clock and by CPU.
+fn round(number: usize) -> [f64; 4] {
+    let mut bare = fresh();
+    let mut steps = fresh();
+    let journal = Journal::of(&steps);
+    let (mut next, mut trail) = (0, Trail::default());
+    let mut explorer = Explorer::new();
+    let mut spent = [Spent::default(); 3];
+    for _ in 0..TURNS {
+        spent[0].time(|| {
+            for _ in 0..CHUNK {
+                bare.step();
+            }
+        });
+        spent[1].time(|| {
+            let until = steps.total_iterations + CHUNK;
+            next = journal.play(&mut steps, next, until, &mut |run| trail.push(run.tip()));
+        });
+        spent[2].time(|| explorer.turn());
+    }
+    let [bare, steps, worker] = spent.map(Spent::rate);
+    println!(
+        "round {number}: bare loop {:.3} M/s ({:.3} per CPU-s), --steps loop {:.3} ({:.3}), worker {:.3} ({:.3})",
+        bare.0, bare.1, steps.0, steps.1, worker.0, worker.1
+    );
+    [
+        worker.0 / steps.0,
+        worker.1 / steps.1,
+        worker.0 / bare.0,
+        worker.1 / bare.1,
+    ]
 }
 
 fn main() {
     // `cargo bench` passes harness flags; this benchmark takes none.
     let mut ratios: [Vec<f64>; 4] = Default::default();
-    for round in 1..=ROUNDS {
-        let (steps, bare, worker) = (steps_rate(), bare_rate(), worker_rate());
-        for (ratios, ratio) in ratios.iter_mut().zip([
-            worker.wall / steps.wall,
-            worker.cpu / steps.cpu,
-            worker.wall / bare.wall,
-            worker.cpu / bare.cpu,
-        ]) {
+    for number in 1..=ROUNDS {
+        for (ratios, ratio) in ratios.iter_mut().zip(round(number)) {
             ratios.push(ratio);
         }
-        println!(
-            "round {round}: --steps loop {:.3} M/s ({:.3} per CPU-s), bare loop {:.3} M/s ({:.3}), worker {:.3} M/s ({:.3})",
-            steps.wall / 1e6,
-            steps.cpu / 1e6,
-            bare.wall / 1e6,
-            bare.cpu / 1e6,
-            worker.wall / 1e6,
-            worker.cpu / 1e6,
-        );
     }
     let names = [
         "--steps loop by wall clock",
@@ -153,9 +153,12 @@ fn main() {
     ];
     for (name, ratios) in names.iter().zip(&mut ratios) {
         ratios.sort_by(f64::total_cmp);
+        let (low, high) = (ratios[0], ratios[ROUNDS - 1]);
         println!(
-            "worker / {name}, median of {ROUNDS}: {:.1}%",
-            100.0 * ratios[ROUNDS / 2]
+            "worker / {name}, median of {ROUNDS}: {:.1}% (rounds {:.1}-{:.1}%)",
+            100.0 * ratios[ROUNDS / 2],
+            100.0 * low,
+            100.0 * high
         );
     }
 }

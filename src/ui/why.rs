@@ -50,18 +50,78 @@ pub fn render(frame: &mut Frame<'_>, area: Rect, alvis: &AlvisView, theme: Theme
     );
     // Room under the joints: the last iteration told, one part a line.
     if let Some(story) = alvis.last.as_ref().filter(|_| inner.height > table + 1) {
-        let what = super::narration::parts(story);
-        let told: Vec<Line<'static>> = what
-            .into_iter()
-            .map(|p| Line::styled(format!("· {p}"), theme.dim()))
-            .collect();
         let rest = Rect {
             y: inner.y + table + 1,
             height: inner.height - table - 1,
             ..inner
         };
-        frame.render_widget(Paragraph::new(told).wrap(ratatui::widgets::Wrap { trim: false }), rest);
+        let told = told(
+            &super::narration::parts(story),
+            rest.width as usize,
+            rest.height as usize,
+        );
+        let lines: Vec<Line<'static>> = told.into_iter().map(|l| Line::styled(l, theme.dim())).collect();
+        frame.render_widget(Paragraph::new(lines), rest);
     }
+}
+
+/// The story's parts, one a paragraph of lines `width` wide, as many whole
+/// ones as `height` rows hold: a part is never cut mid-sentence, and `…`
+/// ends the last line when parts are left out (the message line, or a
+/// taller pane, has them).
+fn told(parts: &[String], width: usize, height: usize) -> Vec<String> {
+    let mut lines = Vec::new();
+    for (i, part) in parts.iter().enumerate() {
+        let wrapped = wrap(&format!("· {part}"), width);
+        if lines.len() + wrapped.len() > height {
+            if lines.is_empty() {
+                lines = wrapped;
+                lines.truncate(height);
+            }
+            mark_more(&mut lines, width);
+            break;
+        }
+        lines.extend(wrapped);
+        if i + 1 < parts.len() && lines.len() == height {
+            mark_more(&mut lines, width);
+            break;
+        }
+    }
+    lines
+}
+
+/// End the last line with `…`, in place of its last word if there is no
+/// room after it.
+fn mark_more(lines: &mut [String], width: usize) {
+    let Some(last) = lines.last_mut() else {
+        return;
+    };
+    while !last.is_empty() && Span::raw(last.as_str()).width() + 2 > width {
+        match last.rfind(' ') {
+            Some(space) => last.truncate(space),
+            None => last.clear(),
+        }
+    }
+    last.push_str(" …");
+}
+
+/// `text` broken at spaces into lines at most `width` cells wide (a word
+/// wider than that on a line of its own, cut by the pane).
+fn wrap(text: &str, width: usize) -> Vec<String> {
+    let mut lines = vec![String::new()];
+    for word in text.split(' ') {
+        let line = lines.last_mut().expect("one line at least");
+        let needed = Span::raw(line.as_str()).width() + 1 + Span::raw(word).width();
+        if line.is_empty() {
+            line.push_str(word);
+        } else if needed <= width {
+            line.push(' ');
+            line.push_str(word);
+        } else {
+            lines.push(word.to_string());
+        }
+    }
+    lines
 }
 
 fn header(bar: usize, theme: Theme) -> Line<'static> {
@@ -131,5 +191,37 @@ mod tests {
         assert_eq!(gauge(-1.0, 10), "█████┼     ");
         assert_eq!(gauge(0.4, 10), "     ┼██   ");
         assert_eq!(gauge(0.0, 4), "  ┼  ");
+    }
+
+    fn parts() -> Vec<String> {
+        vec![
+            "don't-be [2] won step 2 (d 0.941, next 3 at 0.706) and pushes".to_string(),
+            "the tip moved 0.019 (largest Δθ 0.05, 5 joints at their limits)".to_string(),
+            "no pull: s⁺ is 0".to_string(),
+        ]
+    }
+
+    #[test]
+    fn a_story_is_told_in_whole_parts_and_marked_when_some_are_left_out() {
+        assert_eq!(
+            told(&parts(), 50, 3),
+            vec!["· don't-be [2] won step 2 (d 0.941, next 3 at", "0.706) and pushes …"],
+            "the second part takes two rows and only one is left"
+        );
+        let all = told(&parts(), 50, 6);
+        assert_eq!(all.len(), 5);
+        assert!(
+            all.iter()
+                .all(|l| Span::raw(l.as_str()).width() <= 50 && !l.ends_with('…')),
+            "{all:?}"
+        );
+        assert_eq!(all[4], "· no pull: s⁺ is 0");
+    }
+
+    #[test]
+    fn a_part_taller_than_the_room_is_cut_at_a_word_and_marked() {
+        let one = told(&parts(), 20, 2);
+        assert_eq!(one, vec!["· don't-be [2] won", "step 2 (d 0.941, …"]);
+        assert!(one.iter().all(|l| Span::raw(l.as_str()).width() <= 20));
     }
 }

@@ -12,6 +12,7 @@ use ratatui::widgets::Paragraph;
 
 use super::labels::{self, Taken};
 use super::theme::Theme;
+use super::title::fitting;
 use super::{plane, shapes, unit_pane};
 use crate::app::{AlvisView, Framing, Pane, View, Viewport};
 use crate::sim::model::body::robot::Robot;
@@ -31,10 +32,20 @@ pub fn render(
 ) {
     let rows = text_rows(area, alvis);
     let acting = alvis.forces.is_some();
+    let winner = alvis.winner + 1;
     let title = if acting {
-        format!(" Don't-be · winner [{}] ", alvis.winner + 1)
+        fitting(
+            area.width,
+            [
+                format!(" Don't-be · winner [{winner}] "),
+                format!(" Don't-be [{winner}] "),
+            ],
+        )
     } else {
-        " Don't-be · not acting (random) ".to_string()
+        fitting(
+            area.width,
+            [" Don't-be · not acting (random) ".into(), " Don't-be · random ".into()],
+        )
     };
     let note = if acting { " [n] winner, pushes " } else { "" };
     let pane = (view, alvis.goal, Pane::DontBe);

@@ -24,6 +24,7 @@ mod success;
 mod theme;
 mod time_per_goal;
 mod timeline;
+mod title;
 mod too_small;
 mod unit_pane;
 mod why;

@@ -48,7 +48,7 @@ pub fn render(frame: &mut Frame<'_>, area: Rect, alvis: &AlvisView, theme: Theme
             ..inner
         },
     );
-    // Room under the joints: the last iteration told, one part a line.
+    // Room under the joints: the last iteration told, in whole parts.
     if let Some(story) = alvis.last.as_ref().filter(|_| inner.height > table + 1) {
         let rest = Rect {
             y: inner.y + table + 1,

@@ -14,13 +14,8 @@ const SIZES: [(u16, u16); 3] = [(80, 24), (120, 40), (200, 60)];
 
 fn worker(run: Run) -> Worker {
     let options = Options {
-        snapshot_dir: std::env::temp_dir(),
-        paused: true,
         speed: Speed::PerSecond(10),
-        allow_edited: false,
-        journal: None,
-        record: None,
-        named: None,
+        ..common::paused_options("events")
     };
     Worker::new(run, options)
 }

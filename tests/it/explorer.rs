@@ -6,7 +6,7 @@ use crate::common;
 
 use std::time::Duration;
 
-use alvis_tui::app::{App, Link, Mode, Options, Speed, Update, View};
+use alvis_tui::app::{App, Link, Mode, Speed, Update, View};
 use alvis_tui::ui::render_to_string;
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
@@ -19,15 +19,7 @@ struct Session {
 
 impl Session {
     fn start() -> Self {
-        let options = Options {
-            snapshot_dir: common::temp_dir("explorer-session"),
-            paused: true,
-            speed: Speed::PerSecond(1),
-            allow_edited: false,
-            journal: None,
-            record: None,
-            named: None,
-        };
+        let options = common::paused_options("explorer-session");
         let mut session = Self {
             app: App::new(false),
             link: Link::spawn(common::run("paper"), options).expect("a thread starts"),

@@ -48,10 +48,12 @@ pub enum Seek {
 }
 
 /// Iterations between dense checkpoints, and the first sparse spacing.
-/// A checkpoint copies the run (some 20 KB and a dozen allocations); every
-/// 256 iterations that cost the unthrottled worker about 4% of its rate,
-/// every 1,024 about 1% (`cargo bench --bench explorer_rate`), while a step
-/// back re-simulates at most 1,023 iterations, under a millisecond.
+/// A checkpoint copies the run (under 24 KB: the bound test below); taken
+/// every 256 iterations they held the unthrottled worker at 94.6% of the
+/// headless loop, every 1,024 at 95.1-96.8% (`cargo bench --bench
+/// explorer_rate`), while a step back re-simulates fewer than 1,048
+/// iterations (to the checkpoint before it, or the one before that when
+/// the trail's tips reach past it), under a millisecond.
 pub const INTERVAL: u64 = 1024;
 /// Dense checkpoints kept.
 pub const DENSE: usize = 10;
